@@ -1,0 +1,37 @@
+# prismesh: prism-dominant viscous volume mesh generator (Garner, Thomas, Chrisochoides).
+cmake_minimum_required(VERSION 3.20)
+project(prismesh VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+add_compile_options(-Wall -Wextra -Wpedantic -ffile-prefix-map=${PROJECT_SOURCE_DIR}/=)
+
+find_package(OpenMesh CONFIG REQUIRED)
+find_package(Eigen3 3.3 CONFIG REQUIRED)
+find_package(yaml-cpp 0.7 CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+
+# TetGen 1.5 (Debian libtet1.5-dev) ships no CMake config; its library is built with TETLIBRARY
+# but the header leaves the define commented out (see DEPENDENCIES.md).
+find_path(TETGEN_INCLUDE_DIR tetgen.h REQUIRED)
+find_library(TETGEN_LIBRARY tet REQUIRED)
+add_library(tetgen::tetgen UNKNOWN IMPORTED)
+set_target_properties(tetgen::tetgen PROPERTIES
+  IMPORTED_LOCATION ${TETGEN_LIBRARY}
+  INTERFACE_INCLUDE_DIRECTORIES ${TETGEN_INCLUDE_DIR}
+  INTERFACE_COMPILE_DEFINITIONS TETLIBRARY)
+
+add_subdirectory(core)
+add_subdirectory(plugins)
+add_subdirectory(apps)
+
+option(PRISMESH_TESTS "Build the tests" ON)
+if(PRISMESH_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

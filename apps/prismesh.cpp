@@ -1,0 +1,167 @@
+// prismesh — command line: run a pipeline, check a mesh, list stages, generate test shapes.
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/errors.h"
+#include "core/io/mesh_file.h"
+#include "core/io/surface_file.h"
+#include "core/mesh_check.h"
+#include "core/pipeline.h"
+#include "core/shapes/shapes.h"
+
+namespace prismesh {
+namespace {
+
+const char* kUsage =
+    "usage:\n"
+    "  prismesh run PIPELINE.yaml [--input SURFACE] [--output MESH] [--report REPORT.json]\n"
+    "                             [--set stage.key=value ...]\n"
+    "      run the stages of PIPELINE; exit 0 only when a valid mesh was written\n"
+    "  prismesh check MESH [--surface SURFACE]\n"
+    "      validate MESH (.ugrid, .lb8.ugrid, .b8.ugrid, .msh); exit 0 iff valid\n"
+    "  prismesh list\n"
+    "      the registered stages with their descriptions\n"
+    "  prismesh shape NAME [key=value ...] --output SURFACE.stl\n"
+    "      write a smooth test body (sphere, ellipsoid, torus, capsule, cylinder, ...)\n"
+    "  prismesh --help | --version\n";
+
+std::string need_value(int& i, int argc, char** argv) {
+  if (i + 1 >= argc) throw InputError(argv[i], "needs a value");
+  return argv[++i];
+}
+
+int cmd_run(int argc, char** argv) {
+  std::string pipeline;
+  std::vector<Override> ov;
+  for (int i = 2; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a == "--input") ov.push_back({"read_surface", "input", need_value(i, argc, argv)});
+    else if (a == "--output") ov.push_back({"write", "output", need_value(i, argc, argv)});
+    else if (a == "--report") ov.push_back({"report", "json", need_value(i, argc, argv)});
+    else if (a == "--set") ov.push_back(parse_override(need_value(i, argc, argv)));
+    else if (a.rfind("--", 0) == 0) throw InputError(a, "unknown option for run");
+    else if (pipeline.empty()) pipeline = a;
+    else throw InputError(a, "unexpected argument (one pipeline file)");
+  }
+  if (pipeline.empty()) throw InputError("run", "needs a PIPELINE.yaml");
+  Pipeline p = Pipeline::load(pipeline, ov);
+  Context ctx;
+  p.run(ctx);
+  return 0;
+}
+
+int cmd_check(int argc, char** argv) {
+  std::string mesh, surface;
+  for (int i = 2; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a == "--surface") surface = need_value(i, argc, argv);
+    else if (a.rfind("--", 0) == 0) throw InputError(a, "unknown option for check");
+    else if (mesh.empty()) mesh = a;
+    else throw InputError(a, "unexpected argument (one mesh file)");
+  }
+  if (mesh.empty()) throw InputError("check", "needs a MESH file");
+  VolumeMesh m = read_mesh(mesh);
+  std::vector<std::array<Vec3, 3>> wall;
+  CheckOptions opt;
+  if (!surface.empty()) {
+    RawSurface s = read_surface_file(surface);
+    for (const auto& t : s.tris) wall.push_back({s.points[t[0]], s.points[t[1]], s.points[t[2]]});
+    opt.surface = &wall;
+    bool tagged = false;
+    for (const auto& t : m.tags) tagged |= t.kind == BoundaryKind::farfield;
+    if (!tagged)
+      throw InputError(mesh, "no boundary tag is marked farfield (missing .mapbc or names), so "
+                             "the wall cannot be told apart");
+  }
+  CheckResult r = check_mesh(m, opt);
+  std::printf("%s: %zu points, %zu cells (tet %zu, pyramid %zu, prism %zu, hex %zu)\n",
+              mesh.c_str(), m.points.size(), m.cell_count(), m.tets.size(), m.pyramids.size(),
+              m.prisms.size(), m.hexes.size());
+  std::printf("  boundary faces %zu, interior faces %zu, min scaled Jacobian %.6g\n",
+              r.exposed_faces, r.interior_faces, r.min_scaled_jacobian);
+  std::printf("  cell volume %.12g, boundary volume %.12g\n", r.cell_volume, r.boundary_volume);
+  for (const auto& f : r.failures) std::printf("  FAIL %s\n", f.c_str());
+  std::printf("%s\n", r.ok ? "valid" : "INVALID");
+  return r.ok ? 0 : 1;
+}
+
+int cmd_list() {
+  std::printf("stages:\n");
+  for (const auto* e : stage_registry().sorted())
+    std::printf("  %-14s %s  [%s:%d]\n", e->name.c_str(), e->description.c_str(), e->file.c_str(),
+                e->line);
+  return 0;
+}
+
+int cmd_shape(int argc, char** argv) {
+  if (argc < 3) throw InputError("shape", "needs a NAME\n" + shape_help());
+  std::string name = argv[2], out;
+  std::map<std::string, double> params;
+  for (int i = 3; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a == "--output" || a == "-o") {
+      out = need_value(i, argc, argv);
+      continue;
+    }
+    auto eq = a.find('=');
+    if (eq == std::string::npos) throw InputError(a, "expected key=value");
+    char* end = nullptr;
+    std::string v = a.substr(eq + 1);
+    double d = std::strtod(v.c_str(), &end);
+    if (v.empty() || *end) throw InputError(a, "value must be a number");
+    params[a.substr(0, eq)] = d;
+  }
+  if (out.empty()) throw InputError("shape", "needs --output FILE.stl");
+  Triangulation t = make_shape(name, params);
+  if (out.size() > 4 && out.compare(out.size() - 4, 4, ".stl") == 0)
+    write_stl_binary(out, t.points, t.tris);
+  else
+    throw InputError(out, "shape output must be .stl");
+  std::fprintf(stderr, "%s: %zu triangles, %zu vertices\n", out.c_str(), t.tris.size(),
+               t.points.size());
+  return 0;
+}
+
+}  // namespace
+}  // namespace prismesh
+
+int main(int argc, char** argv) {
+  using namespace prismesh;
+  if (argc < 2) {
+    std::fputs(kUsage, stderr);
+    return 2;
+  }
+  const std::string cmd = argv[1];
+  try {
+    if (cmd == "--help" || cmd == "-h" || cmd == "help") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+    if (cmd == "--version") {
+      std::printf("prismesh %s\n", PRISMESH_VERSION);
+      return 0;
+    }
+    if (cmd == "run") return cmd_run(argc, argv);
+    if (cmd == "check") return cmd_check(argc, argv);
+    if (cmd == "list") return cmd_list();
+    if (cmd == "shape") return cmd_shape(argc, argv);
+    std::fprintf(stderr, "prismesh: error: unknown command '%s'\n%s", cmd.c_str(), kUsage);
+    return 2;
+  } catch (const Error& e) {
+    std::string msg = e.what();
+    for (auto& c : msg)
+      if (c == '\n') c = ' ';
+    std::fprintf(stderr, "prismesh: error: %s\n", msg.c_str());
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "prismesh: error: out of memory\n");
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "prismesh: internal error: %s\n", e.what());
+    return 3;
+  }
+}

@@ -1,0 +1,48 @@
+// prismesh — the data stages hand on to each other. Each member is written by one stage (named)
+// and read by later ones; `has` records which named data exist so a pipeline is checked before
+// it runs.
+#pragma once
+#include <array>
+#include <chrono>
+#include <iostream>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "core/growth.h"
+#include "core/json.h"
+#include "core/surface_mesh.h"
+#include "core/volume_mesh.h"
+
+namespace prismesh {
+
+struct Context {
+  // read_surface
+  std::string input_path;
+  SurfaceMesh surface;                 // wall, normals into the fluid
+  std::vector<std::string> patch_names;  // wall patch p (face property prop::patch) -> name
+  int shell_count = 0;
+  double chord = 0;                    // largest bounding-box extent unless given
+  Vec3 bbox_lo = Vec3::Zero(), bbox_hi = Vec3::Zero();
+  // classify: edge and node properties on `surface` (see surface_mesh.h)
+  // normals: prop::normal_set, prop::corner_curve, and the curves (directions, no heights yet)
+  GrowthCurves curves;
+  // layers
+  GrowthLaw law;
+  VolumeMesh mesh;                     // layer cells first, TetGen cells appended by tetgen_fill
+  std::vector<std::array<int, 3>> envelope;  // outer boundary of the layers, wound outward
+  std::vector<Vec3> holes;                    // one point inside each envelope
+  // farfield
+  std::vector<std::array<int, 3>> farfield;  // wound into the domain
+  std::vector<double> target_size;           // per mesh point; set on envelope and farfield
+  int farfield_tag = 0;
+
+  Json report = Json::object();
+  std::ostream* log = &std::cerr;
+  std::set<std::string> has;           // named data present
+  int threads = 1;
+
+  std::ostream& out() { return *log; }
+};
+
+}  // namespace prismesh

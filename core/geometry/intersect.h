@@ -1,0 +1,33 @@
+// prismesh — exact-enough intersection predicates for triangles and segments (double
+// orientation tests with a relative dead band: touching counts as not crossing).
+#pragma once
+#include <array>
+#include <vector>
+
+#include "core/vec.h"
+
+namespace prismesh {
+
+// Segment pq crosses the interior of triangle abc (strictly: endpoints on the plane or the
+// segment through an edge do not count).
+bool segment_crosses_triangle(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b,
+                              const Vec3& c);
+
+// Triangles A and B (non-coplanar) intersect, where `shared` vertices (indices into A and B that
+// coincide) are excluded: with one shared vertex only the opposite edges are tested.
+bool triangles_intersect(const std::array<Vec3, 3>& A, const std::array<Vec3, 3>& B,
+                         int shared_a = -1, int shared_b = -1);
+
+struct Box {
+  Vec3 lo, hi;
+  static Box of(const Vec3& a, const Vec3& b, const Vec3& c);
+  bool overlaps(const Box& o) const {
+    return (lo.array() <= o.hi.array()).all() && (o.lo.array() <= hi.array()).all();
+  }
+};
+
+// All pairs (i < j) of boxes that overlap, found with a uniform hash grid of the given cell
+// size; each pair once, sorted.
+std::vector<std::array<int, 2>> overlapping_pairs(const std::vector<Box>& boxes, double cell);
+
+}  // namespace prismesh

@@ -1,0 +1,36 @@
+// prismesh — growth law and growth curves (ALGORITHM.md Sec. 0 and 3, paper Sec. IV).
+#pragma once
+#include <vector>
+
+#include "core/vec.h"
+
+namespace prismesh {
+
+// Geometric growth: h_i = h1 (r^i - 1) / (r - 1), i = 1..N (r = 1 gives h1 * i).
+struct GrowthLaw {
+  double h1 = 0;
+  double r = 1;
+  int n = 0;
+  double height(int i) const;       // distance of layer point i from the wall (height(0) = 0)
+  double total() const { return height(n); }
+};
+
+// Every normal of every wall node is a growth curve: a base node, a unit direction and a height
+// scale (1 = full height; reduced by collision handling, Sec. II-E). Ids are sequential; the
+// layer-point vertex ids follow by a prefix sum, so curves can be processed independently.
+struct GrowthCurves {
+  std::vector<int> base;
+  std::vector<Vec3> direction;
+  std::vector<double> scale;
+  std::vector<int> points;        // layer points on the curve (N, fewer only if stopped early)
+  std::vector<long> first_vertex; // id of the curve's layer-1 point, set by assign_vertex_ids
+
+  int add(int base_node, const Vec3& dir, int n_points);
+  int size() const { return static_cast<int>(base.size()); }
+  // Curve j's first vertex = n_surface + sum of points of curves < j. Returns the vertex count.
+  long assign_vertex_ids(long n_surface);
+  // Vertex id of point i (0 = the base node) of curve j.
+  long vertex(int j, int i) const { return i == 0 ? base[j] : first_vertex[j] + i - 1; }
+};
+
+}  // namespace prismesh

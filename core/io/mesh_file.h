@@ -1,0 +1,21 @@
+// prismesh — volume mesh files, format chosen by name:
+//   .ugrid (AFLR3 ASCII), .lb8.ugrid / .b8.ugrid (C binary int32 + float64, little / big
+//   endian), each with a .mapbc beside it; .msh (Gmsh MSH 2.2 ASCII with physical names, what
+//   OpenFOAM's gmshToFoam reads); .vtu (ParaView, raw appended binary, with cell data).
+// Node orderings follow each format's documentation (see volume_mesh.h; UGRID pyramids and
+// VTK wedges are permuted on the way out).
+#pragma once
+#include <string>
+
+#include "core/volume_mesh.h"
+
+namespace prismesh {
+
+enum class MeshFormat { ugrid_ascii, ugrid_lb8, ugrid_b8, msh, vtu };
+// Throws InputError for an unknown extension.
+MeshFormat mesh_format(const std::string& path);
+void write_mesh(const VolumeMesh& m, const std::string& path);
+// Reads .ugrid (any of the three, with its .mapbc if present) and .msh.
+VolumeMesh read_mesh(const std::string& path);
+
+}  // namespace prismesh

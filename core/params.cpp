@@ -1,0 +1,167 @@
+// prismesh — stage parameter reading.
+#include "core/params.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/errors.h"
+
+namespace prismesh {
+
+bool Range::contains(double v) const {
+  if (!std::isfinite(v)) return false;
+  if (lo_open ? !(v > lo) : !(v >= lo)) return false;
+  if (hi_open ? !(v < hi) : !(v <= hi)) return false;
+  return true;
+}
+
+std::string Range::describe() const {
+  std::ostringstream s;
+  if (lo == 0 && lo_open && hi > 1e307) return "must be positive";
+  if (lo == 0 && !lo_open && hi > 1e307) return "must not be negative";
+  if (hi > 1e307) {
+    s << "must be " << (lo_open ? "greater than " : "at least ") << lo;
+    return s.str();
+  }
+  s << "must be between " << lo << " and " << hi;
+  return s.str();
+}
+
+Params::Params(YAML::Node node, std::string stage, std::string file,
+               std::set<std::string> from_cli)
+    : node_(std::move(node)), stage_(std::move(stage)), file_(std::move(file)),
+      from_cli_(std::move(from_cli)) {
+  if (node_ && !node_.IsNull() && !node_.IsMap())
+    throw InputError(file_ + ":" + std::to_string(node_.Mark().line + 1),
+                     "stage '" + stage_ + "' takes a mapping of parameters");
+}
+
+std::string Params::where(const std::string& key) const {
+  if (from_cli_.count(key)) return "--set " + stage_ + "." + key;
+  if (node_ && node_.IsMap() && node_[key]) {
+    return file_ + ":" + std::to_string(node_[key].Mark().line + 1);
+  }
+  return file_;
+}
+
+void Params::fail(const std::string& key, const std::string& what) const {
+  throw InputError(where(key), stage_ + "." + key + " " + what);
+}
+
+YAML::Node Params::value(const std::string& key, const std::string& doc, const std::string& def) {
+  docs_.push_back({key, doc, def});
+  if (!node_ || !node_.IsMap()) return YAML::Node();
+  YAML::Node v = node_[key];
+  if (v && !v.IsNull() && !v.IsScalar() && !v.IsSequence())
+    fail(key, "must be a value, not a mapping");
+  return v;
+}
+
+static double to_number(const Params& p, const std::string& key, const YAML::Node& v) {
+  if (!v.IsScalar()) p.fail(key, "must be a number");
+  const std::string s = v.Scalar();
+  char* end = nullptr;
+  double d = std::strtod(s.c_str(), &end);
+  if (s.empty() || end != s.c_str() + s.size()) p.fail(key, "must be a number, got '" + s + "'");
+  return d;
+}
+
+double Params::number(const std::string& key, double def, const std::string& doc, Range r) {
+  std::ostringstream d;
+  d << def;
+  YAML::Node v = value(key, doc, d.str());
+  if (!v || v.IsNull()) return def;
+  double x = to_number(*this, key, v);
+  if (!r.contains(x)) fail(key, r.describe() + ", got " + v.Scalar());
+  return x;
+}
+
+std::optional<double> Params::number_or_auto(const std::string& key, const std::string& doc,
+                                             Range r) {
+  YAML::Node v = value(key, doc, "auto");
+  if (!v || v.IsNull() || (v.IsScalar() && v.Scalar() == "auto")) return std::nullopt;
+  double x = to_number(*this, key, v);
+  if (!r.contains(x)) fail(key, r.describe() + ", got " + v.Scalar());
+  return x;
+}
+
+static int to_integer(const Params& p, const std::string& key, const YAML::Node& v, Range r) {
+  double x = to_number(p, key, v);
+  if (std::floor(x) != x || std::abs(x) > 1e9) p.fail(key, "must be an integer, got " + v.Scalar());
+  if (!r.contains(x)) p.fail(key, r.describe() + ", got " + v.Scalar());
+  return static_cast<int>(x);
+}
+
+int Params::integer(const std::string& key, int def, const std::string& doc, Range r) {
+  YAML::Node v = value(key, doc, std::to_string(def));
+  if (!v || v.IsNull()) return def;
+  return to_integer(*this, key, v, r);
+}
+
+std::optional<int> Params::integer_or_auto(const std::string& key, const std::string& doc,
+                                           Range r) {
+  YAML::Node v = value(key, doc, "auto");
+  if (!v || v.IsNull() || (v.IsScalar() && v.Scalar() == "auto")) return std::nullopt;
+  return to_integer(*this, key, v, r);
+}
+
+std::string Params::text(const std::string& key, const std::string& def, const std::string& doc) {
+  YAML::Node v = value(key, doc, def);
+  if (!v || v.IsNull()) return def;
+  if (!v.IsScalar()) fail(key, "must be a string");
+  return v.Scalar();
+}
+
+std::vector<std::string> Params::texts(const std::string& key,
+                                       const std::vector<std::string>& def,
+                                       const std::string& doc) {
+  std::string d;
+  for (const auto& s : def) d += (d.empty() ? "" : ", ") + s;
+  YAML::Node v = value(key, doc, d);
+  if (!v || v.IsNull()) return def;
+  if (v.IsScalar()) return {v.Scalar()};
+  std::vector<std::string> out;
+  for (const auto& e : v) {
+    if (!e.IsScalar()) fail(key, "must be a string or a list of strings");
+    out.push_back(e.Scalar());
+  }
+  if (out.empty()) fail(key, "must not be an empty list");
+  return out;
+}
+
+bool Params::flag(const std::string& key, bool def, const std::string& doc) {
+  YAML::Node v = value(key, doc, def ? "true" : "false");
+  if (!v || v.IsNull()) return def;
+  const std::string s = v.IsScalar() ? v.Scalar() : "";
+  if (s == "true" || s == "yes" || s == "on") return true;
+  if (s == "false" || s == "no" || s == "off") return false;
+  fail(key, "must be true or false, got '" + s + "'");
+}
+
+std::string Params::choice(const std::string& key, const std::string& def,
+                           const std::vector<std::string>& allowed, const std::string& doc) {
+  std::string s = text(key, def, doc);
+  for (const auto& a : allowed)
+    if (a == s) return s;
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+  fail(key, "must be one of " + list + ", got '" + s + "'");
+}
+
+void Params::done() const {
+  if (!node_ || !node_.IsMap()) return;
+  for (const auto& kv : node_) {
+    const std::string k = kv.first.Scalar();
+    bool known = false;
+    for (const auto& d : docs_) known |= d.key == k;
+    if (known) continue;
+    std::string list;
+    for (const auto& d : docs_) list += (list.empty() ? "" : ", ") + d.key;
+    std::string where = from_cli_.count(k) ? "--set " + stage_ + "." + k
+                                           : file_ + ":" + std::to_string(kv.first.Mark().line + 1);
+    throw InputError(where, "unknown key '" + k + "' for stage '" + stage_ + "' (valid: " +
+                                (list.empty() ? "none" : list) + ")");
+  }
+}
+
+}  // namespace prismesh

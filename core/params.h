@@ -1,0 +1,66 @@
+// prismesh — reading and validating one stage's YAML parameters. Every getter declares a key
+// (with its one-line documentation); done() rejects keys nobody declared. Errors name the file
+// and line (yaml-cpp Mark) or the --set option that gave the value.
+#pragma once
+#include <yaml-cpp/yaml.h>
+
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace prismesh {
+
+struct ParamDoc {
+  std::string key, doc, default_value;
+};
+
+// A numeric range check: lo/hi bounds, open or closed.
+struct Range {
+  double lo = -1e308, hi = 1e308;
+  bool lo_open = false, hi_open = false;
+  static Range positive() { return {0, 1e308, true, false}; }
+  static Range non_negative() { return {0, 1e308, false, false}; }
+  static Range at_least(double x) { return {x, 1e308, false, false}; }
+  static Range between(double a, double b) { return {a, b, false, false}; }
+  static Range above(double x) { return {x, 1e308, true, false}; }
+  bool contains(double v) const;
+  std::string describe() const;
+};
+
+class Params {
+ public:
+  Params(YAML::Node node, std::string stage, std::string file, std::set<std::string> from_cli = {});
+
+  double number(const std::string& key, double def, const std::string& doc, Range r = {});
+  // A number, or nullopt when absent or "auto" (the stage derives it from the geometry).
+  std::optional<double> number_or_auto(const std::string& key, const std::string& doc,
+                                       Range r = {});
+  int integer(const std::string& key, int def, const std::string& doc, Range r = {});
+  std::optional<int> integer_or_auto(const std::string& key, const std::string& doc, Range r = {});
+  std::string text(const std::string& key, const std::string& def, const std::string& doc);
+  // A string or a list of strings.
+  std::vector<std::string> texts(const std::string& key, const std::vector<std::string>& def,
+                                 const std::string& doc);
+  bool flag(const std::string& key, bool def, const std::string& doc);
+  // One of a fixed set of words.
+  std::string choice(const std::string& key, const std::string& def,
+                     const std::vector<std::string>& allowed, const std::string& doc);
+
+  // Throws InputError for a key that no getter declared, listing the valid ones.
+  void done() const;
+  const std::vector<ParamDoc>& docs() const { return docs_; }
+  const std::string& stage() const { return stage_; }
+  // "file:line" of a key's value (or "--set stage.key").
+  std::string where(const std::string& key) const;
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const;
+
+ private:
+  YAML::Node value(const std::string& key, const std::string& doc, const std::string& def);
+  YAML::Node node_;
+  std::string stage_, file_;
+  std::set<std::string> from_cli_;
+  std::vector<ParamDoc> docs_;
+};
+
+}  // namespace prismesh

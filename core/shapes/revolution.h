@@ -1,0 +1,28 @@
+// prismesh — closed triangulated surfaces of revolution about the x axis, ring by ring, for the
+// test bodies (sphere, ellipsoid, torus, capsule, flat-ended cylinder, hemisphere-cylinder).
+#pragma once
+#include <array>
+#include <functional>
+#include <vector>
+
+#include "core/vec.h"
+
+namespace prismesh {
+
+struct Triangulation {
+  std::vector<Vec3> points;
+  std::vector<std::array<int, 3>> tris;
+};
+
+// One smooth piece of the meridian: t in [0,1] -> (x, rho >= 0). Pieces meet at corners, which
+// stay sample points (so sharp rims of the profile are exact edges of the surface).
+using ProfilePiece = std::function<Eigen::Vector2d(double)>;
+
+// Spacing at a meridian point (x, rho): the target edge length there.
+using Spacing = std::function<double(double x, double rho)>;
+
+// Revolves the profile. `closed` joins the last sample to the first (torus); otherwise both
+// ends must lie on the axis (rho = 0) and become poles. Wound outward.
+Triangulation revolve(const std::vector<ProfilePiece>& pieces, const Spacing& h, bool closed);
+
+}  // namespace prismesh

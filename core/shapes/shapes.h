@@ -1,0 +1,16 @@
+// prismesh — the named test bodies of the shape generator (`prismesh-shape`), so tests and
+// benches need no binary files. All are closed, outward-wound surfaces of revolution about x.
+#pragma once
+#include <map>
+#include <string>
+
+#include "core/shapes/revolution.h"
+
+namespace prismesh {
+
+// name: sphere | ellipsoid | torus | capsule | cylinder | hemisphere_cylinder.
+// params (all optional, defaults in shapes.cpp): spacing, radius, length, a, b, R, r.
+Triangulation make_shape(const std::string& name, const std::map<std::string, double>& params);
+std::string shape_help();
+
+}  // namespace prismesh

@@ -1,0 +1,11 @@
+// prismesh — the stage registry instance.
+#include "core/stage.h"
+
+namespace prismesh {
+
+StageRegistry& stage_registry() {
+  static StageRegistry r("stage");
+  return r;
+}
+
+}  // namespace prismesh

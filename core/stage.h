@@ -1,0 +1,35 @@
+// prismesh — the stage interface and the stage registry. A stage reads and validates its YAML
+// parameters in its constructor (before any meshing starts) and does its work in run().
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/context.h"
+#include "core/params.h"
+#include "core/registry.h"
+
+namespace prismesh {
+
+class Stage {
+ public:
+  virtual ~Stage() = default;
+  virtual void run(Context& ctx) = 0;
+  // Named data this stage needs on the context, and what it provides (checked at load time).
+  virtual std::vector<std::string> needs() const { return {}; }
+  virtual std::vector<std::string> provides() const { return {}; }
+};
+
+using StageFactory = std::function<std::unique_ptr<Stage>(Params&)>;
+using StageRegistry = Registry<StageFactory>;
+StageRegistry& stage_registry();
+
+}  // namespace prismesh
+
+// One line per stage, in its source file: PRISMESH_STAGE(ReadSurface, "read_surface", "...");
+#define PRISMESH_STAGE(Type, stage_name, description)                                      \
+  static const bool prismesh_stage_registered_##Type = ::prismesh::stage_registry().add(    \
+      {stage_name, description, __FILE__, __LINE__,                                         \
+       [](::prismesh::Params& p) -> std::unique_ptr<::prismesh::Stage> {                    \
+         return std::make_unique<Type>(p);                                                  \
+       }})

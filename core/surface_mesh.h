@@ -1,0 +1,51 @@
+// prismesh — the wall surface: an OpenMesh triangle mesh with double points, and the names of
+// the OpenMesh properties that stages hand on to each other (one place for all of them).
+#pragma once
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <OpenMesh/Core/Utils/PropertyManager.hh>
+#include <vector>
+
+#include "core/node_class.h"
+#include "core/vec.h"
+
+namespace prismesh {
+
+struct SurfaceTraits : public OpenMesh::DefaultTraits {
+  using Point = OpenMesh::Vec3d;
+  using Normal = OpenMesh::Vec3d;
+};
+using SurfaceMesh = OpenMesh::TriMesh_ArrayKernelT<SurfaceTraits>;
+
+// Property names (persistent OpenMesh properties, written by the stage named in the comment).
+namespace prop {
+inline constexpr const char* patch = "prismesh:patch";            // face int, read_surface
+inline constexpr const char* shell = "prismesh:shell";            // face int, read_surface
+inline constexpr const char* edge_kind = "prismesh:edge_kind";    // edge EdgeKind, classify
+inline constexpr const char* edge_turn = "prismesh:edge_turn";    // edge double (rad), classify
+inline constexpr const char* node_class = "prismesh:node_class";  // vertex NodeClass, classify
+inline constexpr const char* normal_set = "prismesh:normal_set";  // vertex NormalSet, normals
+inline constexpr const char* corner_curve = "prismesh:corner_curve";  // halfedge int, normals:
+// the growth curve that the face of a halfedge uses at the halfedge's target vertex.
+}  // namespace prop
+
+// The normals (growth directions) of one wall node: one per face group (ALGORITHM.md Sec. 3).
+struct NormalSet {
+  std::vector<Vec3> directions;
+  std::vector<int> curves;  // growth-curve id of each direction
+};
+
+inline Vec3 point(const SurfaceMesh& m, SurfaceMesh::VertexHandle v) {
+  const auto& p = m.point(v);
+  return Vec3(p[0], p[1], p[2]);
+}
+
+// Unnormalised face normal (twice the area), pointing into the fluid.
+inline Vec3 face_normal(const SurfaceMesh& m, SurfaceMesh::FaceHandle f) {
+  auto h = m.halfedge_handle(f);
+  Vec3 a = point(m, m.from_vertex_handle(h));
+  Vec3 b = point(m, m.to_vertex_handle(h));
+  Vec3 c = point(m, m.to_vertex_handle(m.next_halfedge_handle(h)));
+  return triangle_normal(a, b, c);
+}
+
+}  // namespace prismesh

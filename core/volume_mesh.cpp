@@ -1,0 +1,140 @@
+// prismesh — volume mesh element tables and geometry.
+#include "core/volume_mesh.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace prismesh {
+
+int cell_nodes(CellType t) {
+  static const int n[] = {4, 5, 6, 8};
+  return n[static_cast<int>(t)];
+}
+
+const char* name(CellType t) {
+  static const char* n[] = {"tet", "pyramid", "prism", "hex"};
+  return n[static_cast<int>(t)];
+}
+
+const char* name(CellKind k) {
+  static const char* n[] = {"layer", "ridge_blend", "cusp_blend", "corner_blend", "outer_split",
+                            "inviscid"};
+  return n[static_cast<int>(k)];
+}
+
+size_t VolumeMesh::count(CellType t) const {
+  switch (t) {
+    case CellType::tet: return tets.size();
+    case CellType::pyramid: return pyramids.size();
+    case CellType::prism: return prisms.size();
+    case CellType::hex: return hexes.size();
+  }
+  return 0;
+}
+
+const int* VolumeMesh::cell(CellType t, size_t i) const {
+  switch (t) {
+    case CellType::tet: return tets[i].data();
+    case CellType::pyramid: return pyramids[i].data();
+    case CellType::prism: return prisms[i].data();
+    case CellType::hex: return hexes[i].data();
+  }
+  return nullptr;
+}
+
+void VolumeMesh::add(CellType t, const int* v, CellInfo ci) {
+  switch (t) {
+    case CellType::tet: tets.push_back({v[0], v[1], v[2], v[3]}); break;
+    case CellType::pyramid: pyramids.push_back({v[0], v[1], v[2], v[3], v[4]}); break;
+    case CellType::prism: prisms.push_back({v[0], v[1], v[2], v[3], v[4], v[5]}); break;
+    case CellType::hex: hexes.push_back({v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]}); break;
+  }
+  info[static_cast<int>(t)].push_back(ci);
+}
+
+const BoundaryTag* VolumeMesh::tag(int id) const {
+  for (const auto& t : tags)
+    if (t.id == id) return &t;
+  return nullptr;
+}
+
+const std::vector<Corner>& corners(CellType t) {
+  static const std::vector<Corner> tet = {{0, 1, 2, 3}};
+  static const std::vector<Corner> pyr = {{0, 1, 3, 4}, {1, 2, 0, 4}, {2, 3, 1, 4}, {3, 0, 2, 4}};
+  static const std::vector<Corner> pri = {{0, 1, 2, 3}, {1, 2, 0, 4}, {2, 0, 1, 5},
+                                          {3, 5, 4, 0}, {4, 3, 5, 1}, {5, 4, 3, 2}};
+  static const std::vector<Corner> hex = {{0, 1, 3, 4}, {1, 2, 0, 5}, {2, 3, 1, 6}, {3, 0, 2, 7},
+                                          {4, 7, 5, 0}, {5, 4, 6, 1}, {6, 5, 7, 2}, {7, 6, 4, 3}};
+  switch (t) {
+    case CellType::tet: return tet;
+    case CellType::pyramid: return pyr;
+    case CellType::prism: return pri;
+    case CellType::hex: return hex;
+  }
+  return tet;
+}
+
+const std::vector<std::array<int, 4>>& faces(CellType t) {
+  static const std::vector<std::array<int, 4>> tet = {
+      {0, 2, 1, -1}, {0, 1, 3, -1}, {1, 2, 3, -1}, {0, 3, 2, -1}};
+  static const std::vector<std::array<int, 4>> pyr = {
+      {0, 3, 2, 1}, {0, 1, 4, -1}, {1, 2, 4, -1}, {2, 3, 4, -1}, {3, 0, 4, -1}};
+  static const std::vector<std::array<int, 4>> pri = {
+      {0, 2, 1, -1}, {3, 4, 5, -1}, {0, 1, 4, 3}, {1, 2, 5, 4}, {2, 0, 3, 5}};
+  static const std::vector<std::array<int, 4>> hex = {
+      {0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  switch (t) {
+    case CellType::tet: return tet;
+    case CellType::pyramid: return pyr;
+    case CellType::prism: return pri;
+    case CellType::hex: return hex;
+  }
+  return tet;
+}
+
+static double corner_det(const std::vector<Vec3>& p, const int* n, const Corner& c, double* scale) {
+  const Vec3& o = p[n[c.v]];
+  Vec3 a = p[n[c.a]] - o, b = p[n[c.b]] - o, d = p[n[c.c]] - o;
+  double det = a.dot(b.cross(d));
+  if (scale) *scale = a.norm() * b.norm() * d.norm();
+  return det;
+}
+
+double min_scaled_jacobian(const std::vector<Vec3>& p, CellType t, const int* nodes) {
+  double worst = std::numeric_limits<double>::infinity();
+  for (const Corner& c : corners(t)) {
+    double s = 0;
+    double det = corner_det(p, nodes, c, &s);
+    worst = std::min(worst, s > 0 ? det / s : -1.0);
+  }
+  return worst;
+}
+
+double min_corner_det(const std::vector<Vec3>& p, CellType t, const int* nodes) {
+  double worst = std::numeric_limits<double>::infinity();
+  for (const Corner& c : corners(t)) worst = std::min(worst, corner_det(p, nodes, c, nullptr));
+  return worst;
+}
+
+double face_volume(const std::vector<Vec3>& p, const int* f, int n, const Vec3& ref) {
+  auto tri = [&](int a, int b, int c) {
+    return (p[a] - ref).dot((p[b] - ref).cross(p[c] - ref)) / 6.0;
+  };
+  if (n == 3) return tri(f[0], f[1], f[2]);
+  int s = static_cast<int>(std::min_element(f, f + 4) - f);
+  int a = f[s], b = f[(s + 1) % 4], c = f[(s + 2) % 4], d = f[(s + 3) % 4];
+  return tri(a, b, c) + tri(a, c, d);
+}
+
+double cell_volume(const std::vector<Vec3>& p, CellType t, const int* nodes, const Vec3& ref) {
+  double v = 0;
+  for (const auto& f : faces(t)) {
+    int n = f[3] < 0 ? 3 : 4;
+    int g[4];
+    for (int k = 0; k < n; ++k) g[k] = nodes[f[k]];
+    v += face_volume(p, g, n, ref);
+  }
+  return v;
+}
+
+}  // namespace prismesh

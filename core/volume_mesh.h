@@ -1,0 +1,81 @@
+// prismesh — the volume mesh: points, flat cell arrays and tagged boundary faces.
+// Node orderings are Gmsh's (= AFLR3 UGRID for tet, prism, hex): a positive element has
+// det(v1-v0, v2-v0, v3-v0) > 0 (tet, prism) and det(v1-v0, v3-v0, v4-v0) > 0 (pyramid, hex);
+// boundary faces are wound so their right-hand normal points into the domain.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/vec.h"
+
+namespace prismesh {
+
+enum class CellType : int { tet = 0, pyramid = 1, prism = 2, hex = 3 };
+inline constexpr int cell_type_count = 4;
+int cell_nodes(CellType t);
+const char* name(CellType t);
+
+// What made a cell, for reports and the VTU cell data (lets a user see blends in ParaView).
+enum class CellKind : std::uint8_t {
+  layer = 0,       // extruded from a wall triangle
+  ridge_blend,     // convex-ridge blend (prism in layer 1, hexes above)
+  cusp_blend,      // convex-cusp wedge split (tets, pyramids) and prisms above
+  corner_blend,    // corner cap elements
+  outer_split,     // pieces of a split exposed outer-layer hex
+  inviscid,        // TetGen
+};
+const char* name(CellKind k);
+
+struct CellInfo {
+  std::int16_t layer = 0;     // 1..N in the boundary layer, 0 inviscid
+  CellKind kind = CellKind::inviscid;
+  std::int8_t node_class = -1;  // NodeClass of the source node of a blend, -1 otherwise
+};
+
+enum class BoundaryKind : int { wall = 0, farfield = 1 };
+
+struct BoundaryTag {
+  int id = 0;
+  std::string name;
+  BoundaryKind kind = BoundaryKind::wall;
+};
+
+struct VolumeMesh {
+  std::vector<Vec3> points;
+  std::vector<std::array<int, 4>> tets;
+  std::vector<std::array<int, 5>> pyramids;
+  std::vector<std::array<int, 6>> prisms;
+  std::vector<std::array<int, 8>> hexes;
+  std::array<std::vector<CellInfo>, cell_type_count> info;  // per cell, same order as arrays
+
+  std::vector<std::array<int, 3>> tris;
+  std::vector<int> tri_tags;
+  std::vector<std::array<int, 4>> quads;
+  std::vector<int> quad_tags;
+  std::vector<BoundaryTag> tags;  // ascending id
+
+  size_t cell_count() const { return tets.size() + pyramids.size() + prisms.size() + hexes.size(); }
+  size_t count(CellType t) const;
+  // Nodes of cell i of type t (pointer to the first of cell_nodes(t) ints).
+  const int* cell(CellType t, size_t i) const;
+  void add(CellType t, const int* nodes, CellInfo info);
+  const BoundaryTag* tag(int id) const;
+};
+
+// Corner tetrahedra of each type: corner k is det(p[c[1]]-p[c[0]], p[c[2]]-p[c[0]], p[c[3]]-p[c[0]]).
+struct Corner { int v, a, b, c; };
+const std::vector<Corner>& corners(CellType t);
+// Faces of each type, wound outward (right-hand normal out of the cell); size 3 or 4 (-1 pad).
+const std::vector<std::array<int, 4>>& faces(CellType t);
+
+// Smallest scaled corner Jacobian det/(|a||b||c|) of one cell (negative = inverted).
+double min_scaled_jacobian(const std::vector<Vec3>& p, CellType t, const int* nodes);
+double min_corner_det(const std::vector<Vec3>& p, CellType t, const int* nodes);
+// Divergence-theorem volume of one cell, quads split at their smallest vertex id.
+double cell_volume(const std::vector<Vec3>& p, CellType t, const int* nodes, const Vec3& ref);
+// Signed contribution (p0-ref).((p1-ref)x(p2-ref))/6 of a face, quads split at the smallest id.
+double face_volume(const std::vector<Vec3>& p, const int* face, int n, const Vec3& ref);
+
+}  // namespace prismesh

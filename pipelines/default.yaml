@@ -1,0 +1,20 @@
+# prismesh default pipeline: push-button. Every value marked auto is derived from the geometry
+# (chord = largest bounding-box extent) and printed when the stage runs.
+stages:
+  - read_surface:
+      input: share/geometry/default.stl   # --input replaces it
+  - classify:
+      ridge_angle: 30                     # degrees; convex edges turning more are ridges
+  - normals: {}
+  - layers:
+      h1: auto                            # 1e-4 chord
+      r: auto                             # 1.2, adjusted so the total height is H
+      N: auto
+      H: auto                             # ~0.02 chord
+  - farfield:
+      D: 20                               # chords from the wall's bounding box
+      L: auto                             # D chord / 8
+  - tetgen_fill: {}
+  - write:
+      output: mesh.lb8.ugrid              # --output replaces it
+  - report: {}

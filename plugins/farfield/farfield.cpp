@@ -1,0 +1,107 @@
+// prismesh — stage farfield: the wall's bounding box grown by D chords, each face tiled with a
+// uniform grid of right triangles of edge about L (paper Sec. II-F); its vertices get target
+// length L for the fill.
+#include <cmath>
+#include <cstdio>
+
+#include "core/errors.h"
+#include "core/stage.h"
+
+namespace prismesh {
+namespace {
+
+class Farfield : public Stage {
+ public:
+  explicit Farfield(Params& p) {
+    d_ = p.number("D", 20, "distance from the wall's bounding box, in chords", Range::positive());
+    l_ = p.number_or_auto("L", "farfield edge length; auto = D chord / 8", Range::positive());
+  }
+  std::vector<std::string> needs() const override { return {"envelope"}; }
+  std::vector<std::string> provides() const override { return {"farfield"}; }
+
+  void run(Context& ctx) override {
+    const double L = l_ ? *l_ : d_ * ctx.chord / 8;
+    const Vec3 lo = ctx.bbox_lo - Vec3::Constant(d_ * ctx.chord);
+    const Vec3 hi = ctx.bbox_hi + Vec3::Constant(d_ * ctx.chord);
+    const Vec3 size = hi - lo;
+    int n[3];
+    for (int a = 0; a < 3; ++a) n[a] = std::max(1, static_cast<int>(std::ceil(size[a] / L - 1e-9)));
+    const long cells = static_cast<long>(n[0]) * n[1] + static_cast<long>(n[1]) * n[2] +
+                       static_cast<long>(n[0]) * n[2];
+    if (cells > 20000000)
+      throw InputError("farfield", "L is too small for the box: " + std::to_string(2 * cells) +
+                                       " farfield quads");
+    VolumeMesh& M = ctx.mesh;
+    const int first = static_cast<int>(M.points.size());
+    // Lattice points on the box surface only.
+    auto lid = [&](int i, int j, int k) {
+      return (static_cast<long>(k) * (n[1] + 1) + j) * (n[0] + 1) + i;
+    };
+    std::vector<int> id(static_cast<size_t>(n[0] + 1) * (n[1] + 1) * (n[2] + 1), -1);
+    auto vertex = [&](int i, int j, int k) {
+      int& v = id[lid(i, j, k)];
+      if (v < 0) {
+        v = static_cast<int>(M.points.size());
+        M.points.emplace_back(lo.x() + size.x() * i / n[0], lo.y() + size.y() * j / n[1],
+                              lo.z() + size.z() * k / n[2]);
+      }
+      return v;
+    };
+    const int tag = static_cast<int>(ctx.patch_names.size()) + 1;
+    ctx.farfield.clear();
+    const Vec3 centre = 0.5 * (lo + hi);
+    for (int axis = 0; axis < 3; ++axis) {
+      const int u = (axis + 1) % 3, w = (axis + 2) % 3;
+      for (int side = 0; side < 2; ++side) {
+        for (int a = 0; a < n[u]; ++a)
+          for (int b = 0; b < n[w]; ++b) {
+            int q[4];
+            const int corner[4][2] = {{a, b}, {a + 1, b}, {a + 1, b + 1}, {a, b + 1}};
+            for (int c = 0; c < 4; ++c) {
+              int ijk[3];
+              ijk[axis] = side * n[axis];
+              ijk[u] = corner[c][0];
+              ijk[w] = corner[c][1];
+              q[c] = vertex(ijk[0], ijk[1], ijk[2]);
+            }
+            std::array<int, 3> t1 = {q[0], q[1], q[2]}, t2 = {q[0], q[2], q[3]};
+            // Wind into the domain (toward the box centre).
+            const Vec3 nrm = triangle_normal(M.points[q[0]], M.points[q[1]], M.points[q[2]]);
+            if (nrm.dot(centre - M.points[q[0]]) < 0) {
+              std::swap(t1[1], t1[2]);
+              std::swap(t2[1], t2[2]);
+            }
+            ctx.farfield.push_back(t1);
+            ctx.farfield.push_back(t2);
+          }
+      }
+    }
+    for (const auto& t : ctx.farfield) {
+      M.tris.push_back(t);
+      M.tri_tags.push_back(tag);
+    }
+    M.tags.push_back({tag, "farfield", BoundaryKind::farfield});
+    ctx.farfield_tag = tag;
+    ctx.target_size.resize(M.points.size(), 0.0);
+    for (size_t v = first; v < M.points.size(); ++v) ctx.target_size[v] = L;
+    Json& r = ctx.report["farfield"];
+    r["D"] = Json(d_);
+    r["L"] = Json(L);
+    r["triangles"] = Json(static_cast<long>(ctx.farfield.size()));
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "box %.4g x %.4g x %.4g, L = %.4g%s, %zu triangles", size.x(),
+                  size.y(), size.z(), L, l_ ? "" : " (D chord / 8)", ctx.farfield.size());
+    ctx.out() << "      " << buf << "\n";
+  }
+
+ private:
+  double d_;
+  std::optional<double> l_;
+};
+
+}  // namespace
+
+PRISMESH_STAGE(Farfield, "farfield",
+               "farfield box D chords from the wall, tiled with right triangles of edge L");
+
+}  // namespace prismesh

@@ -1,0 +1,94 @@
+// prismesh — stage read_surface: reads the wall (STL/OBJ/OFF/PLY), validates it and builds the
+// OpenMesh wall surface with patch and shell face properties (ALGORITHM.md Sec. 0).
+#include <sys/stat.h>
+
+#include "core/errors.h"
+#include "core/stage.h"
+#include "plugins/read_surface/surface_checks.h"
+
+namespace prismesh {
+namespace {
+
+bool exists(const std::string& p) {
+  struct stat st;
+  return ::stat(p.c_str(), &st) == 0;
+}
+
+class ReadSurface : public Stage {
+ public:
+  explicit ReadSurface(Params& p) {
+    input_ = p.text("input", "", "surface file (.stl, .obj, .off, .ply); --input sets it");
+    chord_ = p.number_or_auto("chord", "reference length; auto = largest bounding-box extent",
+                              Range::positive());
+    opt_.weld_tolerance = p.number("weld_tolerance", 1e-9,
+                                   "vertices closer than this times the bbox diagonal are one",
+                                   Range::between(0, 1e-3));
+    opt_.self_intersection =
+        p.flag("check_intersections", true, "reject self-intersecting or intersecting shells");
+    where_ = p.where("input");
+  }
+  std::vector<std::string> provides() const override { return {"surface"}; }
+
+  void run(Context& ctx) override {
+    if (input_.empty())
+      throw InputError(where_, "no input surface: give --input SURFACE or read_surface.input");
+    std::string path = input_;
+    // A relative path that is not found from the working directory is looked up in the source
+    // tree, so the bundled default geometry works from any directory.
+    if (path[0] != '/' && !exists(path) && exists(std::string(PRISMESH_SOURCE_DIR) + "/" + path))
+      path = std::string(PRISMESH_SOURCE_DIR) + "/" + path;
+    RawSurface raw = read_surface_file(path);
+    CheckedSurface s = check_surface(raw, opt_);
+    for (int sh : s.flipped_shells)
+      ctx.out() << "      shell " << sh + 1 << " had negative enclosed volume: flipped\n";
+
+    SurfaceMesh& m = ctx.surface;
+    m.clear();
+    std::vector<SurfaceMesh::VertexHandle> vh;
+    vh.reserve(s.points.size());
+    for (const auto& p : s.points) vh.push_back(m.add_vertex({p.x(), p.y(), p.z()}));
+    auto patch = OpenMesh::getOrMakeProperty<OpenMesh::FaceHandle, int>(m, prop::patch);
+    auto shell = OpenMesh::getOrMakeProperty<OpenMesh::FaceHandle, int>(m, prop::shell);
+    for (size_t t = 0; t < s.tris.size(); ++t) {
+      auto f = m.add_face(vh[s.tris[t][0]], vh[s.tris[t][1]], vh[s.tris[t][2]]);
+      if (!f.is_valid())
+        throw InputError(raw.where(s.source_tri[t]), "triangle could not be added (non-manifold)");
+      patch[f] = raw.patch[s.source_tri[t]];
+      shell[f] = s.shell[t];
+    }
+    ctx.input_path = path;
+    ctx.patch_names = raw.patch_names;
+    ctx.shell_count = s.shell_count;
+    Vec3 lo = s.points[0], hi = s.points[0];
+    for (const auto& p : s.points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    ctx.bbox_lo = lo;
+    ctx.bbox_hi = hi;
+    ctx.chord = chord_ ? *chord_ : (hi - lo).maxCoeff();
+
+    Json& r = ctx.report["surface"];
+    r["file"] = path;
+    r["vertices"] = Json(static_cast<long>(m.n_vertices()));
+    r["triangles"] = Json(static_cast<long>(m.n_faces()));
+    r["shells"] = Json(s.shell_count);
+    r["flipped_shells"] = Json(static_cast<int>(s.flipped_shells.size()));
+    Json names = Json::array();
+    for (const auto& n : raw.patch_names) names.push_back(n);
+    r["patches"] = names;
+    r["chord"] = Json(ctx.chord);
+    ctx.out() << "      " << m.n_faces() << " triangles, " << m.n_vertices() << " vertices, "
+              << s.shell_count << " shell(s), chord " << ctx.chord
+              << (chord_ ? " (given)" : " (largest bbox extent)") << "\n";
+  }
+
+ private:
+  std::string input_, where_;
+  std::optional<double> chord_;
+  SurfaceCheckOptions opt_;
+};
+
+}  // namespace
+
+PRISMESH_STAGE(ReadSurface, "read_surface",
+               "read and validate the wall surface (STL, OBJ, OFF, PLY), flip inverted shells");
+
+}  // namespace prismesh

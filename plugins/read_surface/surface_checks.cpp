@@ -1,0 +1,242 @@
+// prismesh — surface validation.
+#include "plugins/read_surface/surface_checks.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <unordered_map>
+
+#include "core/errors.h"
+#include "core/geometry/intersect.h"
+
+namespace prismesh {
+namespace {
+
+struct UnionFind {
+  std::vector<int> p;
+  explicit UnionFind(int n) : p(n) { std::iota(p.begin(), p.end(), 0); }
+  int find(int x) {
+    while (p[x] != x) x = p[x] = p[p[x]];
+    return x;
+  }
+  void join(int a, int b) { p[find(a)] = find(b); }
+};
+
+// Welds points closer than tol (hash grid of cell tol, first occurrence wins: deterministic).
+std::vector<int> weld(const std::vector<Vec3>& pts, double tol, std::vector<Vec3>& out) {
+  std::vector<int> map(pts.size());
+  std::unordered_map<long long, std::vector<int>> grid;
+  auto cell = [&](double x) { return static_cast<long long>(std::floor(x / tol)); };
+  auto key = [](long long i, long long j, long long k) {
+    return (i * 73856093LL) ^ (j * 19349663LL) ^ (k * 83492791LL);
+  };
+  for (size_t n = 0; n < pts.size(); ++n) {
+    const Vec3& p = pts[n];
+    long long ci = cell(p.x()), cj = cell(p.y()), ck = cell(p.z());
+    int found = -1;
+    for (long long i = ci - 1; i <= ci + 1 && found < 0; ++i)
+      for (long long j = cj - 1; j <= cj + 1 && found < 0; ++j)
+        for (long long k = ck - 1; k <= ck + 1 && found < 0; ++k) {
+          auto it = grid.find(key(i, j, k));
+          if (it == grid.end()) continue;
+          for (int q : it->second)
+            if ((out[q] - p).norm() <= tol) {
+              found = q;
+              break;
+            }
+        }
+    if (found < 0) {
+      found = static_cast<int>(out.size());
+      out.push_back(p);
+      grid[key(ci, cj, ck)].push_back(found);
+    }
+    map[n] = found;
+  }
+  return map;
+}
+
+// Winding number of closed triangle set about point x (1 inside, 0 outside), by solid angles.
+double winding(const std::vector<Vec3>& P, const std::vector<std::array<int, 3>>& T,
+               const std::vector<int>& tris, const Vec3& x) {
+  double w = 0;
+  for (int t : tris) {
+    Vec3 a = P[T[t][0]] - x, b = P[T[t][1]] - x, c = P[T[t][2]] - x;
+    double la = a.norm(), lb = b.norm(), lc = c.norm();
+    double num = a.dot(b.cross(c));
+    double den = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
+    w += 2 * std::atan2(num, den);
+  }
+  return w / (4 * M_PI);
+}
+
+}  // namespace
+
+CheckedSurface check_surface(const RawSurface& raw, const SurfaceCheckOptions& opt) {
+  const std::string& path = raw.path;
+  for (size_t t = 0; t < raw.tris.size(); ++t)
+    for (int v : raw.tris[t])
+      if (!finite(raw.points[v]))
+        throw InputError(raw.where(t), "non-finite (NaN or infinite) vertex coordinate");
+  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+  for (const auto& t : raw.tris)
+    for (int v : t) {
+      lo = lo.cwiseMin(raw.points[v]);
+      hi = hi.cwiseMax(raw.points[v]);
+    }
+  const double diag = (hi - lo).norm();
+  if (!(diag > 0)) throw InputError(path, "all vertices coincide");
+
+  CheckedSurface S;
+  std::vector<Vec3> welded;
+  std::vector<int> map = weld(raw.points, opt.weld_tolerance * diag, welded);
+  std::vector<std::array<int, 3>> tris;
+  for (size_t t = 0; t < raw.tris.size(); ++t) {
+    std::array<int, 3> w = {map[raw.tris[t][0]], map[raw.tris[t][1]], map[raw.tris[t][2]]};
+    const double area2 = triangle_normal(welded[w[0]], welded[w[1]], welded[w[2]]).norm();
+    if (w[0] == w[1] || w[1] == w[2] || w[0] == w[2] || !(area2 > 1e-14 * diag * diag))
+      throw InputError(raw.where(t), "zero-area (degenerate) triangle at " +
+                                         to_string(welded[w[0]]));
+    tris.push_back(w);
+  }
+  // Keep only used points, in first-use order.
+  std::vector<int> used(welded.size(), -1);
+  for (auto& t : tris)
+    for (int& v : t) {
+      if (used[v] < 0) {
+        used[v] = static_cast<int>(S.points.size());
+        S.points.push_back(welded[v]);
+      }
+      v = used[v];
+    }
+  const int nv = static_cast<int>(S.points.size());
+  const int nt = static_cast<int>(tris.size());
+
+  // Edges: each must be used by exactly two triangles, in opposite directions.
+  struct EdgeUse { int a, b, tri; bool forward; };
+  std::vector<EdgeUse> uses;
+  uses.reserve(3 * nt);
+  for (int t = 0; t < nt; ++t)
+    for (int k = 0; k < 3; ++k) {
+      int a = tris[t][k], b = tris[t][(k + 1) % 3];
+      uses.push_back({std::min(a, b), std::max(a, b), t, a < b});
+    }
+  std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
+    return x.a != y.a ? x.a < y.a : (x.b != y.b ? x.b < y.b : x.tri < y.tri);
+  });
+  UnionFind uf(nt);
+  long open = 0;
+  size_t first_open = 0;
+  for (size_t i = 0; i < uses.size();) {
+    size_t j = i;
+    while (j < uses.size() && uses[j].a == uses[i].a && uses[j].b == uses[i].b) ++j;
+    const EdgeUse& e = uses[i];
+    const std::string at = to_string(S.points[e.a]) + "-" + to_string(S.points[e.b]);
+    if (j - i == 1) {
+      if (open++ == 0) first_open = i;
+    } else if (j - i > 2) {
+      throw InputError(raw.where(e.tri), "non-manifold edge " + at + " shared by " +
+                                             std::to_string(j - i) + " triangles");
+    } else {
+      if (uses[i].forward == uses[i + 1].forward)
+        throw InputError(raw.where(uses[i + 1].tri),
+                         "inconsistent orientation: this triangle and the one at " +
+                             raw.where(e.tri) + " run edge " + at + " the same way");
+      uf.join(uses[i].tri, uses[i + 1].tri);
+    }
+    i = j;
+  }
+  if (open > 0) {
+    const EdgeUse& e = uses[first_open];
+    throw InputError(raw.where(e.tri), "surface is open: " + std::to_string(open) +
+                                           " boundary edges, e.g. " + to_string(S.points[e.a]) +
+                                           "-" + to_string(S.points[e.b]));
+  }
+  // Vertices: the link of each vertex must be one cycle (one fan of triangles).
+  {
+    std::vector<std::vector<std::array<int, 2>>> link(nv);
+    for (int t = 0; t < nt; ++t)
+      for (int k = 0; k < 3; ++k)
+        link[tris[t][k]].push_back({tris[t][(k + 1) % 3], tris[t][(k + 2) % 3]});
+    for (int v = 0; v < nv; ++v) {
+      auto& L = link[v];
+      std::sort(L.begin(), L.end());
+      size_t steps = 0;
+      int cur = L[0][0];
+      do {
+        auto it = std::lower_bound(L.begin(), L.end(), std::array<int, 2>{cur, -1});
+        if (it == L.end() || (*it)[0] != cur) break;
+        cur = (*it)[1];
+        ++steps;
+      } while (cur != L[0][0] && steps <= L.size());
+      if (steps != L.size())
+        throw InputError(path, "non-manifold vertex at " + to_string(S.points[v]) +
+                                   " (two or more triangle fans meet there)");
+    }
+  }
+  // Shells and their orientation.
+  S.shell.assign(nt, -1);
+  std::vector<int> root_shell(nt, -1);
+  for (int t = 0; t < nt; ++t) {
+    int r = uf.find(t);
+    if (root_shell[r] < 0) root_shell[r] = S.shell_count++;
+    S.shell[t] = root_shell[r];
+  }
+  std::vector<std::vector<int>> shell_tris(S.shell_count);
+  for (int t = 0; t < nt; ++t) shell_tris[S.shell[t]].push_back(t);
+  const Vec3 ref = 0.5 * (lo + hi);
+  for (int s = 0; s < S.shell_count; ++s) {
+    double vol = 0;
+    for (int t : shell_tris[s])
+      vol += (S.points[tris[t][0]] - ref)
+                 .dot((S.points[tris[t][1]] - ref).cross(S.points[tris[t][2]] - ref));
+    if (vol < 0) {
+      S.flipped_shells.push_back(s);
+      for (int t : shell_tris[s]) std::swap(tris[t][1], tris[t][2]);
+    }
+  }
+  // Self-intersections, within and between shells.
+  if (opt.self_intersection) {
+    std::vector<Box> boxes(nt);
+    double mean = 0;
+    for (int t = 0; t < nt; ++t) {
+      boxes[t] = Box::of(S.points[tris[t][0]], S.points[tris[t][1]], S.points[tris[t][2]]);
+      mean += (boxes[t].hi - boxes[t].lo).maxCoeff();
+    }
+    mean /= nt;
+    for (const auto& pr : overlapping_pairs(boxes, 2 * mean)) {
+      const auto& A = tris[pr[0]];
+      const auto& B = tris[pr[1]];
+      int sa = -1, sb = -1, shared = 0;
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+          if (A[i] == B[j]) sa = i, sb = j, ++shared;
+      if (shared >= 2) continue;
+      std::array<Vec3, 3> PA = {S.points[A[0]], S.points[A[1]], S.points[A[2]]};
+      std::array<Vec3, 3> PB = {S.points[B[0]], S.points[B[1]], S.points[B[2]]};
+      if (triangles_intersect(PA, PB, sa, sb)) {
+        std::string what = S.shell[pr[0]] == S.shell[pr[1]]
+                               ? "self-intersecting surface"
+                               : "shells " + std::to_string(S.shell[pr[0]] + 1) + " and " +
+                                     std::to_string(S.shell[pr[1]] + 1) + " intersect";
+        throw InputError(raw.where(pr[0]), what + ": this triangle crosses the one at " +
+                                               raw.where(pr[1]) + " near " + to_string(PA[0]));
+      }
+    }
+  }
+  // Nested shells: the flow domain is outside every shell.
+  for (int a = 0; a < S.shell_count; ++a)
+    for (int b = 0; b < S.shell_count; ++b) {
+      if (a == b) continue;
+      const Vec3& x = S.points[tris[shell_tris[a][0]][0]];
+      if (std::abs(winding(S.points, tris, shell_tris[b], x)) > 0.5)
+        throw InputError(raw.where(shell_tris[a][0]),
+                         "shell " + std::to_string(a + 1) + " lies inside shell " +
+                             std::to_string(b + 1) + " (nested shells are not a flow domain)");
+    }
+  S.tris = std::move(tris);
+  S.source_tri.resize(nt);
+  std::iota(S.source_tri.begin(), S.source_tri.end(), 0);
+  return S;
+}
+
+}  // namespace prismesh

@@ -1,0 +1,30 @@
+// prismesh — validation of a raw surface before it becomes the wall (ALGORITHM.md Sec. 0):
+// welding, zero-area triangles, open and non-manifold edges and vertices, orientation, shells
+// (negative ones flipped), nested shells and self-intersections. Each failure is one
+// InputError naming the triangle(s) by file position.
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/io/surface_file.h"
+
+namespace prismesh {
+
+struct CheckedSurface {
+  std::vector<Vec3> points;               // welded, only used points
+  std::vector<std::array<int, 3>> tris;   // outward-wound
+  std::vector<int> source_tri;            // index of each triangle in the raw file
+  std::vector<int> shell;                 // per triangle
+  int shell_count = 0;
+  std::vector<int> flipped_shells;
+};
+
+struct SurfaceCheckOptions {
+  double weld_tolerance = 1e-9;  // relative to the bounding-box diagonal
+  bool self_intersection = true;
+};
+
+CheckedSurface check_surface(const RawSurface& raw, const SurfaceCheckOptions& opt);
+
+}  // namespace prismesh

@@ -1,0 +1,96 @@
+// prismesh — stage report: Table-3-style counts (paper Sec. III), stage timings, layer coverage
+// and node classes; a human summary on stderr and, if asked, JSON.
+#include <cstdio>
+
+#include "core/io/atomic_file.h"
+#include "core/stage.h"
+
+namespace prismesh {
+namespace {
+
+// Fraction of wall faces whose curves all carry N layers at full height (ALGORITHM.md Sec. 8).
+double coverage(Context& ctx) {
+  SurfaceMesh& m = ctx.surface;
+  auto corner = OpenMesh::getProperty<OpenMesh::HalfedgeHandle, int>(m, prop::corner_curve);
+  long full = 0;
+  for (auto f : m.faces()) {
+    bool ok = true;
+    for (auto h : m.fh_range(f)) {
+      int c = corner[h];
+      ok &= ctx.curves.points[c] == ctx.law.n && ctx.curves.scale[c] == 1.0;
+    }
+    full += ok;
+  }
+  return m.n_faces() ? static_cast<double>(full) / m.n_faces() : 0.0;
+}
+
+class Report : public Stage {
+ public:
+  explicit Report(Params& p) {
+    json_ = p.text("json", "", "write the report as JSON to this file; --report sets it");
+    print_ = p.flag("print", true, "print the summary on stderr");
+  }
+  std::vector<std::string> needs() const override { return {"layers"}; }
+
+  void run(Context& ctx) override {
+    const VolumeMesh& M = ctx.mesh;
+    long layer_tets = 0, inviscid = 0;
+    for (const auto& i : M.info[static_cast<int>(CellType::tet)])
+      (i.kind == CellKind::inviscid ? inviscid : layer_tets)++;
+    Json& c = ctx.report["counts"];
+    c["vertices"] = Json(static_cast<long>(M.points.size()));
+    c["elements"] = Json(static_cast<long>(M.cell_count()));
+    c["prisms"] = Json(static_cast<long>(M.prisms.size()));
+    c["hexes"] = Json(static_cast<long>(M.hexes.size()));
+    c["pyramids"] = Json(static_cast<long>(M.pyramids.size()));
+    c["layer_tets"] = Json(layer_tets);
+    c["inviscid_tets"] = Json(inviscid);
+    c["wall_triangles"] = Json(static_cast<long>(ctx.surface.n_faces()));
+    const double cov = coverage(ctx);
+    ctx.report["layers"]["coverage"] = Json(cov);
+    double total = 0;
+    if (const Json* t = ctx.report.find("timings_s"))
+      for (const auto& [k, v] : t->members()) total += v.number();
+    if (print_) {
+      auto& o = ctx.out();
+      char buf[256];
+      o << "prismesh report\n";
+      std::snprintf(buf, sizeof buf,
+                    "  vertices %ld  elements %ld: prisms %ld  hexes %ld  pyramids %ld  "
+                    "layer tets %ld  inviscid tets %ld\n",
+                    static_cast<long>(M.points.size()), static_cast<long>(M.cell_count()),
+                    static_cast<long>(M.prisms.size()), static_cast<long>(M.hexes.size()),
+                    static_cast<long>(M.pyramids.size()), layer_tets, inviscid);
+      o << buf;
+      std::snprintf(buf, sizeof buf, "  layers: N = %d, h1 = %.6g, r = %.6g, H = %.6g, coverage %.4f\n",
+                    ctx.law.n, ctx.law.h1, ctx.law.r, ctx.law.total(), cov);
+      o << buf;
+      if (const Json* t = ctx.report.find("timings_s")) {
+        o << "  seconds:";
+        for (const auto& [k, v] : t->members()) {
+          std::snprintf(buf, sizeof buf, " %s %.3f", k.c_str(), v.number());
+          o << buf;
+        }
+        std::snprintf(buf, sizeof buf, "  (total %.3f)\n", total);
+        o << buf;
+      }
+    }
+    if (!json_.empty()) {
+      AtomicFile f(json_);
+      ctx.report.write(f.stream());
+      f.stream() << "\n";
+      f.commit();
+    }
+  }
+
+ private:
+  std::string json_;
+  bool print_;
+};
+
+}  // namespace
+
+PRISMESH_STAGE(Report, "report",
+               "Table-3-style counts, timings per stage, coverage, node classes; stderr and JSON");
+
+}  // namespace prismesh

@@ -1,0 +1,80 @@
+// prismesh — calling TetGen 1.5 through its library interface.
+#include "plugins/tetgen_fill/tetgen_call.h"
+
+#include <tetgen.h>
+
+#include <cstring>
+#include <vector>
+
+#include "core/errors.h"
+
+namespace prismesh {
+namespace {
+
+std::string reason(int code) {
+  switch (code) {
+    case 1: return "out of memory";
+    case 2: return "internal error";
+    case 3: return "the boundary intersects itself (layer envelope crossing itself or another)";
+    case 4: return "a very small input feature (envelope faces too close for the sizes asked)";
+    case 5: return "two very close input facets";
+    case 10: return "input error";
+    default: return "error code " + std::to_string(code);
+  }
+}
+
+}  // namespace
+
+TetgenOutput run_tetgen(const TetgenInput& in) {
+  tetgenio tin, tout;
+  tin.firstnumber = 0;
+  tin.numberofpoints = static_cast<int>(in.points.size());
+  tin.pointlist = new REAL[3 * in.points.size()];
+  for (size_t i = 0; i < in.points.size(); ++i)
+    for (int d = 0; d < 3; ++d) tin.pointlist[3 * i + d] = in.points[i][d];
+  tin.numberofpointmtrs = 1;
+  tin.pointmtrlist = new REAL[in.points.size()];
+  for (size_t i = 0; i < in.points.size(); ++i) tin.pointmtrlist[i] = in.target[i];
+  tin.numberoffacets = static_cast<int>(in.triangles.size());
+  tin.facetlist = new tetgenio::facet[in.triangles.size()];
+  for (size_t f = 0; f < in.triangles.size(); ++f) {
+    tetgenio::facet& F = tin.facetlist[f];
+    F.numberofpolygons = 1;
+    F.polygonlist = new tetgenio::polygon[1];
+    F.numberofholes = 0;
+    F.holelist = nullptr;
+    F.polygonlist[0].numberofvertices = 3;
+    F.polygonlist[0].vertexlist = new int[3];
+    for (int k = 0; k < 3; ++k) F.polygonlist[0].vertexlist[k] = in.triangles[f][k];
+  }
+  tin.numberofholes = static_cast<int>(in.holes.size());
+  tin.holelist = new REAL[3 * in.holes.size()];
+  for (size_t h = 0; h < in.holes.size(); ++h)
+    for (int d = 0; d < 3; ++d) tin.holelist[3 * h + d] = in.holes[h][d];
+
+  std::string sw = in.switches + "Qz";
+  std::vector<char> buf(sw.begin(), sw.end());
+  buf.push_back(0);
+  tetgenbehavior b;
+  if (!b.parse_commandline(buf.data())) throw GeometryError("TetGen: bad switches '" + sw + "'");
+  try {
+    tetrahedralize(&b, &tin, &tout);
+  } catch (int code) {
+    throw GeometryError("TetGen failed: " + reason(code));
+  }
+  if (tout.numberofpoints < tin.numberofpoints || tout.numberofcorners != 4)
+    throw GeometryError("TetGen returned an unexpected mesh");
+  for (int i = 0; i < tin.numberofpoints; ++i)
+    for (int d = 0; d < 3; ++d)
+      if (tout.pointlist[3 * i + d] != tin.pointlist[3 * i + d])
+        throw GeometryError("TetGen moved or reordered input point " + std::to_string(i));
+  TetgenOutput out;
+  for (int i = tin.numberofpoints; i < tout.numberofpoints; ++i)
+    out.new_points.emplace_back(tout.pointlist[3 * i], tout.pointlist[3 * i + 1],
+                                tout.pointlist[3 * i + 2]);
+  out.tets.resize(tout.numberoftetrahedra);
+  std::memcpy(out.tets.data(), tout.tetrahedronlist, sizeof(int) * 4 * out.tets.size());
+  return out;
+}
+
+}  // namespace prismesh

@@ -1,0 +1,27 @@
+// prismesh — one call of TetGen on a closed set of boundary triangles with per-point target
+// lengths and hole points; errors become GeometryError with TetGen's reason.
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+#include "core/vec.h"
+
+namespace prismesh {
+
+struct TetgenInput {
+  std::vector<Vec3> points;
+  std::vector<double> target;  // per point (-m)
+  std::vector<std::array<int, 3>> triangles;
+  std::vector<Vec3> holes;
+  std::string switches;        // e.g. "pYq1.2/18m"; Q and z are added
+};
+
+struct TetgenOutput {
+  std::vector<Vec3> new_points;            // points TetGen added, after the input ones
+  std::vector<std::array<int, 4>> tets;    // indices: input points first, then new_points
+};
+
+TetgenOutput run_tetgen(const TetgenInput& in);
+
+}  // namespace prismesh

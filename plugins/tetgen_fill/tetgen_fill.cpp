@@ -1,0 +1,122 @@
+// prismesh — stage tetgen_fill: the inviscid region between the layer envelope and the farfield,
+// filled by TetGen with boundary preservation (-Y: no Steiner points on the envelope, so the
+// fill conforms to the layers), a quality bound and per-vertex target lengths (-m), TetGen
+// interpolating them for grading (paper Sec. II-F, ALGORITHM.md Sec. 7).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "core/errors.h"
+#include "core/stage.h"
+#include "plugins/tetgen_fill/tetgen_call.h"
+
+namespace prismesh {
+namespace {
+
+// Smallest dihedral angle of a tet, degrees.
+double min_dihedral(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  const Vec3 p[4] = {a, b, c, d};
+  double best = 180;
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j) {
+      int o[2], n = 0;
+      for (int m = 0; m < 4; ++m)
+        if (m != i && m != j) o[n++] = m;
+      const Vec3 e = (p[j] - p[i]).normalized();
+      Vec3 u = p[o[0]] - p[i], v = p[o[1]] - p[i];
+      u -= e * e.dot(u);
+      v -= e * e.dot(v);
+      double cosang = u.dot(v) / (u.norm() * v.norm());
+      best = std::min(best, std::acos(std::clamp(cosang, -1.0, 1.0)) * 180 / M_PI);
+    }
+  return best;
+}
+
+class TetgenFill : public Stage {
+ public:
+  explicit TetgenFill(Params& p) {
+    ratio_ = p.number("quality", 1.3, "TetGen radius-edge ratio bound (-q)", Range::above(1.0));
+    angle_ = p.number("min_dihedral", 15, "TetGen dihedral angle bound, degrees (-q)",
+                      Range{0, 30, false, false});
+    size_scale_ = p.number("size_scale", 1.0,
+                           "multiplies the target lengths at the envelope", Range::positive());
+  }
+  std::vector<std::string> needs() const override { return {"envelope", "farfield"}; }
+  std::vector<std::string> provides() const override { return {"volume"}; }
+
+  void run(Context& ctx) override {
+    VolumeMesh& M = ctx.mesh;
+    ctx.target_size.resize(M.points.size(), 0.0);
+    // Envelope target: mean length of the incident envelope edges (Sec. II-F).
+    std::vector<double> sum(M.points.size(), 0.0);
+    std::vector<int> cnt(M.points.size(), 0);
+    for (const auto& t : ctx.envelope)
+      for (int k = 0; k < 3; ++k) {
+        int a = t[k], b = t[(k + 1) % 3];
+        double l = (M.points[a] - M.points[b]).norm();
+        sum[a] += l, sum[b] += l;
+        cnt[a]++, cnt[b]++;
+      }
+    for (size_t v = 0; v < sum.size(); ++v)
+      if (cnt[v]) ctx.target_size[v] = size_scale_ * sum[v] / cnt[v];
+
+    TetgenInput in;
+    std::vector<int> local(M.points.size(), -1), global;
+    auto use = [&](int v) {
+      if (local[v] < 0) {
+        local[v] = static_cast<int>(global.size());
+        global.push_back(v);
+        in.points.push_back(M.points[v]);
+        in.target.push_back(ctx.target_size[v]);
+      }
+      return local[v];
+    };
+    for (const auto* list : {&ctx.envelope, &ctx.farfield})
+      for (const auto& t : *list) in.triangles.push_back({use(t[0]), use(t[1]), use(t[2])});
+    in.holes = ctx.holes;
+    char sw[64];
+    std::snprintf(sw, sizeof sw, "pYq%.4g/%.4gm", ratio_, angle_);
+    in.switches = sw;
+    ctx.out() << "      TetGen -" << sw << " on " << in.points.size() << " points, "
+              << in.triangles.size() << " boundary triangles\n";
+    TetgenOutput out = run_tetgen(in);
+
+    for (const auto& p : out.new_points) {
+      global.push_back(static_cast<int>(M.points.size()));
+      M.points.push_back(p);
+    }
+    double worst = 180;
+    long below = 0;
+    M.tets.reserve(M.tets.size() + out.tets.size());
+    for (auto t : out.tets) {
+      std::array<int, 4> g = {global[t[0]], global[t[1]], global[t[2]], global[t[3]]};
+      if (orient3d(M.points[g[0]], M.points[g[1]], M.points[g[2]], M.points[g[3]]) < 0)
+        std::swap(g[2], g[3]);
+      M.add(CellType::tet, g.data(), CellInfo{0, CellKind::inviscid, -1});
+      double d = min_dihedral(M.points[g[0]], M.points[g[1]], M.points[g[2]], M.points[g[3]]);
+      worst = std::min(worst, d);
+      below += d < angle_;
+    }
+    Json& r = ctx.report["fill"];
+    r["switches"] = std::string(sw);
+    r["inviscid_tets"] = Json(static_cast<long>(out.tets.size()));
+    r["steiner_points"] = Json(static_cast<long>(out.new_points.size()));
+    r["min_dihedral_deg"] = Json(worst);
+    r["tets_below_dihedral_bound"] = Json(below);
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%zu tets, %zu new points, min dihedral %.2f deg (%ld below %.4g)",
+                  out.tets.size(), out.new_points.size(), worst, below, angle_);
+    ctx.out() << "      " << buf << "\n";
+  }
+
+ private:
+  double ratio_, angle_, size_scale_;
+};
+
+}  // namespace
+
+PRISMESH_STAGE(TetgenFill, "tetgen_fill",
+               "fill between the layer envelope and the farfield with TetGen (-pYqm)");
+
+}  // namespace prismesh

@@ -1,0 +1,75 @@
+// prismesh — stage write: validates the mesh (the same checks as `prismesh check`, plus wall =
+// input surface) and writes it; nothing is written unless the mesh is valid, and every file is
+// written under a temporary name and renamed.
+#include <cstdio>
+#include <sstream>
+
+#include "core/errors.h"
+#include "core/io/mesh_file.h"
+#include "core/mesh_check.h"
+#include "core/stage.h"
+
+namespace prismesh {
+namespace {
+
+class Write : public Stage {
+ public:
+  explicit Write(Params& p) {
+    outputs_ = p.texts("output", {"mesh.lb8.ugrid"},
+                       "mesh file(s): .ugrid, .lb8.ugrid, .b8.ugrid (+ .mapbc), .msh, .vtu");
+    for (const auto& o : outputs_) {
+      try {
+        mesh_format(o);
+      } catch (const InputError& e) {
+        p.fail("output", std::string("has an unknown mesh format: ") + o);
+      }
+    }
+  }
+  std::vector<std::string> needs() const override { return {"volume"}; }
+  std::vector<std::string> provides() const override { return {"written"}; }
+
+  void run(Context& ctx) override {
+    std::vector<std::array<Vec3, 3>> wall;
+    for (auto f : ctx.surface.faces()) {
+      std::array<Vec3, 3> t;
+      int k = 0;
+      for (auto v : ctx.surface.fv_range(f)) t[k++] = point(ctx.surface, v);
+      wall.push_back(t);
+    }
+    CheckOptions opt;
+    opt.surface = &wall;
+    CheckResult r = check_mesh(ctx.mesh, opt);
+    Json& j = ctx.report["check"];
+    j["valid"] = Json(r.ok);
+    j["min_scaled_jacobian"] = Json(r.min_scaled_jacobian);
+    j["cell_volume"] = Json(r.cell_volume);
+    j["boundary_volume"] = Json(r.boundary_volume);
+    if (!r.ok) {
+      std::ostringstream s;
+      s << "mesh failed validation, nothing written: " << r.failures.front();
+      if (r.failures.size() > 1) s << " (and " << r.failures.size() - 1 << " more)";
+      throw GeometryError(s.str());
+    }
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "valid: min scaled Jacobian %.4f, volume %.10g",
+                  r.min_scaled_jacobian, r.cell_volume);
+    ctx.out() << "      " << buf << "\n";
+    for (const auto& o : outputs_) {
+      write_mesh(ctx.mesh, o);
+      ctx.out() << "      wrote " << o << "\n";
+    }
+    Json files = Json::array();
+    for (const auto& o : outputs_) files.push_back(o);
+    ctx.report["outputs"] = files;
+  }
+
+ private:
+  std::vector<std::string> outputs_;
+};
+
+}  // namespace
+
+PRISMESH_STAGE(Write, "write",
+               "validate the mesh, then write .ugrid/.lb8.ugrid/.b8.ugrid/.msh/.vtu by file name");
+
+}  // namespace prismesh
