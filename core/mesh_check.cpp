@@ -136,6 +136,8 @@ CheckResult check_mesh(const VolumeMesh& m, const CheckOptions& opt) {
                cell_name(m, recs[i + 1].owner) + " is not wound oppositely (overlap or twist)");
     } else if (cells == 1 && listed == 1) {
       ++r.exposed_faces;
+      if (size_of(a.cycle) == 4) exposed_quads.push_back(a.cycle);
+      else exposed_tri_keys.push_back(a.key);
       const FaceRec& b = recs[i + 1];
       if (!reversed(a.cycle, b.cycle))
         r.fail("boundary " + face_name(b.cycle) + " is not wound into the domain");

@@ -62,6 +62,7 @@ Pipeline Pipeline::parse(const std::string& text, const std::string& file,
                        "each stage is a name or a one-key mapping 'name: {parameters}'");
     }
   }
+  for (const auto& r : raw) stage_registry().get(r.name, file + ":" + std::to_string(r.line));
   for (const Override& o : overrides) {
     bool found = false;
     for (auto& r : raw) {
@@ -109,7 +110,7 @@ std::vector<std::string> Pipeline::stage_names() const {
 void Pipeline::run(Context& ctx) const {
   using clock = std::chrono::steady_clock;
   ctx.report["timings_s"] = Json::object();  // re-looked up below: members may move
-  const auto t_all = clock::now();
+  ctx.started = clock::now();
   int i = 0;
   for (const auto& s : steps_) {
     ++i;
@@ -133,7 +134,6 @@ void Pipeline::run(Context& ctx) const {
     ctx.out() << "      " << s.name << " done in " << buf << " s\n";
     for (const auto& p : s.stage->provides()) ctx.has.insert(p);
   }
-  ctx.report["timings_s"]["total"] = Json(std::chrono::duration<double>(clock::now() - t_all).count());
 }
 
 }  // namespace prismesh

@@ -1,2 +1,46 @@
 find_package(GTest 1.12 CONFIG REQUIRED)
 include(GoogleTest)
+
+add_library(prismesh_fixtures STATIC fixtures/fan_fixture.cpp fixtures/volume_fixture.cpp)
+target_link_libraries(prismesh_fixtures PUBLIC prismesh_core)
+
+add_executable(unit_tests
+  core/node_class_test.cpp core/growth_test.cpp core/pipeline_test.cpp core/mesh_check_test.cpp
+  core/mesh_file_test.cpp core/intersect_test.cpp core/shapes_test.cpp
+  plugins/classify_test.cpp plugins/normals_test.cpp plugins/growth_params_test.cpp
+  plugins/surface_checks_test.cpp)
+target_link_libraries(unit_tests PRIVATE prismesh_plugins prismesh_fixtures GTest::gtest_main)
+gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
+
+# End-to-end tests run the real executable. The independent validator and the OpenFOAM tools
+# come from ../shared, which CI puts beside the checkout (the product never needs it).
+set(PRISMESH_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "shared tools and geometry")
+get_filename_component(PRISMESH_SHARED_DIR "${PRISMESH_SHARED_DIR}" ABSOLUTE)
+set(meshcheck_src "${PRISMESH_SHARED_DIR}/tools/meshcheck/meshcheck.cpp")
+if(EXISTS "${meshcheck_src}")
+  add_executable(meshcheck "${meshcheck_src}")
+  target_compile_options(meshcheck PRIVATE -w -O2)
+  target_link_libraries(meshcheck PRIVATE Threads::Threads)
+  set(meshcheck_bin "$<TARGET_FILE:meshcheck>")
+else()
+  message(WARNING "${PRISMESH_SHARED_DIR} not found: end-to-end tests run without meshcheck")
+  set(meshcheck_bin "")
+endif()
+
+add_executable(e2e_tests e2e/cli.cpp e2e/smooth_bodies_test.cpp e2e/bad_input_test.cpp)
+target_link_libraries(e2e_tests PRIVATE prismesh_core GTest::gtest_main)
+target_compile_definitions(e2e_tests PRIVATE
+  PRISMESH_BIN="$<TARGET_FILE:prismesh>" MESHCHECK_BIN="${meshcheck_bin}"
+  PRISMESH_SHARED_DIR="${PRISMESH_SHARED_DIR}" PRISMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(e2e_tests prismesh)
+if(TARGET meshcheck)
+  add_dependencies(e2e_tests meshcheck)
+endif()
+gtest_discover_tests(e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+if(EXISTS "${PRISMESH_SHARED_DIR}/tools/openfoam/env.sh")
+  add_test(NAME openfoam_sphere_mesh_ok
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/openfoam_sphere.sh $<TARGET_FILE:prismesh>
+            ${PROJECT_SOURCE_DIR} ${PRISMESH_SHARED_DIR})
+  set_tests_properties(openfoam_sphere_mesh_ok PROPERTIES TIMEOUT 300)
+endif()

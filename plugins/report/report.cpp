@@ -48,9 +48,9 @@ class Report : public Stage {
     c["wall_triangles"] = Json(static_cast<long>(ctx.surface.n_faces()));
     const double cov = coverage(ctx);
     ctx.report["layers"]["coverage"] = Json(cov);
-    double total = 0;
-    if (const Json* t = ctx.report.find("timings_s"))
-      for (const auto& [k, v] : t->members()) total += v.number();
+    const double total =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - ctx.started).count();
+    ctx.report["timings_s"]["total"] = Json(total);
     if (print_) {
       auto& o = ctx.out();
       char buf[256];
@@ -68,6 +68,7 @@ class Report : public Stage {
       if (const Json* t = ctx.report.find("timings_s")) {
         o << "  seconds:";
         for (const auto& [k, v] : t->members()) {
+          if (k == "total") continue;
           std::snprintf(buf, sizeof buf, " %s %.3f", k.c_str(), v.number());
           o << buf;
         }

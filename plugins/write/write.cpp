@@ -1,6 +1,7 @@
 // prismesh — stage write: validates the mesh (the same checks as `prismesh check`, plus wall =
 // input surface) and writes it; nothing is written unless the mesh is valid, and every file is
 // written under a temporary name and renamed.
+#include <chrono>
 #include <cstdio>
 #include <sstream>
 
@@ -38,12 +39,16 @@ class Write : public Stage {
     }
     CheckOptions opt;
     opt.surface = &wall;
+    const auto t0 = std::chrono::steady_clock::now();
     CheckResult r = check_mesh(ctx.mesh, opt);
+    const double check_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     Json& j = ctx.report["check"];
     j["valid"] = Json(r.ok);
     j["min_scaled_jacobian"] = Json(r.min_scaled_jacobian);
     j["cell_volume"] = Json(r.cell_volume);
     j["boundary_volume"] = Json(r.boundary_volume);
+    j["seconds"] = Json(check_s);
     if (!r.ok) {
       std::ostringstream s;
       s << "mesh failed validation, nothing written: " << r.failures.front();
@@ -51,8 +56,8 @@ class Write : public Stage {
       throw GeometryError(s.str());
     }
     char buf[128];
-    std::snprintf(buf, sizeof buf, "valid: min scaled Jacobian %.4f, volume %.10g",
-                  r.min_scaled_jacobian, r.cell_volume);
+    std::snprintf(buf, sizeof buf, "valid: min scaled Jacobian %.4f, volume %.10g (checked in %.2f s)",
+                  r.min_scaled_jacobian, r.cell_volume, check_s);
     ctx.out() << "      " << buf << "\n";
     for (const auto& o : outputs_) {
       write_mesh(ctx.mesh, o);

@@ -1,0 +1,44 @@
+// prismesh tests — intersection predicates and the broad phase against brute force.
+#include "core/geometry/intersect.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace prismesh {
+
+TEST(Intersect, SegmentThroughTriangle) {
+  Vec3 a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
+  EXPECT_TRUE(segment_crosses_triangle({0.2, 0.2, -1}, {0.2, 0.2, 1}, a, b, c));
+  EXPECT_FALSE(segment_crosses_triangle({0.8, 0.8, -1}, {0.8, 0.8, 1}, a, b, c));
+  EXPECT_FALSE(segment_crosses_triangle({0.2, 0.2, 0}, {0.2, 0.2, 1}, a, b, c));  // touches
+  EXPECT_FALSE(segment_crosses_triangle({0.2, 0.2, 0.5}, {0.2, 0.2, 1}, a, b, c));
+}
+
+TEST(Intersect, Triangles) {
+  std::array<Vec3, 3> A = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
+  std::array<Vec3, 3> B = {Vec3(0.2, 0.2, -1), Vec3(0.3, 0.2, 1), Vec3(0.2, 0.3, 1)};
+  EXPECT_TRUE(triangles_intersect(A, B));
+  std::array<Vec3, 3> C = {Vec3(0, 0, 1), Vec3(1, 0, 1), Vec3(0, 1, 1)};
+  EXPECT_FALSE(triangles_intersect(A, C));
+  // Sharing vertex 0 and folding through the other's interior.
+  std::array<Vec3, 3> D = {Vec3(0, 0, 0), Vec3(0.5, 0.3, -1), Vec3(0.3, 0.5, 1)};
+  EXPECT_TRUE(triangles_intersect(A, D, 0, 0));
+}
+
+TEST(Intersect, BroadPhaseMatchesBruteForce) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0, 10), s(0, 1.5);
+  std::vector<Box> boxes;
+  for (int i = 0; i < 400; ++i) {
+    Vec3 lo(u(rng), u(rng), u(rng));
+    boxes.push_back({lo, lo + Vec3(s(rng), s(rng), s(rng))});
+  }
+  std::vector<std::array<int, 2>> brute;
+  for (int i = 0; i < 400; ++i)
+    for (int j = i + 1; j < 400; ++j)
+      if (boxes[i].overlaps(boxes[j])) brute.push_back({i, j});
+  for (double cell : {0.3, 1.0, 4.0}) EXPECT_EQ(overlapping_pairs(boxes, cell), brute) << cell;
+}
+
+}  // namespace prismesh

@@ -1,0 +1,102 @@
+// prismesh tests — every writer's file reads back to the same mesh (orderings permuted and
+// restored), and files are written atomically.
+#include "core/io/mesh_file.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <fstream>
+
+#include "core/errors.h"
+#include "core/mesh_check.h"
+#include "tests/fixtures/volume_fixture.h"
+
+namespace prismesh {
+
+namespace {
+VolumeMesh sample() {
+  VolumeMesh m;
+  for (int z = 0; z < 2; ++z)
+    for (auto xy : {std::array<int, 2>{0, 0}, {1, 0}, {1, 1}, {0, 1}}) m.points.emplace_back(xy[0], xy[1], z);
+  m.points.emplace_back(0.5, 0.5, 1.6);  // 8: apex over the top face
+  m.points.emplace_back(0.5, 0.5, 2.2);  // 9: above the apex
+  const int h[8] = {0, 1, 2, 3, 4, 5, 6, 7};
+  const int pyr[5] = {4, 5, 6, 7, 8};
+  m.add(CellType::hex, h, {1, CellKind::layer, -1});
+  m.add(CellType::pyramid, pyr, {2, CellKind::outer_split, -1});
+  for (int k = 0; k < 4; ++k) {
+    int t[4] = {4 + k, 4 + (k + 1) % 4, 8, 9};
+    if (orient3d(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]) < 0)
+      std::swap(t[0], t[1]);
+    m.add(CellType::tet, t, {});
+  }
+  testing::close_boundary(m, 1);
+  m.tags = {{1, "body", BoundaryKind::wall}};
+  return m;
+}
+}  // namespace
+
+TEST(MeshFile, SampleIsValid) {
+  VolumeMesh m = sample();
+  CheckResult r = check_mesh(m);
+  ASSERT_TRUE(r.ok) << r.failures[0];
+}
+
+TEST(MeshFile, RoundTripEveryReadableFormat) {
+  VolumeMesh m = sample();
+  const std::string dir = ::testing::TempDir();
+  for (const char* ext : {".ugrid", ".lb8.ugrid", ".b8.ugrid", ".msh"}) {
+    const std::string path = dir + "/roundtrip" + ext;
+    write_mesh(m, path);
+    VolumeMesh r = read_mesh(path);
+    EXPECT_EQ(r.points, m.points) << ext;
+    EXPECT_EQ(r.tets, m.tets) << ext;
+    EXPECT_EQ(r.pyramids, m.pyramids) << ext;
+    EXPECT_EQ(r.hexes, m.hexes) << ext;
+    EXPECT_EQ(r.tris, m.tris) << ext;
+    EXPECT_EQ(r.quads, m.quads) << ext;
+    EXPECT_EQ(r.tri_tags, m.tri_tags) << ext;
+    ASSERT_FALSE(r.tags.empty()) << ext;
+    EXPECT_EQ(r.tags[0].name, "body") << ext;
+    EXPECT_TRUE(check_mesh(r).ok) << ext;
+  }
+}
+
+TEST(MeshFile, UgridPyramidIsPermutedOnDisk) {
+  VolumeMesh m = sample();
+  const std::string path = ::testing::TempDir() + "/pyr.ugrid";
+  write_mesh(m, path);
+  std::ifstream in(path);
+  long h[7];
+  for (long& x : h) in >> x;
+  double d;
+  for (long i = 0; i < 3 * h[0]; ++i) in >> d;
+  long skip = 3 * h[1] + 4 * h[2] + h[1] + h[2] + 4 * h[3];
+  for (long i = 0; i < skip; ++i) in >> d;
+  long u[5];
+  for (long& x : u) in >> x;
+  // AFLR3 pyramid: base (u0,u1,u4,u3), apex u2 (1-based).
+  EXPECT_EQ(u[2], 9);
+  EXPECT_EQ(u[0], 5);
+  EXPECT_EQ(u[1], 8);
+}
+
+TEST(MeshFile, VtuHasCellData) {
+  VolumeMesh m = sample();
+  const std::string path = ::testing::TempDir() + "/m.vtu";
+  write_mesh(m, path);
+  std::ifstream in(path, std::ios::binary);
+  std::string s((std::istreambuf_iterator<char>(in)), {});
+  for (const char* name : {"Name=\"layer\"", "Name=\"kind\"", "Name=\"node_class\"",
+                           "NumberOfCells=\"6\"", "NumberOfPoints=\"10\""})
+    EXPECT_NE(s.find(name), std::string::npos) << name;
+}
+
+TEST(MeshFile, UnknownFormatAndFailedWriteLeaveNothing) {
+  VolumeMesh m = sample();
+  EXPECT_THROW(write_mesh(m, ::testing::TempDir() + "/m.foo"), InputError);
+  EXPECT_THROW(write_mesh(m, "/nonexistent-dir/m.msh"), InputError);
+  EXPECT_NE(access("/nonexistent-dir/m.msh", F_OK), 0);
+}
+
+}  // namespace prismesh

@@ -1,0 +1,43 @@
+// prismesh tests — resolving h1, r, N, H.
+#include "plugins/layers/growth_params.h"
+
+#include <gtest/gtest.h>
+
+#include "core/errors.h"
+
+namespace prismesh {
+
+TEST(GrowthParams, DefaultsFromChord) {
+  ResolvedGrowth g = resolve_growth({}, 2.0);
+  EXPECT_DOUBLE_EQ(g.law.h1, 2e-4);
+  EXPECT_NEAR(g.law.total(), 0.04, 1e-10);
+  EXPECT_NEAR(g.law.r, 1.2, 0.05);
+  EXPECT_GE(g.law.n, 10);
+}
+
+TEST(GrowthParams, AnyThreeDetermineTheFourth) {
+  GrowthRequest q;
+  q.h1 = 1e-3, q.r = 1.1, q.n = 10;
+  EXPECT_NEAR(resolve_growth(q, 1).law.total(), 1e-3 * (std::pow(1.1, 10) - 1) / 0.1, 1e-15);
+  GrowthRequest q2;
+  q2.h1 = 1e-3, q2.n = 10, q2.H = 0.05;
+  ResolvedGrowth g2 = resolve_growth(q2, 1);
+  EXPECT_NEAR(g2.law.total(), 0.05, 1e-10);
+  EXPECT_DOUBLE_EQ(g2.law.h1, 1e-3);
+  GrowthRequest q3;
+  q3.r = 1.3, q3.n = 8, q3.H = 0.1;
+  ResolvedGrowth g3 = resolve_growth(q3, 1);
+  EXPECT_NEAR(g3.law.total(), 0.1, 1e-12);
+  EXPECT_DOUBLE_EQ(g3.law.r, 1.3);
+}
+
+TEST(GrowthParams, ContradictionsFail) {
+  GrowthRequest all;
+  all.h1 = 1e-3, all.r = 1.1, all.n = 10, all.H = 1;
+  EXPECT_THROW(resolve_growth(all, 1), InputError);
+  GrowthRequest thin;
+  thin.h1 = 0.1, thin.H = 0.05;
+  EXPECT_THROW(resolve_growth(thin, 1), InputError);
+}
+
+}  // namespace prismesh

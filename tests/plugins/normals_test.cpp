@@ -1,0 +1,72 @@
+// prismesh tests — node normals: unique averaging, most visible direction, and the stage's
+// refusal of sharp convex features.
+#include <gtest/gtest.h>
+
+#include "core/errors.h"
+#include "core/shapes/shapes.h"
+#include "core/stage.h"
+#include "plugins/classify/classify_surface.h"
+#include "plugins/normals/node_normal.h"
+#include "tests/fixtures/fan_fixture.h"
+
+namespace prismesh {
+
+TEST(NodeNormal, UniqueAverageCountsNearEqualNormalsOnce) {
+  // Five faces on the +z side (finely split flat region) and one tilted toward +x.
+  std::vector<Vec3> n(5, Vec3(0, 0, 1));
+  n.push_back(Vec3(1, 0, 0));
+  Vec3 d = unique_average(n);
+  EXPECT_NEAR(d.x(), std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(d.z(), std::sqrt(0.5), 1e-12);
+}
+
+TEST(NodeNormal, MostVisibleImprovesTheWorstFace) {
+  std::vector<Vec3> n = {Vec3(0, 0, 1), Vec3(0, 0, 1), Vec3(0, 0, 1),
+                         Vec3(std::sin(1.2), 0, std::cos(1.2)).normalized()};
+  Vec3 start = Vec3(0, 0, 1);
+  Vec3 best = most_visible(n, start, 0.99);
+  EXPECT_GT(visibility(best, n), visibility(start, n) + 0.1);
+  EXPECT_NEAR(visibility(best, n), std::cos(0.6), 1e-3);  // bisects the two extreme normals
+  EXPECT_EQ(most_visible(n, start, 0.1), start);          // good enough already
+}
+
+TEST(NormalsStage, SharpConvexFeaturesAreRefusedClearly) {
+  Context ctx;
+  ctx.surface = testing::cube(4);
+  classify_surface(ctx.surface, {});
+  YAML::Node none(YAML::NodeType::Map);
+  Params p(none, "normals", "test.yaml");
+  auto stage = stage_registry().get("normals", "test").make(p);
+  try {
+    stage->run(ctx);
+    FAIL() << "cube accepted";
+  } catch (const GeometryError& e) {
+    EXPECT_NE(std::string(e.what()).find("sharp convex feature at 44 nodes, not yet supported"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(NormalsStage, OneVisibleNormalPerSmoothNode) {
+  Context ctx;
+  Triangulation t = make_shape("ellipsoid", {{"spacing", 0.05}});
+  ctx.surface = testing::from_triangulation(t.points, t.tris);
+  classify_surface(ctx.surface, {});
+  YAML::Node none(YAML::NodeType::Map);
+  Params p(none, "normals", "test.yaml");
+  auto stage = stage_registry().get("normals", "test").make(p);
+  try {
+    stage->run(ctx);
+  } catch (const Error& e) {
+    FAIL() << e.what();
+  }
+  EXPECT_EQ(ctx.curves.size(), static_cast<int>(ctx.surface.n_vertices()));
+  auto set = OpenMesh::getProperty<OpenMesh::VertexHandle, NormalSet>(ctx.surface, prop::normal_set);
+  for (auto v : ctx.surface.vertices()) {
+    ASSERT_EQ(set[v].directions.size(), 1u);
+    for (auto f : ctx.surface.vf_range(v))
+      EXPECT_GT(set[v].directions[0].dot(face_normal(ctx.surface, f).normalized()), 0.5);
+  }
+}
+
+}  // namespace prismesh
