@@ -3,6 +3,10 @@
 
 #include <tetgen.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cstdio>
 #include <cstring>
 #include <vector>
 
@@ -22,6 +26,32 @@ std::string reason(int code) {
     default: return "error code " + std::to_string(code);
   }
 }
+
+// Redirects file descriptor 1 to /dev/null for its lifetime.
+class QuietStdout {
+ public:
+  QuietStdout() {
+    std::fflush(stdout);
+    saved_ = ::dup(1);
+    int null = ::open("/dev/null", O_WRONLY);
+    if (null >= 0) {
+      ::dup2(null, 1);
+      ::close(null);
+    }
+  }
+  ~QuietStdout() {
+    std::fflush(stdout);
+    if (saved_ >= 0) {
+      ::dup2(saved_, 1);
+      ::close(saved_);
+    }
+  }
+  QuietStdout(const QuietStdout&) = delete;
+  QuietStdout& operator=(const QuietStdout&) = delete;
+
+ private:
+  int saved_ = -1;
+};
 
 }  // namespace
 
@@ -57,10 +87,15 @@ TetgenOutput run_tetgen(const TetgenInput& in) {
   buf.push_back(0);
   tetgenbehavior b;
   if (!b.parse_commandline(buf.data())) throw GeometryError("TetGen: bad switches '" + sw + "'");
-  try {
-    tetrahedralize(&b, &tin, &tout);
-  } catch (int code) {
-    throw GeometryError("TetGen failed: " + reason(code));
+  {
+    // TetGen prints its diagnostics to stdout even with -Q; keep them off the user's terminal
+    // (the error is reported as one line below).
+    QuietStdout quiet;
+    try {
+      tetrahedralize(&b, &tin, &tout);
+    } catch (int code) {
+      throw GeometryError("TetGen failed: " + reason(code));
+    }
   }
   if (tout.numberofpoints < tin.numberofpoints || tout.numberofcorners != 4)
     throw GeometryError("TetGen returned an unexpected mesh");

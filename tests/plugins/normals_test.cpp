@@ -30,13 +30,19 @@ TEST(NodeNormal, MostVisibleImprovesTheWorstFace) {
   EXPECT_EQ(most_visible(n, start, 0.1), start);          // good enough already
 }
 
+namespace {
+std::unique_ptr<Stage> normals_stage() {
+  YAML::Node none(YAML::NodeType::Map);
+  Params p(none, "normals", "test.yaml");
+  return stage_registry().get("normals", "test").make(p);
+}
+}  // namespace
+
 TEST(NormalsStage, SharpConvexFeaturesAreRefusedClearly) {
   Context ctx;
   ctx.surface = testing::cube(4);
   classify_surface(ctx.surface, {});
-  YAML::Node none(YAML::NodeType::Map);
-  Params p(none, "normals", "test.yaml");
-  auto stage = stage_registry().get("normals", "test").make(p);
+  auto stage = normals_stage();
   try {
     stage->run(ctx);
     FAIL() << "cube accepted";
@@ -52,9 +58,7 @@ TEST(NormalsStage, OneVisibleNormalPerSmoothNode) {
   Triangulation t = make_shape("ellipsoid", {{"spacing", 0.05}});
   ctx.surface = testing::from_triangulation(t.points, t.tris);
   classify_surface(ctx.surface, {});
-  YAML::Node none(YAML::NodeType::Map);
-  Params p(none, "normals", "test.yaml");
-  auto stage = stage_registry().get("normals", "test").make(p);
+  auto stage = normals_stage();
   try {
     stage->run(ctx);
   } catch (const Error& e) {
