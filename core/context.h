@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/blend_template.h"
 #include "core/growth.h"
 #include "core/json.h"
 #include "core/surface_mesh.h"
@@ -25,7 +26,9 @@ struct Context {
   double chord = 0;                    // largest bounding-box extent unless given
   Vec3 bbox_lo = Vec3::Zero(), bbox_hi = Vec3::Zero();
   // classify: edge and node properties on `surface` (see surface_mesh.h)
-  // normals: prop::normal_set, prop::corner_curve, and the curves (directions, no heights yet)
+  // normals: the blend templates in force, prop::normal_set, prop::corner_curve, and the curves
+  // of the group directions (layers adds fan and cavity curves, then their points)
+  TemplateChoice templates;
   GrowthCurves curves;
   // layers
   GrowthLaw law;

@@ -54,6 +54,7 @@ YAML::Node Params::value(const std::string& key, const std::string& doc, const s
   YAML::Node v = node_[key];
   if (v && !v.IsNull() && !v.IsScalar() && !v.IsSequence())
     fail(key, "must be a value, not a mapping");
+
   return v;
 }
 
@@ -146,6 +147,20 @@ std::string Params::choice(const std::string& key, const std::string& def,
   std::string list;
   for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
   fail(key, "must be one of " + list + ", got '" + s + "'");
+}
+
+std::vector<std::pair<std::string, std::string>> Params::words(const std::string& key,
+                                                              const std::string& doc) {
+  docs_.push_back({key, doc, "{}"});
+  std::vector<std::pair<std::string, std::string>> out;
+  if (!node_ || !node_.IsMap() || !node_[key] || node_[key].IsNull()) return out;
+  YAML::Node v = node_[key];
+  if (!v.IsMap()) fail(key, "must be a mapping of names");
+  for (const auto& kv : v) {
+    if (!kv.second.IsScalar()) fail(key, "values must be names");
+    out.emplace_back(kv.first.Scalar(), kv.second.Scalar());
+  }
+  return out;
 }
 
 void Params::done() const {

@@ -47,6 +47,10 @@ class Params {
   std::string choice(const std::string& key, const std::string& def,
                      const std::vector<std::string>& allowed, const std::string& doc);
 
+  // A mapping of words to words (e.g. node class -> template name), in file order.
+  std::vector<std::pair<std::string, std::string>> words(const std::string& key,
+                                                         const std::string& doc);
+
   // Throws InputError for a key that no getter declared, listing the valid ones.
   void done() const;
   const std::vector<ParamDoc>& docs() const { return docs_; }

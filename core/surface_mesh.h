@@ -3,6 +3,7 @@
 #pragma once
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <OpenMesh/Core/Utils/PropertyManager.hh>
+#include <array>
 #include <vector>
 
 #include "core/node_class.h"
@@ -26,7 +27,23 @@ inline constexpr const char* node_class = "prismesh:node_class";  // vertex Node
 inline constexpr const char* normal_set = "prismesh:normal_set";  // vertex NormalSet, normals
 inline constexpr const char* corner_curve = "prismesh:corner_curve";  // halfedge int, normals:
 // the growth curve that the face of a halfedge uses at the halfedge's target vertex.
+inline constexpr const char* edge_fan = "prismesh:edge_fan";  // edge EdgeFan, layers
+inline constexpr const char* cap = "prismesh:cap";            // vertex Cap, corner templates
 }  // namespace prop
+
+// The curves across an edge at each end, from the side of face(halfedge 0) to the side of
+// face(halfedge 1): seq[0] at from_vertex(halfedge 0), seq[1] at its to_vertex. One curve at
+// an end means the faces share it there; more are a fan (Sec. 3). An edge with one curve at both
+// ends needs no blend.
+struct EdgeFan {
+  std::array<std::vector<int>, 2> seq;
+  bool blended() const { return seq[0].size() > 1 || seq[1].size() > 1; }
+};
+
+// A corner cavity's outer topology: triangles of growth curves (Sec. 4, Fig. 9).
+struct Cap {
+  std::vector<std::array<int, 3>> triangles;
+};
 
 // The normals (growth directions) of one wall node: one per face group (ALGORITHM.md Sec. 3).
 struct NormalSet {

@@ -5,12 +5,16 @@ stages:
       input: share/geometry/default.stl   # --input replaces it
   - classify:
       ridge_angle: 30                     # degrees; convex edges turning more are ridges
-  - normals: {}
+  - normals:
+      templates: {}                       # per node class, e.g. {convex_convex_ridge: single_hex}
+  - smooth_normals: {}
   - layers:
       h1: auto                            # 1e-4 chord
       r: auto                             # 1.2, adjusted so the total height is H
       N: auto
       H: auto                             # ~0.02 chord
+  - blends: {}
+  - outer_split: {}
   - farfield:
       D: 20                               # chords from the wall's bounding box
       L: auto                             # D chord / 8

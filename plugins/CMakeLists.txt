@@ -3,8 +3,16 @@
 add_library(prismesh_plugins OBJECT
   read_surface/read_surface.cpp read_surface/surface_checks.cpp
   classify/classify.cpp classify/classify_surface.cpp
-  normals/normals.cpp normals/node_normal.cpp
+  normals/normals.cpp
+  smooth_normals/smooth_normals.cpp
   layers/layers.cpp layers/growth_params.cpp
+  blend/builder.cpp blend/edge_stacks.cpp blend/fans.cpp blend/single_curve.cpp
+  blend/single_normal/single_normal.cpp
+  blend/convex_convex_ridge/fan_ridge.cpp blend/convex_convex_ridge/single_hex_ridge.cpp
+  blend/convex_cusp/wedge_cusp.cpp
+  blend/pure_convex_corner/centroid_cap.cpp
+  blends/blends.cpp
+  outer_split/outer_split.cpp
   farfield/farfield.cpp
   tetgen_fill/tetgen_fill.cpp tetgen_fill/tetgen_call.cpp tetgen_fill/tetgen_terminate.cpp
   write/write.cpp

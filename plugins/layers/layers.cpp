@@ -1,11 +1,12 @@
-// prismesh — stage layers: points along every growth curve by the geometric growth law and N
-// prisms on every wall triangle (ALGORITHM.md Sec. 3-4, paper Fig. 4 lines 16-17). Also hands
-// the envelope (outer layer faces) and one hole point per shell to the fill.
+// prismesh — stage layers: the growth law; the fans across blended edges and the curves of
+// corner cavities (by the blend templates); points along every growth curve; N prisms on every
+// wall triangle (ALGORITHM.md Sec. 3-4, paper Fig. 4 lines 16-17); one hole point per shell.
 #include <cstdio>
 #include <sstream>
 
 #include "core/errors.h"
 #include "core/stage.h"
+#include "plugins/blend/fans.h"
 #include "plugins/layers/growth_params.h"
 
 namespace prismesh {
@@ -20,7 +21,7 @@ class Layers : public Stage {
     q_.H = p.number_or_auto("H", "total layer height; auto = ~0.02 chord", Range::positive());
   }
   std::vector<std::string> needs() const override { return {"normals"}; }
-  std::vector<std::string> provides() const override { return {"layers", "envelope"}; }
+  std::vector<std::string> provides() const override { return {"layers"}; }
 
   void run(Context& ctx) override {
     ResolvedGrowth g = resolve_growth(q_, ctx.chord);
@@ -35,6 +36,13 @@ class Layers : public Stage {
     }
     SurfaceMesh& m = ctx.surface;
     GrowthCurves& C = ctx.curves;
+    const BlendTemplate* ridge = ctx.templates.of(NodeClass::convex_convex_ridge);
+    if (!ridge) throw GeometryError("no blend template for convex_convex_ridge decides fan sizes");
+    FanSummary fans = build_fans(ctx, *ridge, law.total());
+    auto set = OpenMesh::getProperty<OpenMesh::VertexHandle, NormalSet>(m, prop::normal_set);
+    auto cls = OpenMesh::getProperty<OpenMesh::VertexHandle, NodeClass>(m, prop::node_class);
+    for (auto v : m.vertices())
+      if (set[v].curves.size() >= 3) ctx.templates.of(cls[v])->cavity_curves(ctx, v);
     for (int j = 0; j < C.size(); ++j) C.points[j] = law.n;
     const long nv = C.assign_vertex_ids(static_cast<long>(m.n_vertices()));
     VolumeMesh& M = ctx.mesh;
@@ -54,7 +62,6 @@ class Layers : public Stage {
     auto shell = OpenMesh::getProperty<OpenMesh::FaceHandle, int>(m, prop::shell);
     M.prisms.reserve(m.n_faces() * law.n);
     std::vector<int> hole_face(ctx.shell_count, -1);
-    ctx.envelope.clear();
     for (auto f : m.faces()) {
       int c[3], k = 0;
       for (auto hh : m.fh_range(f)) c[k++] = corner[hh];  // curve at each halfedge's target
@@ -75,9 +82,6 @@ class Layers : public Stage {
       M.tris.push_back({static_cast<int>(C.vertex(c[0], 0)), static_cast<int>(C.vertex(c[1], 0)),
                         static_cast<int>(C.vertex(c[2], 0))});
       M.tri_tags.push_back(patch[f] + 1);
-      ctx.envelope.push_back({static_cast<int>(C.vertex(c[0], law.n)),
-                              static_cast<int>(C.vertex(c[1], law.n)),
-                              static_cast<int>(C.vertex(c[2], law.n))});
       if (hole_face[shell[f]] < 0) hole_face[shell[f]] = static_cast<int>(M.prisms.size() - law.n);
     }
     M.tags.clear();
@@ -97,7 +101,16 @@ class Layers : public Stage {
     r["H"] = Json(law.total());
     r["derived"] = g.derived;
     r["coverage"] = Json(1.0);
-    ctx.out() << "      " << M.prisms.size() << " prisms, " << nv << " vertices\n";
+    Json& fj = r["fans"];
+    fj["blended_edges"] = Json(fans.blended_edges);
+    fj["chains"] = Json(fans.chains);
+    fj["fan_curves"] = Json(fans.fan_curves);
+    Json& seg = fj["chains_by_segments"];
+    seg = Json::object();
+    for (const auto& [k, n] : fans.chains_by_segments) seg[std::to_string(k)] = Json(n);
+    ctx.out() << "      " << M.prisms.size() << " prisms, " << C.size() << " curves, " << nv
+              << " vertices; " << fans.blended_edges << " blended edges in " << fans.chains
+              << " chains, " << fans.fan_curves << " fan curves\n";
   }
 
  private:

@@ -1,12 +1,12 @@
-// prismesh — stage normals: one growth curve per wall node where one normal is visible from all
-// its faces (paper Sec. II-A). Nodes on sharp convex features need several normals and blend
-// templates, which are not implemented yet: they are refused with a clear error, never meshed
-// badly.
+// prismesh — stage normals: the blend template of each node's class groups its faces and gives
+// one growth direction per group (ALGORITHM.md Sec. 3, paper Fig. 4 lines 9-14); each direction
+// becomes a growth curve. Classes without a template yet are refused with a clear error naming
+// the class and node, never meshed badly.
+#include <map>
 #include <sstream>
 
 #include "core/errors.h"
 #include "core/stage.h"
-#include "plugins/normals/node_normal.h"
 
 namespace prismesh {
 namespace {
@@ -14,12 +14,15 @@ namespace {
 class Normals : public Stage {
  public:
   explicit Normals(Params& p) {
-    margin_ = p.number("visibility", 0.1,
-                       "smallest allowed dot product of a growth direction with its faces' normals",
-                       Range{0, 1, true, true});
-    improve_ = p.number("improve_below", 0.5,
-                        "move toward the most visible direction when the visibility is below this",
-                        Range{0, 1, false, false});
+    opt_.visibility = p.number("visibility", 0.1,
+                               "smallest dot product of a growth direction with its faces' normals",
+                               Range{0, 1, true, true});
+    opt_.improve_below = p.number("improve_below", 0.5,
+                                  "move toward the most visible direction below this visibility",
+                                  Range{0, 1, false, false});
+    choice_ = choose_templates(
+        p.words("templates", "blend template per node class, e.g. {convex_convex_ridge: single_hex}"),
+        p.where("templates"));
   }
   std::vector<std::string> needs() const override { return {"classification"}; }
   std::vector<std::string> provides() const override { return {"normals"}; }
@@ -29,62 +32,59 @@ class Normals : public Stage {
     auto cls = OpenMesh::getProperty<OpenMesh::VertexHandle, NodeClass>(m, prop::node_class);
     auto set = OpenMesh::getOrMakeProperty<OpenMesh::VertexHandle, NormalSet>(m, prop::normal_set);
     auto corner = OpenMesh::getOrMakeProperty<OpenMesh::HalfedgeHandle, int>(m, prop::corner_curve);
-    auto kind = OpenMesh::getProperty<OpenMesh::EdgeHandle, EdgeKind>(m, prop::edge_kind);
+    ctx.templates = choice_;
 
-    long sharp = 0;
-    std::string first_sharp;
-    for (auto v : m.vertices()) {
-      int cx = 0;
-      for (auto e : m.ve_range(v)) cx += kind[e] == EdgeKind::convex_ridge;
-      if (cx > 0 && sharp++ == 0)
-        first_sharp = "node " + std::to_string(v.idx()) + " at " + to_string(point(m, v)) + ", " +
-                      name(cls[v]);
+    std::map<int, long> unsupported;
+    std::string first;
+    for (auto v : m.vertices())
+      if (!choice_.of(cls[v]) && unsupported[static_cast<int>(cls[v])]++ == 0 && first.empty())
+        first = "node " + std::to_string(v.idx()) + " at " + to_string(point(m, v));
+    if (!unsupported.empty()) {
+      std::ostringstream s;
+      s << "no blend template yet for";
+      for (const auto& [c, n] : unsupported) s << " " << name(static_cast<NodeClass>(c)) << " (" << n << " nodes)";
+      s << "; first: " << first << " (corner classes come with the corner templates)";
+      throw GeometryError(s.str());
     }
-    if (sharp > 0)
-      throw GeometryError("sharp convex feature at " + std::to_string(sharp) +
-                          " nodes, not yet supported (first: " + first_sharp +
-                          "); needs the convex ridge blend templates");
 
     ctx.curves = GrowthCurves();
-    double worst = 1;
-    long improved = 0;
-    std::vector<Vec3> fn;
+    std::map<int, long> by_groups;
     for (auto v : m.vertices()) {
-      fn.clear();
-      for (auto f : m.vf_range(v)) fn.push_back(face_normal(m, f).normalized());
-      Vec3 d = unique_average(fn);
-      if (visibility(d, fn) < improve_) {
-        d = most_visible(fn, d, improve_);
-        ++improved;
+      NodeStar star = node_star(m, v);
+      NodeGroups g = choice_.of(cls[v])->groups(m, star, opt_);
+      NormalSet ns;
+      for (const Vec3& d : g.direction) {
+        ns.directions.push_back(d.normalized());
+        ns.curves.push_back(ctx.curves.add(v.idx(), d, 0));
       }
-      const double vis = visibility(d, fn);
-      if (!(vis > margin_)) {
-        std::ostringstream s;
-        s << "no growth direction is visible from every face at node " << v.idx() << " at "
-          << to_string(point(m, v)) << " (best dot product " << vis << ", need > " << margin_
-          << ")";
-        throw GeometryError(s.str());
-      }
-      worst = std::min(worst, vis);
-      const int c = ctx.curves.add(v.idx(), d, 0);
-      set[v] = NormalSet{{d}, {c}};
-      for (auto h : m.vih_range(v))
-        if (!m.is_boundary(h)) corner[h] = c;
+      for (size_t k = 0; k < star.size(); ++k) corner[star.in[k]] = ns.curves[g.face_group[k]];
+      by_groups[static_cast<int>(ns.curves.size())]++;
+      set[v] = ns;
     }
-    ctx.report["normals"]["curves"] = Json(ctx.curves.size());
-    ctx.report["normals"]["min_visibility"] = Json(worst);
-    ctx.report["normals"]["improved_toward_most_visible"] = Json(improved);
-    ctx.out() << "      " << ctx.curves.size() << " growth curves, min visibility " << worst
-              << ", " << improved << " moved toward the most visible direction\n";
+    Json& r = ctx.report["normals"];
+    r["curves"] = Json(ctx.curves.size());
+    Json& t = r["templates"];
+    t = Json::object();
+    for (int c = 0; c < node_class_count; ++c)
+      if (!choice_.names[c].empty()) t[name(static_cast<NodeClass>(c))] = choice_.names[c];
+    Json& gj = r["nodes_by_group_count"];
+    gj = Json::object();
+    ctx.out() << "      " << ctx.curves.size() << " group directions;";
+    for (const auto& [n, count] : by_groups) {
+      gj[std::to_string(n)] = Json(count);
+      ctx.out() << " " << count << " nodes with " << n;
+    }
+    ctx.out() << "\n";
   }
 
  private:
-  double margin_, improve_;
+  NormalOptions opt_;
+  TemplateChoice choice_;
 };
 
 }  // namespace
 
 PRISMESH_STAGE(Normals, "normals",
-               "one growth direction per wall node (average of unique face normals, most visible)");
+               "face groups and growth directions per node, by the blend template of its class");
 
 }  // namespace prismesh

@@ -6,7 +6,7 @@
 #include "core/shapes/shapes.h"
 #include "core/stage.h"
 #include "plugins/classify/classify_surface.h"
-#include "plugins/normals/node_normal.h"
+#include "core/geometry/node_normal.h"
 #include "tests/fixtures/fan_fixture.h"
 
 namespace prismesh {

@@ -1,5 +1,5 @@
 // prismesh — node normals.
-#include "plugins/normals/node_normal.h"
+#include "core/geometry/node_normal.h"
 
 #include <cmath>
 #include <limits>

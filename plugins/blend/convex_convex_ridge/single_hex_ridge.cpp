@@ -1,0 +1,24 @@
+// prismesh — template convex_convex_ridge/single_hex: the simpler alternative to the fan, no
+// intermediate directions: one blend cell per layer across each ridge (a prism in layer 1,
+// hexes above). Coarser outer blend cells; select it in YAML with
+//   normals: {templates: {convex_convex_ridge: single_hex}}
+#include "plugins/blend/single_curve.h"
+
+namespace prismesh {
+namespace {
+
+class SingleHexRidge : public BlendTemplate {
+ public:
+  NodeGroups groups(const SurfaceMesh& m, const NodeStar& s, const NormalOptions& o) const override {
+    return split_groups(m, s, convex_ridges(m, s), o);
+  }
+  int fan_segments(double, double, double) const override { return 1; }
+  void edge_elements(BlendBuilder& b, EH e) const override { ridge_stack(b, e); }
+};
+
+}  // namespace
+
+PRISMESH_TEMPLATE(SingleHexRidge, NodeClass::convex_convex_ridge, "single_hex",
+                  "two groups, no fan: one blend prism/hex per layer across the ridge", false);
+
+}  // namespace prismesh

@@ -1,0 +1,60 @@
+// prismesh — template wedge (convex cusp, convex-concave ridge, mostly concave corner): a node
+// with one convex ridge keeps one normal when it is visible from all its faces; otherwise its
+// faces split into two groups at the ridge and at the non-concave edge with the largest convex
+// turn (ALGORITHM.md Sec. 3, paper Sec. II-D-2). Where its one curve meets the fan of the ridge
+// neighbour, the five-vertex wedge of layer 1 is split into 2 tets + 2 pyramids, prisms above
+// (Sec. II-C, Fig. 8).
+#include "core/errors.h"
+#include "plugins/blend/single_curve.h"
+
+namespace prismesh {
+namespace {
+
+class WedgeCusp : public SingleCurveTemplate {
+ public:
+  explicit WedgeCusp(bool smoothed = false) : smoothed_(smoothed) {}
+  bool smoothed() const override { return smoothed_; }
+  NodeGroups groups(const SurfaceMesh& m, const NodeStar& s, const NormalOptions& o) const override {
+    try {
+      return one_group(m, s, o);
+    } catch (const GeometryError&) {
+      // Not visible: the second dividing edge.
+    }
+    auto kind = OpenMesh::getProperty<OpenMesh::EdgeHandle, EdgeKind>(const_cast<SurfaceMesh&>(m),
+                                                                       prop::edge_kind);
+    auto turn = OpenMesh::getProperty<OpenMesh::EdgeHandle, double>(const_cast<SurfaceMesh&>(m),
+                                                                     prop::edge_turn);
+    std::vector<bool> d = convex_ridges(m, s);
+    int best = -1;
+    for (size_t k = 0; k < s.size(); ++k) {
+      EH e = m.edge_handle(s.after[k]);
+      if (d[k] || kind[e] == EdgeKind::concave_ridge) continue;
+      if (best < 0 || turn[e] > turn[m.edge_handle(s.after[best])]) best = static_cast<int>(k);
+    }
+    if (best < 0) throw GeometryError("no second dividing edge at node " + std::to_string(s.v.idx()));
+    d[best] = true;
+    return split_groups(m, s, d, o);
+  }
+
+ private:
+  bool smoothed_;
+};
+
+class SmoothedWedgeCusp : public WedgeCusp {
+ public:
+  SmoothedWedgeCusp() : WedgeCusp(true) {}
+};
+
+}  // namespace
+
+PRISMESH_TEMPLATE(WedgeCusp, NodeClass::convex_cusp, "wedge",
+                  "one normal if visible (else two groups); wedge split into 2 tets + 2 pyramids",
+                  true);
+PRISMESH_TEMPLATE(SmoothedWedgeCusp, NodeClass::convex_concave_ridge, "wedge",
+                  "one smoothed normal if visible (else two groups); cusp wedge on the convex ridge",
+                  true);
+PRISMESH_TEMPLATE(SmoothedWedgeCusp, NodeClass::mostly_concave_corner, "wedge",
+                  "two groups at the convex ridge and the most convex edge; cusp wedge (Sec. II-D-2)",
+                  true);
+
+}  // namespace prismesh

@@ -1,0 +1,126 @@
+// prismesh — fan construction.
+#include "plugins/blend/fans.h"
+
+#include <cmath>
+#include <numeric>
+
+#include "core/errors.h"
+
+namespace prismesh {
+namespace {
+
+Vec3 slerp(const Vec3& a, const Vec3& b, double t) {
+  const double c = std::clamp(a.dot(b), -1.0, 1.0);
+  const double w = std::acos(c);
+  if (w < 1e-9) return a;
+  return ((std::sin((1 - t) * w) * a + std::sin(t * w) * b) / std::sin(w)).normalized();
+}
+
+struct UnionFind {
+  std::vector<int> p;
+  explicit UnionFind(int n) : p(n) { std::iota(p.begin(), p.end(), 0); }
+  int find(int x) {
+    while (p[x] != x) x = p[x] = p[p[x]];
+    return x;
+  }
+  void join(int a, int b) { p[find(a)] = find(b); }
+};
+
+}  // namespace
+
+FanSummary build_fans(Context& ctx, const BlendTemplate& ridge, double H) {
+  SurfaceMesh& m = ctx.surface;
+  auto corner = OpenMesh::getProperty<OpenMesh::HalfedgeHandle, int>(m, prop::corner_curve);
+  auto set = OpenMesh::getProperty<OpenMesh::VertexHandle, NormalSet>(m, prop::normal_set);
+  auto fan = OpenMesh::getOrMakeProperty<OpenMesh::EdgeHandle, EdgeFan>(m, prop::edge_fan);
+  GrowthCurves& C = ctx.curves;
+  const int ne = static_cast<int>(m.n_edges());
+  // End curves of each edge: at end k, the curve of face(h0) and of face(h1).
+  std::vector<std::array<std::array<int, 2>, 2>> ends(ne);
+  std::vector<bool> blended(ne);
+  FanSummary s;
+  for (auto e : m.edges()) {
+    auto h0 = m.halfedge_handle(e, 0), h1 = m.halfedge_handle(e, 1);
+    auto& x = ends[e.idx()];
+    x[0] = {corner[m.prev_halfedge_handle(h0)], corner[h1]};  // at from(h0)
+    x[1] = {corner[h0], corner[m.prev_halfedge_handle(h1)]};  // at to(h0)
+    blended[e.idx()] = x[0][0] != x[0][1] || x[1][0] != x[1][1];
+    s.blended_edges += blended[e.idx()];
+    fan[e] = EdgeFan{};
+  }
+  if (s.blended_edges == 0) return s;
+  auto groups = [&](VH v) { return static_cast<int>(set[v].directions.size()); };
+  // Chains: dividing edges joined at two-group nodes.
+  UnionFind uf(ne);
+  for (auto v : m.vertices()) {
+    if (groups(v) != 2) continue;
+    int first = -1;
+    for (auto h : m.voh_range(v)) {
+      EH e = m.edge_handle(h);
+      const int end = m.from_vertex_handle(m.halfedge_handle(e, 0)) == v ? 0 : 1;
+      if (ends[e.idx()][end][0] == ends[e.idx()][end][1]) continue;
+      if (first < 0) first = e.idx();
+      else uf.join(first, e.idx());
+    }
+  }
+  // Fan size per chain: the largest the ridge template asks for at any dividing end.
+  std::map<int, int> segments;
+  for (auto e : m.edges()) {
+    if (!blended[e.idx()]) continue;
+    const int root = uf.find(e.idx());
+    int& seg = segments[root];
+    seg = std::max(seg, 1);
+    for (int end = 0; end < 2; ++end) {
+      const auto& x = ends[e.idx()][end];
+      if (x[0] == x[1]) continue;
+      VH v = end == 0 ? m.from_vertex_handle(m.halfedge_handle(e, 0))
+                      : m.to_vertex_handle(m.halfedge_handle(e, 0));
+      double len = 0;
+      int n = 0;
+      for (auto u : m.vv_range(v)) len += (point(m, u) - point(m, v)).norm(), ++n;
+      const double turn = std::acos(std::clamp(C.direction[x[0]].dot(C.direction[x[1]]), -1.0, 1.0));
+      seg = std::max(seg, ridge.fan_segments(turn, H, len / n));
+    }
+  }
+  s.chains = static_cast<int>(segments.size());
+  for (const auto& [root, seg] : segments) s.chains_by_segments[seg]++;
+
+  // Fan curves. A two-group node has one fan (from group 0 to group 1) shared by its dividing
+  // edges; at other nodes each dividing edge has its own.
+  std::map<int, std::vector<int>> node_fan;
+  auto make_fan = [&](VH v, int from, int to, int seg) {
+    std::vector<int> f = {from};
+    for (int j = 1; j < seg; ++j)
+      f.push_back(C.add(v.idx(), slerp(C.direction[from], C.direction[to], double(j) / seg), 0));
+    f.push_back(to);
+    s.fan_curves += seg - 1;
+    return f;
+  };
+  for (auto e : m.edges()) {
+    if (!blended[e.idx()]) continue;
+    const int seg = segments[uf.find(e.idx())];
+    EdgeFan& F = fan[e];
+    for (int end = 0; end < 2; ++end) {
+      const auto& x = ends[e.idx()][end];
+      VH v = end == 0 ? m.from_vertex_handle(m.halfedge_handle(e, 0))
+                      : m.to_vertex_handle(m.halfedge_handle(e, 0));
+      if (x[0] == x[1]) {
+        F.seq[end] = {x[0]};
+      } else if (groups(v) == 2) {
+        auto it = node_fan.find(v.idx());
+        if (it == node_fan.end())
+          it = node_fan.emplace(v.idx(), make_fan(v, set[v].curves[0], set[v].curves[1], seg)).first;
+        std::vector<int> f = it->second;
+        if (static_cast<int>(f.size()) != seg + 1)
+          throw GeometryError("fan sizes disagree at node " + std::to_string(v.idx()));
+        if (f.front() != x[0]) std::reverse(f.begin(), f.end());
+        F.seq[end] = f;
+      } else {
+        F.seq[end] = make_fan(v, x[0], x[1], seg);
+      }
+    }
+  }
+  return s;
+}
+
+}  // namespace prismesh

@@ -1,0 +1,22 @@
+// prismesh — fans across blended edges (ALGORITHM.md Sec. 3, paper Sec. II-B): intermediate
+// growth directions between the group directions on either side of an edge, by spherical
+// interpolation. Edges dividing at a two-group node share that node's fan, so they form chains
+// with one fan size each (blend hexes conform along a ridge); the ridge template decides it.
+#pragma once
+#include <map>
+
+#include "core/context.h"
+
+namespace prismesh {
+
+struct FanSummary {
+  int blended_edges = 0;
+  int chains = 0;
+  int fan_curves = 0;
+  std::map<int, int> chains_by_segments;  // segments -> number of chains
+};
+
+// Fills prop::edge_fan for every edge and adds the fan curves to ctx.curves.
+FanSummary build_fans(Context& ctx, const BlendTemplate& ridge, double total_height);
+
+}  // namespace prismesh

@@ -1,0 +1,73 @@
+// prismesh — template pure_convex_corner/centroid_cap: faces split at the 3+ convex ridges; the
+// fans of the incident ridges bound a spherical polygon around the corner, covered by a fan of
+// triangles from one curve at its centroid direction (the paper's fallback of Sec. II-D-1).
+// Under each cap triangle: a tet in layer 1, prisms above.
+#include <sstream>
+
+#include "core/errors.h"
+#include "plugins/blend/single_curve.h"
+
+namespace prismesh {
+
+namespace {
+
+// The polygon of curves around a corner: the fans of its dividing edges in cyclic order.
+std::vector<int> corner_polygon(SurfaceMesh& m, VH v) {
+  auto fan = OpenMesh::getProperty<OpenMesh::EdgeHandle, EdgeFan>(m, prop::edge_fan);
+  NodeStar s = node_star(m, v);
+  std::vector<int> poly;
+  for (size_t k = 0; k < s.size(); ++k) {
+    const HH h = s.after[k];  // outgoing from v, in face k
+    const EH e = m.edge_handle(h);
+    const bool forward = h == m.halfedge_handle(e, 0);
+    std::vector<int> seq = fan[e].seq[forward ? 0 : 1];
+    if (seq.size() < 2) continue;
+    if (!forward) std::reverse(seq.begin(), seq.end());  // from face k to face k + 1
+    if (!poly.empty() && poly.back() == seq.front()) seq.erase(seq.begin());
+    poly.insert(poly.end(), seq.begin(), seq.end());
+  }
+  if (poly.size() > 1 && poly.front() == poly.back()) poly.pop_back();
+  return poly;
+}
+
+class CentroidCap : public BlendTemplate {
+ public:
+  NodeGroups groups(const SurfaceMesh& m, const NodeStar& s, const NormalOptions& o) const override {
+    return split_groups(m, s, convex_ridges(m, s), o);
+  }
+  void cavity_curves(Context& ctx, VH v) const override {
+    std::vector<int> poly = corner_polygon(ctx.surface, v);
+    if (poly.size() < 3)
+      throw GeometryError("corner cap at node " + std::to_string(v.idx()) + " has " +
+                          std::to_string(poly.size()) + " directions");
+    Vec3 c = Vec3::Zero();
+    for (int k : poly) c += ctx.curves.direction[k];
+    const int centre = ctx.curves.add(v.idx(), c.normalized(), 0);
+    Cap cap;
+    for (size_t k = 0; k < poly.size(); ++k)
+      cap.triangles.push_back({centre, poly[k], poly[(k + 1) % poly.size()]});
+    OpenMesh::getOrMakeProperty<OpenMesh::VertexHandle, Cap>(ctx.surface, prop::cap)[v] = cap;
+  }
+  void node_elements(BlendBuilder& b, VH v) const override {
+    auto caps = OpenMesh::getProperty<OpenMesh::VertexHandle, Cap>(b.m, prop::cap);
+    const auto cls8 = static_cast<std::int8_t>(b.node_class(v));
+    const std::string where = "corner cap of node " + std::to_string(v.idx());
+    for (const auto& t : caps[v].triangles) {
+      int tet[4] = {b.vertex(t[0], 0), b.vertex(t[0], 1), b.vertex(t[1], 1), b.vertex(t[2], 1)};
+      b.add(CellType::tet, tet, {1, CellKind::corner_blend, cls8}, where);
+      for (int i = 2; i <= b.layers(); ++i) {
+        int pri[6] = {b.vertex(t[0], i - 1), b.vertex(t[1], i - 1), b.vertex(t[2], i - 1),
+                      b.vertex(t[0], i),     b.vertex(t[1], i),     b.vertex(t[2], i)};
+        b.add(CellType::prism, pri, {static_cast<std::int16_t>(i), CellKind::corner_blend, cls8}, where);
+      }
+    }
+  }
+};
+
+}  // namespace
+
+PRISMESH_TEMPLATE(CentroidCap, NodeClass::pure_convex_corner, "centroid_cap",
+                  "groups at the ridges; cap over the fans from one centroid curve; tet + prisms",
+                  true);
+
+}  // namespace prismesh

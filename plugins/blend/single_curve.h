@@ -1,0 +1,20 @@
+// prismesh — base of templates whose node keeps one growth curve: a blended edge reaching such a
+// node from a fan is a cusp stack, emitted by this node (paper Sec. II-C).
+#pragma once
+#include "core/blend_template.h"
+#include "plugins/blend/edge_stacks.h"
+
+namespace prismesh {
+
+class SingleCurveTemplate : public BlendTemplate {
+ public:
+  void edge_elements(BlendBuilder& b, EH e) const override { cusp_stack(b, e); }
+};
+
+// All faces in one group with one direction.
+NodeGroups one_group(const SurfaceMesh& m, const NodeStar& s, const NormalOptions& o);
+// Groups split at the given star edges, one direction each.
+NodeGroups split_groups(const SurfaceMesh& m, const NodeStar& s, const std::vector<bool>& dividing,
+                        const NormalOptions& o);
+
+}  // namespace prismesh
