@@ -33,6 +33,7 @@ struct Context {
   // layers
   GrowthLaw law;
   VolumeMesh mesh;                     // layer cells first, TetGen cells appended by tetgen_fill
+  long layer_points = 0;               // points of the curves; Steiner points follow
   std::vector<std::array<int, 3>> envelope;  // outer boundary of the layers, wound outward
   std::vector<Vec3> holes;                    // one point inside each envelope
   // farfield

@@ -15,6 +15,7 @@ stages:
       H: auto                             # ~0.02 chord
   - blends: {}
   - outer_split: {}
+  - heights: {}                        # local height reduction where a layer cell is invalid
   - farfield:
       D: 20                               # chords from the wall's bounding box
       L: auto                             # D chord / 8

@@ -5,14 +5,15 @@ add_library(prismesh_plugins OBJECT
   classify/classify.cpp classify/classify_surface.cpp
   normals/normals.cpp
   smooth_normals/smooth_normals.cpp
-  layers/layers.cpp layers/growth_params.cpp
+  layers/layers.cpp layers/growth_params.cpp layers/layer_mesh.cpp
   blend/builder.cpp blend/edge_stacks.cpp blend/fans.cpp blend/single_curve.cpp
   blend/single_normal/single_normal.cpp
   blend/convex_convex_ridge/fan_ridge.cpp blend/convex_convex_ridge/single_hex_ridge.cpp
   blend/convex_cusp/wedge_cusp.cpp
-  blend/pure_convex_corner/centroid_cap.cpp
-  blends/blends.cpp
-  outer_split/outer_split.cpp
+  blend/pure_convex_corner/centroid_cap.cpp blend/dual_convex_corner/shared_fan.cpp
+  blends/blends.cpp blends/emit_blends.cpp
+  outer_split/outer_split.cpp outer_split/split_outer.cpp
+  heights/heights.cpp
   farfield/farfield.cpp
   tetgen_fill/tetgen_fill.cpp tetgen_fill/tetgen_call.cpp tetgen_fill/tetgen_terminate.cpp
   write/write.cpp

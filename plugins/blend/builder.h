@@ -1,13 +1,26 @@
-// prismesh — what blend templates use to emit elements: curve vertices, Steiner points, and
-// cells added with their orientation fixed (a cell valid only when reversed is reversed) or
-// refused with an error naming where.
+// prismesh — what blend templates use to emit elements: curve vertices, Steiner points, cells.
+// Every cell is emitted in the orientation its construction implies (never flipped to pass a
+// test: a flipped cell would overlap its neighbours); a cell that is not valid that way is kept
+// for the heights stage, which scales the layers until it is.
 #pragma once
 #include <array>
+#include <functional>
 #include <string>
 
 #include "core/context.h"
 
 namespace prismesh {
+
+// The pieces of a cell (given in its positive order; repeated vertices collapse its faces)
+// around an inner Steiner point s: a tet on each triangular face, a pyramid on each quad, or two
+// tets on a quad for which split_quad(quad) is true (it then faces the fill).
+struct Piece {
+  CellType type;
+  std::array<int, 5> nodes;
+};
+std::vector<Piece> pieces_around(CellType t, const int* nodes, int s,
+                                 const std::function<bool(const std::array<int, 4>&)>& split_quad,
+                                 const std::vector<Vec3>& points);
 
 class BlendBuilder {
  public:
@@ -19,11 +32,9 @@ class BlendBuilder {
   int vertex(int curve, int i) const { return static_cast<int>(ctx.curves.vertex(curve, i)); }
   const Vec3& p(int id) const { return ctx.mesh.points[id]; }
   int add_point(const Vec3& x);
-  // True when the cell, or its mirror, has all corner volumes positive; `nodes` is put in the
-  // positive order.
-  bool orient(CellType t, int* nodes) const;
+  bool valid(CellType t, const int* nodes) const;
   double quality(CellType t, const int* nodes) const;  // min scaled Jacobian
-  void add(CellType t, int* nodes, CellInfo info, const std::string& where);
+  void add(CellType t, const int* nodes, CellInfo info) { ctx.mesh.add(t, nodes, info); }
   const EdgeFan& fan(EH e) const { return fan_[e]; }
   NodeClass node_class(VH v) const { return cls_[v]; }
 

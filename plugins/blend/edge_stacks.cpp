@@ -26,18 +26,17 @@ void ridge_stack(BlendBuilder& b, EH e) {
                         std::to_string(A.size()) + " vs " + std::to_string(B.size()) + ")");
   auto h = b.m.halfedge_handle(e, 0);
   const NodeClass cls = b.node_class(b.m.from_vertex_handle(h));
-  const std::string w = where(b, e, "ridge blend");
   const int N = b.layers();
   for (size_t j = 0; j + 1 < A.size(); ++j) {
     const auto cls8 = static_cast<std::int8_t>(cls);
     int pri[6] = {b.vertex(A[j], 0), b.vertex(A[j], 1), b.vertex(A[j + 1], 1),
                   b.vertex(B[j], 0), b.vertex(B[j], 1), b.vertex(B[j + 1], 1)};
-    b.add(CellType::prism, pri, {1, CellKind::ridge_blend, cls8}, w);
+    b.add(CellType::prism, pri, {1, CellKind::ridge_blend, cls8});
     for (int i = 2; i <= N; ++i) {
       int hex[8] = {b.vertex(A[j], i - 1), b.vertex(A[j + 1], i - 1), b.vertex(B[j + 1], i - 1),
                     b.vertex(B[j], i - 1), b.vertex(A[j], i),     b.vertex(A[j + 1], i),
                     b.vertex(B[j + 1], i), b.vertex(B[j], i)};
-      b.add(CellType::hex, hex, {static_cast<std::int16_t>(i), CellKind::ridge_blend, cls8}, w);
+      b.add(CellType::hex, hex, {static_cast<std::int16_t>(i), CellKind::ridge_blend, cls8});
     }
   }
 }
@@ -52,16 +51,21 @@ void cusp_stack(BlendBuilder& b, EH e) {
   VH cnode = single == 0 ? b.m.from_vertex_handle(h) : b.m.to_vertex_handle(h);
   const auto cls8 = static_cast<std::int8_t>(b.node_class(cnode));
   const int C = f.seq[single][0];
-  const std::string w = where(b, e, "cusp blend");
   const int N = b.layers();
   for (size_t j = 0; j + 1 < F.size(); ++j) {
-    // The five-vertex wedge (c, c1, b, bj, bk): triangles (b, bj, bk) and (c1, bj, bk), quads
-    // (c, b, bj, c1) and (c, b, bk, c1).
+    // Layer 1 is the ridge stack's prism with one end collapsed to the single curve: the
+    // five-vertex wedge (c, c1, b, bj, bk) with triangles (b, bj, bk), (c1, bj, bk) and quads
+    // (c, b, bj, c1), (c, b, bk, c1), Fig. 8.
     const int c = b.vertex(C, 0), c1 = b.vertex(C, 1), bb = b.vertex(F[j], 0);
     const int bj = b.vertex(F[j], 1), bk = b.vertex(F[j + 1], 1);
+    const std::array<int, 6> wedge = single == 0 ? std::array<int, 6>{c, c1, c1, bb, bj, bk}
+                                                 : std::array<int, 6>{bb, bj, bk, c, c1, c1};
     const Vec3 mid = 0.5 * (b.p(bj) + b.p(bk));
     const Vec3 centroid = (b.p(c) + b.p(c1) + b.p(bb) + b.p(bj) + b.p(bk)) / 5;
-    // Mean inward normal of the two triangles at their shared edge (Sec. II-C).
+    // The Steiner point goes just inside, near the midpoint of the triangles' shared edge, along
+    // their mean inward normal (Sec. II-C): not at the centroid, so the two pyramids, whose bases
+    // share three vertices, keep volume. Of a few such points the one whose worst piece is best
+    // is taken.
     Vec3 n1 = triangle_normal(b.p(bb), b.p(bj), b.p(bk)).normalized();
     Vec3 n2 = triangle_normal(b.p(c1), b.p(bj), b.p(bk)).normalized();
     if (n1.dot(centroid - mid) < 0) n1 = -n1;
@@ -69,44 +73,29 @@ void cusp_stack(BlendBuilder& b, EH e) {
     Vec3 inward = (n1 + n2).normalized();
     if (!finite(inward)) inward = (centroid - mid).normalized();
     const double reach = (centroid - mid).norm();
-    // The Steiner point sits close to the fan edge, not at the centroid, so the two pyramids
-    // (whose bases share three vertices) keep volume; the candidate giving the best worst
-    // element is taken.
-    const int sp = b.add_point(mid);  // moved to the best candidate below
-    auto pieces = [&](int (&t1)[4], int (&t2)[4], int (&p1)[5], int (&p2)[5]) {
-      const int a1[4] = {bb, bj, bk, sp}, a2[4] = {c1, bj, bk, sp};
-      const int q1[5] = {c, bb, bj, c1, sp}, q2[5] = {c, bb, bk, c1, sp};
-      std::copy(a1, a1 + 4, t1), std::copy(a2, a2 + 4, t2);
-      std::copy(q1, q1 + 5, p1), std::copy(q2, q2 + 5, p2);
-      return b.orient(CellType::tet, t1) && b.orient(CellType::tet, t2) &&
-             b.orient(CellType::pyramid, p1) && b.orient(CellType::pyramid, p2);
-    };
-    int t1[4], t2[4], p1[5], p2[5];
+    const int sp = b.add_point(mid);
+    auto pieces = [&] { return pieces_around(CellType::prism, wedge.data(), sp, nullptr, b.ctx.mesh.points); };
     double best = -1;
-    Vec3 best_pos = mid;
+    Vec3 best_pos = mid + 0.25 * reach * inward;
     for (double t : {0.25, 0.4, 0.15, 0.6, 0.08, 0.8}) {
-      for (const Vec3& s : {Vec3(mid + t * reach * inward), Vec3(mid + t * (centroid - mid))}) {
-        b.ctx.mesh.points[sp] = s;
-        if (!pieces(t1, t2, p1, p2)) continue;
-        const double q = std::min({b.quality(CellType::tet, t1), b.quality(CellType::tet, t2),
-                                   b.quality(CellType::pyramid, p1),
-                                   b.quality(CellType::pyramid, p2)});
-        if (q > best) best = q, best_pos = s;
+      for (const Vec3& x : {Vec3(mid + t * reach * inward), Vec3(mid + t * (centroid - mid))}) {
+        b.ctx.mesh.points[sp] = x;
+        double q = 1;
+        for (const Piece& p : pieces()) q = std::min(q, b.quality(p.type, p.nodes.data()));
+        if (q > best) best = q, best_pos = x;
       }
     }
-    if (best < 0)
-      throw GeometryError(w + ": no Steiner point splits the five-vertex wedge into valid cells");
+    // With no valid candidate the wedge stays invalid for the heights stage to resolve.
     b.ctx.mesh.points[sp] = best_pos;
-    pieces(t1, t2, p1, p2);
-    const CellInfo info{1, CellKind::cusp_blend, cls8};
-    b.add(CellType::tet, t1, info, w);
-    b.add(CellType::tet, t2, info, w);
-    b.add(CellType::pyramid, p1, info, w);
-    b.add(CellType::pyramid, p2, info, w);
+    for (const Piece& p : pieces()) b.add(p.type, p.nodes.data(), {1, CellKind::cusp_blend, cls8});
     for (int i = 2; i <= N; ++i) {
-      int pri[6] = {b.vertex(C, i - 1), b.vertex(F[j], i - 1), b.vertex(F[j + 1], i - 1),
-                    b.vertex(C, i),     b.vertex(F[j], i),     b.vertex(F[j + 1], i)};
-      b.add(CellType::prism, pri, {static_cast<std::int16_t>(i), CellKind::cusp_blend, cls8}, w);
+      // The ridge stack's hex with the single end collapsed: a prism.
+      const int u = b.vertex(C, i - 1), w = b.vertex(C, i);
+      const int pj = b.vertex(F[j], i - 1), pk = b.vertex(F[j + 1], i - 1);
+      const int qj = b.vertex(F[j], i), qk = b.vertex(F[j + 1], i);
+      const std::array<int, 6> pri = single == 0 ? std::array<int, 6>{u, pk, pj, w, qk, qj}
+                                                 : std::array<int, 6>{pj, pk, u, qj, qk, w};
+      b.add(CellType::prism, pri.data(), {static_cast<std::int16_t>(i), CellKind::cusp_blend, cls8});
     }
   }
 }

@@ -1,6 +1,6 @@
 // prismesh — stage layers: the growth law; the fans across blended edges and the curves of
 // corner cavities (by the blend templates); points along every growth curve; N prisms on every
-// wall triangle (ALGORITHM.md Sec. 3-4, paper Fig. 4 lines 16-17); one hole point per shell.
+// wall triangle (ALGORITHM.md Sec. 3-4, paper Fig. 4 lines 16-17).
 #include <cstdio>
 #include <sstream>
 
@@ -8,6 +8,7 @@
 #include "core/stage.h"
 #include "plugins/blend/fans.h"
 #include "plugins/layers/growth_params.h"
+#include "plugins/layers/layer_mesh.h"
 
 namespace prismesh {
 namespace {
@@ -43,57 +44,8 @@ class Layers : public Stage {
     auto cls = OpenMesh::getProperty<OpenMesh::VertexHandle, NodeClass>(m, prop::node_class);
     for (auto v : m.vertices())
       if (set[v].curves.size() >= 3) ctx.templates.of(cls[v])->cavity_curves(ctx, v);
-    for (int j = 0; j < C.size(); ++j) C.points[j] = law.n;
-    const long nv = C.assign_vertex_ids(static_cast<long>(m.n_vertices()));
-    VolumeMesh& M = ctx.mesh;
-    M = VolumeMesh();
-    M.points.resize(nv);
-    for (auto v : m.vertices()) M.points[v.idx()] = point(m, v);
-    std::vector<double> h(law.n + 1);
-    for (int i = 0; i <= law.n; ++i) h[i] = law.height(i);
-    for (int j = 0; j < C.size(); ++j) {
-      const Vec3 base = M.points[C.base[j]];
-      for (int i = 1; i <= C.points[j]; ++i)
-        M.points[C.vertex(j, i)] = base + C.direction[j] * (h[i] * C.scale[j]);
-    }
-
-    auto corner = OpenMesh::getProperty<OpenMesh::HalfedgeHandle, int>(m, prop::corner_curve);
-    auto patch = OpenMesh::getProperty<OpenMesh::FaceHandle, int>(m, prop::patch);
-    auto shell = OpenMesh::getProperty<OpenMesh::FaceHandle, int>(m, prop::shell);
-    M.prisms.reserve(m.n_faces() * law.n);
-    std::vector<int> hole_face(ctx.shell_count, -1);
-    for (auto f : m.faces()) {
-      int c[3], k = 0;
-      for (auto hh : m.fh_range(f)) c[k++] = corner[hh];  // curve at each halfedge's target
-      for (int i = 1; i <= law.n; ++i) {
-        int v[6];
-        for (int a = 0; a < 3; ++a) {
-          v[a] = static_cast<int>(C.vertex(c[a], i - 1));
-          v[a + 3] = static_cast<int>(C.vertex(c[a], i));
-        }
-        if (!(min_corner_det(M.points, CellType::prism, v) > 0)) {
-          std::ostringstream s;
-          s << "layer-" << i << " prism on wall triangle " << f.idx() << " near "
-            << to_string(M.points[v[0]]) << " is inverted (growth directions not visible)";
-          throw GeometryError(s.str());
-        }
-        M.add(CellType::prism, v, CellInfo{static_cast<std::int16_t>(i), CellKind::layer, -1});
-      }
-      M.tris.push_back({static_cast<int>(C.vertex(c[0], 0)), static_cast<int>(C.vertex(c[1], 0)),
-                        static_cast<int>(C.vertex(c[2], 0))});
-      M.tri_tags.push_back(patch[f] + 1);
-      if (hole_face[shell[f]] < 0) hole_face[shell[f]] = static_cast<int>(M.prisms.size() - law.n);
-    }
-    M.tags.clear();
-    for (size_t p = 0; p < ctx.patch_names.size(); ++p)
-      M.tags.push_back({static_cast<int>(p) + 1, ctx.patch_names[p], BoundaryKind::wall});
-    // One hole point per shell: the centroid of a first-layer prism lies inside its envelope.
-    ctx.holes.clear();
-    for (int pi : hole_face) {
-      Vec3 c = Vec3::Zero();
-      for (int v : M.prisms[pi]) c += M.points[v];
-      ctx.holes.push_back(c / 6);
-    }
+    place_points(ctx);
+    face_prisms(ctx);
     Json& r = ctx.report["layers"];
     r["h1"] = Json(law.h1);
     r["r"] = Json(law.r);
@@ -108,7 +60,8 @@ class Layers : public Stage {
     Json& seg = fj["chains_by_segments"];
     seg = Json::object();
     for (const auto& [k, n] : fans.chains_by_segments) seg[std::to_string(k)] = Json(n);
-    ctx.out() << "      " << M.prisms.size() << " prisms, " << C.size() << " curves, " << nv
+    ctx.out() << "      " << ctx.mesh.prisms.size() << " prisms, " << C.size() << " curves, "
+              << ctx.mesh.points.size()
               << " vertices; " << fans.blended_edges << " blended edges in " << fans.chains
               << " chains, " << fans.fan_curves << " fan curves\n";
   }

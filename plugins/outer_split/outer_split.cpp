@@ -4,25 +4,12 @@
 // exposed quad, so its other faces keep matching their neighbours (ALGORITHM.md Sec. 7, and the
 // general mechanism of Sec. 9). Then the envelope, the exposed faces that are not wall, goes to
 // the fill.
-#include <algorithm>
-
 #include "core/errors.h"
 #include "core/stage.h"
-#include "plugins/blend/builder.h"
+#include "plugins/outer_split/split_outer.h"
 
 namespace prismesh {
 namespace {
-
-struct Face {
-  std::array<int, 4> key;  // sorted, -1 padded first for triangles
-  int type, cell, local;
-};
-
-std::array<int, 4> key_of(std::array<int, 4> c, int n) {
-  std::sort(c.begin(), c.begin() + n);
-  if (n == 3) c = {-1, c[0], c[1], c[2]};
-  return c;
-}
 
 class OuterSplit : public Stage {
  public:
@@ -31,7 +18,6 @@ class OuterSplit : public Stage {
   std::vector<std::string> provides() const override { return {"envelope"}; }
 
   void run(Context& ctx) override {
-    VolumeMesh& M = ctx.mesh;
     {
       auto fan = OpenMesh::getProperty<OpenMesh::EdgeHandle, EdgeFan>(ctx.surface, prop::edge_fan);
       long blended = 0;
@@ -40,119 +26,11 @@ class OuterSplit : public Stage {
         throw GeometryError(std::to_string(blended) +
                             " edges need blend elements but the pipeline has no 'blends' stage");
     }
-    auto exposed = exposed_faces(M);
-    // Cells with an exposed quad.
-    std::vector<std::pair<int, int>> split;  // (type, cell)
-    for (const Face& f : exposed)
-      if (f.key[0] >= 0) split.push_back({f.type, f.cell});
-    std::sort(split.begin(), split.end());
-    split.erase(std::unique(split.begin(), split.end()), split.end());
-    std::vector<std::array<int, 4>> exposed_quads;
-    for (const Face& f : exposed)
-      if (f.key[0] >= 0) exposed_quads.push_back(f.key);
-    std::sort(exposed_quads.begin(), exposed_quads.end());
-
-    BlendBuilder b(ctx);
-    std::array<std::vector<char>, cell_type_count> removed;
-    for (int t = 0; t < cell_type_count; ++t) removed[t].assign(M.count(static_cast<CellType>(t)), 0);
-    std::vector<std::pair<CellType, std::vector<int>>> pieces;
-    std::vector<CellInfo> piece_info;
-    for (const auto& [t, c] : split) {
-      const CellType ct = static_cast<CellType>(t);
-      const int* v = M.cell(ct, c);
-      const int nn = cell_nodes(ct);
-      std::vector<int> nodes(v, v + nn);
-      CellInfo info = M.info[t][c];
-      Vec3 centre = Vec3::Zero();
-      for (int k : nodes) centre += M.points[k];
-      const int s = b.add_point(centre / nn);
-      info.kind = CellKind::outer_split;
-      for (const auto& f : faces(ct)) {
-        const int n = f[3] < 0 ? 3 : 4;
-        std::array<int, 4> cyc = {nodes[f[0]], nodes[f[1]], nodes[f[2]], n == 4 ? nodes[f[3]] : -1};
-        if (n == 3) {
-          pieces.push_back({CellType::tet, {cyc[0], cyc[1], cyc[2], s}});
-        } else if (!std::binary_search(exposed_quads.begin(), exposed_quads.end(), key_of(cyc, 4))) {
-          pieces.push_back({CellType::pyramid, {cyc[0], cyc[1], cyc[2], cyc[3], s}});
-        } else {
-          // Split the exposed quad on its shorter diagonal.
-          const bool d02 = (M.points[cyc[0]] - M.points[cyc[2]]).norm() <=
-                           (M.points[cyc[1]] - M.points[cyc[3]]).norm();
-          const int r = d02 ? 0 : 1;
-          pieces.push_back({CellType::tet, {cyc[r], cyc[r + 1], cyc[(r + 2) % 4], s}});
-          pieces.push_back({CellType::tet, {cyc[r], cyc[(r + 2) % 4], cyc[(r + 3) % 4], s}});
-        }
-        piece_info.resize(pieces.size(), info);
-      }
-      removed[t][c] = 1;
-    }
-    // Drop the split cells (order kept), then add their pieces.
-    auto compact = [&](auto& cells, int t) {
-      size_t w = 0;
-      for (size_t i = 0; i < cells.size(); ++i)
-        if (!removed[t][i]) cells[w] = cells[i], M.info[t][w] = M.info[t][i], ++w;
-      cells.resize(w);
-      M.info[t].resize(w);
-    };
-    compact(M.tets, 0);
-    compact(M.pyramids, 1);
-    compact(M.prisms, 2);
-    compact(M.hexes, 3);
-    for (size_t i = 0; i < pieces.size(); ++i)
-      b.add(pieces[i].first, pieces[i].second.data(), piece_info[i], "split of an outer-layer cell");
-
-    // The envelope: exposed faces that are not wall faces.
-    std::vector<std::array<int, 4>> wall;
-    for (const auto& t : M.tris) wall.push_back(key_of({t[0], t[1], t[2], -1}, 3));
-    std::sort(wall.begin(), wall.end());
-    ctx.envelope.clear();
-    long quads_left = 0;
-    for (const Face& f : exposed_faces(M)) {
-      if (f.key[0] >= 0) {
-        ++quads_left;
-        continue;
-      }
-      if (std::binary_search(wall.begin(), wall.end(), f.key)) continue;
-      const int* v = M.cell(static_cast<CellType>(f.type), f.cell);
-      const auto& lf = faces(static_cast<CellType>(f.type))[f.local];
-      ctx.envelope.push_back({v[lf[0]], v[lf[1]], v[lf[2]]});
-    }
-    if (quads_left) throw GeometryError(std::to_string(quads_left) + " exposed quads remain after the split");
-    ctx.report["outer_split"]["cells_split"] = Json(static_cast<long>(split.size()));
-    ctx.report["outer_split"]["envelope_triangles"] = Json(static_cast<long>(ctx.envelope.size()));
-    ctx.out() << "      " << split.size() << " outer cells split; envelope of "
-              << ctx.envelope.size() << " triangles\n";
-  }
-
- private:
-  // Faces used by exactly one cell, in a deterministic order.
-  static std::vector<Face> exposed_faces(const VolumeMesh& M) {
-    std::vector<Face> all;
-    for (int t = 0; t < cell_type_count; ++t) {
-      const CellType ct = static_cast<CellType>(t);
-      for (size_t c = 0; c < M.count(ct); ++c) {
-        const int* v = M.cell(ct, c);
-        const auto& fs = faces(ct);
-        for (size_t l = 0; l < fs.size(); ++l) {
-          const int n = fs[l][3] < 0 ? 3 : 4;
-          std::array<int, 4> cyc = {v[fs[l][0]], v[fs[l][1]], v[fs[l][2]], n == 4 ? v[fs[l][3]] : -1};
-          all.push_back({key_of(cyc, n), t, static_cast<int>(c), static_cast<int>(l)});
-        }
-      }
-    }
-    std::sort(all.begin(), all.end(), [](const Face& a, const Face& b) {
-      return a.key != b.key ? a.key < b.key : std::tie(a.type, a.cell) < std::tie(b.type, b.cell);
-    });
-    std::vector<Face> out;
-    for (size_t i = 0; i < all.size();) {
-      size_t j = i;
-      while (j < all.size() && all[j].key == all[i].key) ++j;
-      if (j - i == 1) out.push_back(all[i]);
-      else if (j - i > 2)
-        throw GeometryError("a layer face is shared by " + std::to_string(j - i) + " cells");
-      i = j;
-    }
-    return out;
+    SplitCounts n = split_outer(ctx);
+    ctx.report["outer_split"]["cells_split"] = Json(n.cells_split);
+    ctx.report["outer_split"]["envelope_triangles"] = Json(n.envelope);
+    ctx.out() << "      " << n.cells_split << " outer cells split; envelope of " << n.envelope
+              << " triangles\n";
   }
 };
 

@@ -1,6 +1,6 @@
 // prismesh — template wedge (convex cusp, convex-concave ridge, mostly concave corner): a node
-// with one convex ridge keeps one normal when it is visible from all its faces; otherwise its
-// faces split into two groups at the ridge and at the non-concave edge with the largest convex
+// with one convex ridge keeps one normal when it is visible from all its faces (the mostly
+// concave corner always splits); otherwise its faces split into two groups at the ridge and at the non-concave edge with the largest convex
 // turn (ALGORITHM.md Sec. 3, paper Sec. II-D-2). Where its one curve meets the fan of the ridge
 // neighbour, the five-vertex wedge of layer 1 is split into 2 tets + 2 pyramids, prisms above
 // (Sec. II-C, Fig. 8).
@@ -12,13 +12,16 @@ namespace {
 
 class WedgeCusp : public SingleCurveTemplate {
  public:
-  explicit WedgeCusp(bool smoothed = false) : smoothed_(smoothed) {}
+  explicit WedgeCusp(bool smoothed = false, bool always_split = false)
+      : smoothed_(smoothed), always_split_(always_split) {}
   bool smoothed() const override { return smoothed_; }
   NodeGroups groups(const SurfaceMesh& m, const NodeStar& s, const NormalOptions& o) const override {
-    try {
-      return one_group(m, s, o);
-    } catch (const GeometryError&) {
-      // Not visible: the second dividing edge.
+    if (!always_split_) {
+      try {
+        return one_group(m, s, o);
+      } catch (const GeometryError&) {
+        // Not visible: split at a second dividing edge.
+      }
     }
     auto kind = OpenMesh::getProperty<OpenMesh::EdgeHandle, EdgeKind>(const_cast<SurfaceMesh&>(m),
                                                                        prop::edge_kind);
@@ -37,12 +40,19 @@ class WedgeCusp : public SingleCurveTemplate {
   }
 
  private:
-  bool smoothed_;
+  bool smoothed_, always_split_;
 };
 
 class SmoothedWedgeCusp : public WedgeCusp {
  public:
   SmoothedWedgeCusp() : WedgeCusp(true) {}
+};
+
+// The mostly concave corner always takes two normals (Sec. II-D-2): one averaged over faces on
+// both sides of its concave ridges shears the layers of the walls meeting there.
+class SplitWedgeCusp : public WedgeCusp {
+ public:
+  SplitWedgeCusp() : WedgeCusp(false, true) {}
 };
 
 }  // namespace
@@ -53,7 +63,7 @@ PRISMESH_TEMPLATE(WedgeCusp, NodeClass::convex_cusp, "wedge",
 PRISMESH_TEMPLATE(SmoothedWedgeCusp, NodeClass::convex_concave_ridge, "wedge",
                   "one smoothed normal if visible (else two groups); cusp wedge on the convex ridge",
                   true);
-PRISMESH_TEMPLATE(SmoothedWedgeCusp, NodeClass::mostly_concave_corner, "wedge",
+PRISMESH_TEMPLATE(SplitWedgeCusp, NodeClass::mostly_concave_corner, "wedge",
                   "two groups at the convex ridge and the most convex edge; cusp wedge (Sec. II-D-2)",
                   true);
 

@@ -51,14 +51,16 @@ class CentroidCap : public BlendTemplate {
   void node_elements(BlendBuilder& b, VH v) const override {
     auto caps = OpenMesh::getProperty<OpenMesh::VertexHandle, Cap>(b.m, prop::cap);
     const auto cls8 = static_cast<std::int8_t>(b.node_class(v));
-    const std::string where = "corner cap of node " + std::to_string(v.idx());
+    // The polygon runs in star order, clockwise seen from the fluid, so the cap triangle
+    // (centre, d_k, d_k+1) faces the node: tet (centre, d_k, d_k+1, node) and prisms with their
+    // bottom reversed are the positive orders.
     for (const auto& t : caps[v].triangles) {
-      int tet[4] = {b.vertex(t[0], 0), b.vertex(t[0], 1), b.vertex(t[1], 1), b.vertex(t[2], 1)};
-      b.add(CellType::tet, tet, {1, CellKind::corner_blend, cls8}, where);
+      int tet[4] = {b.vertex(t[0], 1), b.vertex(t[1], 1), b.vertex(t[2], 1), b.vertex(t[0], 0)};
+      b.add(CellType::tet, tet, {1, CellKind::corner_blend, cls8});
       for (int i = 2; i <= b.layers(); ++i) {
-        int pri[6] = {b.vertex(t[0], i - 1), b.vertex(t[1], i - 1), b.vertex(t[2], i - 1),
-                      b.vertex(t[0], i),     b.vertex(t[1], i),     b.vertex(t[2], i)};
-        b.add(CellType::prism, pri, {static_cast<std::int16_t>(i), CellKind::corner_blend, cls8}, where);
+        int pri[6] = {b.vertex(t[0], i - 1), b.vertex(t[2], i - 1), b.vertex(t[1], i - 1),
+                      b.vertex(t[0], i),     b.vertex(t[2], i),     b.vertex(t[1], i)};
+        b.add(CellType::prism, pri, {static_cast<std::int16_t>(i), CellKind::corner_blend, cls8});
       }
     }
   }

@@ -1,0 +1,24 @@
+// prismesh — template shared_fan (dual convex corner, and its non-Lipschitz saddle case): two
+// convex ridges and concave ones. The faces split into two groups at the two convex ridges
+// only, so the node is treated as a convex-convex ridge node: the two ridges are neighbours and
+// share the node's fan; the concave ridges need nothing (paper Sec. II-D-3, Fig. 12, 13).
+#include "plugins/blend/single_curve.h"
+
+namespace prismesh {
+namespace {
+
+class SharedFan : public BlendTemplate {
+ public:
+  NodeGroups groups(const SurfaceMesh& m, const NodeStar& s, const NormalOptions& o) const override {
+    return split_groups(m, s, convex_ridges(m, s), o);
+  }
+};
+
+}  // namespace
+
+PRISMESH_TEMPLATE(SharedFan, NodeClass::dual_convex_corner, "shared_fan",
+                  "two groups at the two convex ridges, which share the node's fan (Fig. 12)", true);
+PRISMESH_TEMPLATE(SharedFan, NodeClass::non_lipschitz, "shared_fan",
+                  "saddle: two groups at the convex ridges sharing one fan (Fig. 13)", true);
+
+}  // namespace prismesh

@@ -1,0 +1,133 @@
+// prismesh — stage heights: every layer cell must be valid. Where one is not (layers thicker
+// than the local geometry allows: sharp tips, concave corners, fronts folding), the total height
+// of the curves of its nodes is reduced and graded into the neighbourhood, keeping N layers, and
+// the layer mesh is rebuilt, until all cells are valid (ALGORITHM.md Sec. 6 local height
+// reduction, Sec. 9). Fails with an error naming the region if a node would drop below the
+// minimum scale.
+#include <cmath>
+#include <cstdio>
+#include <deque>
+#include <sstream>
+
+#include "core/errors.h"
+#include "core/stage.h"
+#include "plugins/blends/emit_blends.h"
+#include "plugins/layers/layer_mesh.h"
+#include "plugins/outer_split/split_outer.h"
+
+namespace prismesh {
+namespace {
+
+class Heights : public Stage {
+ public:
+  explicit Heights(Params& p) {
+    factor_ = p.number("factor", 0.7, "height scale applied to the nodes of an invalid cell per round",
+                       Range{0, 1, true, true});
+    grade_ = p.number("grade", 0.25, "largest scale increase from a node to its neighbour",
+                      Range{0, 1, true, false});
+    min_scale_ = p.number("min_scale", 0.02, "smallest height scale before giving up",
+                          Range{0, 1, true, true});
+    rounds_ = p.integer("rounds", 60, "most reduction rounds", Range{1, 1000});
+  }
+  std::vector<std::string> needs() const override { return {"envelope"}; }
+  std::vector<std::string> provides() const override { return {"heights"}; }
+
+  void run(Context& ctx) override {
+    SurfaceMesh& m = ctx.surface;
+    GrowthCurves& C = ctx.curves;
+    std::vector<double> s(m.n_vertices(), 1.0);
+    for (int j = 0; j < C.size(); ++j) s[C.base[j]] = std::min(s[C.base[j]], C.scale[j]);
+    int round = 0;
+    long reduced_total = 0;
+    for (;; ++round) {
+      std::vector<int> bad = invalid_nodes(ctx);
+      if (bad.empty()) break;
+      if (round == rounds_)
+        throw GeometryError(where(ctx, bad) + ": layer cells still invalid after " +
+                            std::to_string(rounds_) + " height reductions");
+      for (int v : bad) {
+        s[v] *= factor_;
+        if (s[v] < min_scale_)
+          throw GeometryError(where(ctx, bad) + ": layer cells stay invalid even at " +
+                              std::to_string(min_scale_) + " of the layer height");
+      }
+      reduced_total += static_cast<long>(bad.size());
+      grade(m, s);
+      for (int j = 0; j < C.size(); ++j) C.scale[j] = s[C.base[j]];
+      place_points(ctx);
+      face_prisms(ctx);
+      emit_blends(ctx);
+      split_outer(ctx);
+    }
+    double smin = 1;
+    long scaled = 0;
+    for (double x : s) smin = std::min(smin, x), scaled += x < 1;
+    Json& r = ctx.report["heights"];
+    r["rounds"] = Json(round);
+    r["nodes_scaled"] = Json(scaled);
+    r["min_scale"] = Json(smin);
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%d reduction rounds; %ld nodes with reduced height (min scale %.3g)",
+                  round, scaled, smin);
+    ctx.out() << "      " << buf << "\n";
+  }
+
+ private:
+  // Wall nodes under the layer cells that are not valid.
+  static std::vector<int> invalid_nodes(const Context& ctx) {
+    const VolumeMesh& M = ctx.mesh;
+    const GrowthCurves& C = ctx.curves;
+    std::vector<int> base(ctx.layer_points, -1);
+    for (int v = 0; v < static_cast<int>(ctx.surface.n_vertices()); ++v) base[v] = v;
+    for (int j = 0; j < C.size(); ++j)
+      for (int i = 1; i <= C.points[j]; ++i) base[C.vertex(j, i)] = C.base[j];
+    std::vector<char> mark(ctx.surface.n_vertices(), 0);
+    for (int t = 0; t < cell_type_count; ++t) {
+      const CellType ct = static_cast<CellType>(t);
+      for (size_t c = 0; c < M.count(ct); ++c) {
+        const int* v = M.cell(ct, c);
+        if (min_corner_det(M.points, ct, v) > 0) continue;
+        for (int k = 0; k < cell_nodes(ct); ++k)
+          if (v[k] < ctx.layer_points) mark[base[v[k]]] = 1;
+      }
+    }
+    std::vector<int> out;
+    for (size_t v = 0; v < mark.size(); ++v)
+      if (mark[v]) out.push_back(static_cast<int>(v));
+    return out;
+  }
+
+  // s[v] <= s[u] + grade for neighbours: a breadth-first relaxation from the reduced nodes.
+  void grade(const SurfaceMesh& m, std::vector<double>& s) const {
+    std::deque<int> q;
+    for (size_t v = 0; v < s.size(); ++v)
+      if (s[v] < 1) q.push_back(static_cast<int>(v));
+    while (!q.empty()) {
+      const int v = q.front();
+      q.pop_front();
+      for (auto u : m.vv_range(m.vertex_handle(v)))
+        if (s[u.idx()] > s[v] + grade_ + 1e-12) {
+          s[u.idx()] = s[v] + grade_;
+          q.push_back(u.idx());
+        }
+    }
+  }
+
+  static std::string where(const Context& ctx, const std::vector<int>& bad) {
+    std::ostringstream o;
+    o << "near node " << bad.front() << " at "
+      << to_string(point(ctx.surface, ctx.surface.vertex_handle(bad.front()))) << " ("
+      << bad.size() << " nodes)";
+    return o.str();
+  }
+
+  double factor_, grade_, min_scale_;
+  int rounds_;
+};
+
+}  // namespace
+
+PRISMESH_STAGE(Heights, "heights",
+               "reduce and grade the local layer height until every layer cell is valid (N kept)");
+
+}  // namespace prismesh

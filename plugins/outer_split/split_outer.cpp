@@ -1,0 +1,144 @@
+// prismesh — splitting layer cells with exposed quads, and the envelope.
+#include "plugins/outer_split/split_outer.h"
+
+#include <algorithm>
+
+#include "core/errors.h"
+#include "plugins/blend/builder.h"
+
+namespace prismesh {
+namespace {
+
+struct Face {
+  std::array<int, 4> key;  // sorted, -1 padded first for triangles
+  int type, cell, local;
+};
+
+std::array<int, 4> key_of(std::array<int, 4> c, int n) {
+  std::sort(c.begin(), c.begin() + n);
+  if (n == 3) c = {-1, c[0], c[1], c[2]};
+  return c;
+}
+
+// Faces used by exactly one cell, in a deterministic order.
+std::vector<Face> exposed_faces(const VolumeMesh& M) {
+  std::vector<Face> all;
+  for (int t = 0; t < cell_type_count; ++t) {
+  const CellType ct = static_cast<CellType>(t);
+  for (size_t c = 0; c < M.count(ct); ++c) {
+    const int* v = M.cell(ct, c);
+    const auto& fs = faces(ct);
+    for (size_t l = 0; l < fs.size(); ++l) {
+      const int n = fs[l][3] < 0 ? 3 : 4;
+      std::array<int, 4> cyc = {v[fs[l][0]], v[fs[l][1]], v[fs[l][2]], n == 4 ? v[fs[l][3]] : -1};
+      all.push_back({key_of(cyc, n), t, static_cast<int>(c), static_cast<int>(l)});
+    }
+  }
+  }
+  std::sort(all.begin(), all.end(), [](const Face& a, const Face& b) {
+  return a.key != b.key ? a.key < b.key : std::tie(a.type, a.cell) < std::tie(b.type, b.cell);
+  });
+  std::vector<Face> out;
+  for (size_t i = 0; i < all.size();) {
+  size_t j = i;
+  while (j < all.size() && all[j].key == all[i].key) ++j;
+  if (j - i == 1) out.push_back(all[i]);
+  else if (j - i > 2)
+    throw GeometryError("a layer face is shared by " + std::to_string(j - i) + " cells");
+  i = j;
+  }
+  return out;
+}
+
+}  // namespace
+
+SplitCounts split_outer(Context& ctx) {
+  VolumeMesh& M = ctx.mesh;
+  SplitCounts counts;
+  // One hole point per shell: the centroid of a first-layer wall prism lies inside its envelope.
+  {
+  auto shell = OpenMesh::getProperty<OpenMesh::FaceHandle, int>(ctx.surface, prop::shell);
+  std::vector<int> first(ctx.shell_count, -1);
+  for (auto f : ctx.surface.faces())
+    if (first[shell[f]] < 0) first[shell[f]] = f.idx();
+  ctx.holes.clear();
+  for (int f : first) {
+    Vec3 c = Vec3::Zero();
+    for (int v : M.prisms[static_cast<size_t>(f) * ctx.law.n]) c += M.points[v];
+    ctx.holes.push_back(c / 6);
+  }
+  }
+  auto exposed = exposed_faces(M);
+  // Cells with an exposed quad.
+  std::vector<std::pair<int, int>> split;  // (type, cell)
+  for (const Face& f : exposed)
+    if (f.key[0] >= 0) split.push_back({f.type, f.cell});
+  std::sort(split.begin(), split.end());
+  split.erase(std::unique(split.begin(), split.end()), split.end());
+  std::vector<std::array<int, 4>> exposed_quads;
+  for (const Face& f : exposed)
+    if (f.key[0] >= 0) exposed_quads.push_back(f.key);
+  std::sort(exposed_quads.begin(), exposed_quads.end());
+
+  BlendBuilder b(ctx);
+  std::array<std::vector<char>, cell_type_count> removed;
+  for (int t = 0; t < cell_type_count; ++t) removed[t].assign(M.count(static_cast<CellType>(t)), 0);
+  std::vector<std::pair<CellType, std::vector<int>>> pieces;
+  std::vector<CellInfo> piece_info;
+  for (const auto& [t, c] : split) {
+    const CellType ct = static_cast<CellType>(t);
+    const int* v = M.cell(ct, c);
+    const int nn = cell_nodes(ct);
+    std::vector<int> nodes(v, v + nn);
+    CellInfo info = M.info[t][c];
+    Vec3 centre = Vec3::Zero();
+    for (int k : nodes) centre += M.points[k];
+    const int s = b.add_point(centre / nn);
+    info.kind = CellKind::outer_split;
+    auto exposed_quad = [&](const std::array<int, 4>& q) {
+    return std::binary_search(exposed_quads.begin(), exposed_quads.end(), key_of(q, 4));
+  };
+  for (const Piece& p : pieces_around(ct, nodes.data(), s, exposed_quad, M.points)) {
+    pieces.push_back({p.type, std::vector<int>(p.nodes.begin(), p.nodes.begin() + cell_nodes(p.type))});
+    piece_info.push_back(info);
+  }
+  removed[t][c] = 1;
+  }
+  // Drop the split cells (order kept), then add their pieces.
+  auto compact = [&](auto& cells, int t) {
+    size_t w = 0;
+    for (size_t i = 0; i < cells.size(); ++i)
+      if (!removed[t][i]) cells[w] = cells[i], M.info[t][w] = M.info[t][i], ++w;
+    cells.resize(w);
+    M.info[t].resize(w);
+  };
+  compact(M.tets, 0);
+  compact(M.pyramids, 1);
+  compact(M.prisms, 2);
+  compact(M.hexes, 3);
+  for (size_t i = 0; i < pieces.size(); ++i)
+    b.add(pieces[i].first, pieces[i].second.data(), piece_info[i]);
+
+  // The envelope: exposed faces that are not wall faces.
+  std::vector<std::array<int, 4>> wall;
+  for (const auto& t : M.tris) wall.push_back(key_of({t[0], t[1], t[2], -1}, 3));
+  std::sort(wall.begin(), wall.end());
+  ctx.envelope.clear();
+  long quads_left = 0;
+  for (const Face& f : exposed_faces(M)) {
+    if (f.key[0] >= 0) {
+      ++quads_left;
+      continue;
+    }
+    if (std::binary_search(wall.begin(), wall.end(), f.key)) continue;
+    const int* v = M.cell(static_cast<CellType>(f.type), f.cell);
+    const auto& lf = faces(static_cast<CellType>(f.type))[f.local];
+    ctx.envelope.push_back({v[lf[0]], v[lf[1]], v[lf[2]]});
+  }
+  if (quads_left) throw GeometryError(std::to_string(quads_left) + " exposed quads remain after the split");
+  counts.cells_split = static_cast<long>(split.size());
+  counts.envelope = static_cast<long>(ctx.envelope.size());
+  return counts;
+}
+
+}  // namespace prismesh
