@@ -13,14 +13,14 @@ namespace prismesh {
 
 // The pieces of a cell (given in its positive order; repeated vertices collapse its faces)
 // around an inner Steiner point s: a tet on each triangular face, a pyramid on each quad, or two
-// tets on a quad for which split_quad(quad) is true (it then faces the fill).
+// tets on a quad that split(quad) says to split: it returns a vertex of the diagonal to split
+// along, or -1 to keep the quad.
 struct Piece {
   CellType type;
   std::array<int, 5> nodes;
 };
-std::vector<Piece> pieces_around(CellType t, const int* nodes, int s,
-                                 const std::function<bool(const std::array<int, 4>&)>& split_quad,
-                                 const std::vector<Vec3>& points);
+using QuadSplit = std::function<int(const std::array<int, 4>&)>;
+std::vector<Piece> pieces_around(CellType t, const int* nodes, int s, const QuadSplit& split);
 
 class BlendBuilder {
  public:
@@ -36,11 +36,19 @@ class BlendBuilder {
   double quality(CellType t, const int* nodes) const;  // min scaled Jacobian
   void add(CellType t, const int* nodes, CellInfo info) { ctx.mesh.add(t, nodes, info); }
   const EdgeFan& fan(EH e) const { return fan_[e]; }
+  // Marks the layer-1 wall prism of face f to be split so its side quad on the wall edge
+  // (corner, other) faces its neighbour as two triangles through `corner` (cusp stacks).
+  void split_wall_prism(FH f, int corner, int other) {
+    wall_splits_.push_back({f.idx(), {corner, other}});
+  }
+  // Carries out the marked splits (Steiner point at each prism's centroid).
+  void finish();
   NodeClass node_class(VH v) const { return cls_[v]; }
 
  private:
   OpenMesh::EProp<EdgeFan> fan_;
   OpenMesh::VProp<NodeClass> cls_;
+  std::vector<std::pair<int, std::array<int, 2>>> wall_splits_;
 };
 
 }  // namespace prismesh

@@ -52,42 +52,24 @@ void cusp_stack(BlendBuilder& b, EH e) {
   const auto cls8 = static_cast<std::int8_t>(b.node_class(cnode));
   const int C = f.seq[single][0];
   const int N = b.layers();
+  b.split_wall_prism(b.m.face_handle(h), b.vertex(C, 0), b.vertex(F[0], 0));
+  b.split_wall_prism(b.m.face_handle(b.m.halfedge_handle(e, 1)), b.vertex(C, 0), b.vertex(F[0], 0));
   for (size_t j = 0; j + 1 < F.size(); ++j) {
     // Layer 1 is the ridge stack's prism with one end collapsed to the single curve: the
-    // five-vertex wedge (c, c1, b, bj, bk) with triangles (b, bj, bk), (c1, bj, bk) and quads
-    // (c, b, bj, c1), (c, b, bk, c1), Fig. 8.
+    // five-vertex wedge (c, c1, b, bj, bk) of Fig. 8. The paper splits it at a Steiner point
+    // into 2 tets + 2 pyramids, but its two quads (c, b, bj, c1) and (c, b, bk, c1) meet at c
+    // along both edges, so the wedge has no solid angle at c and one of those pyramids is always
+    // inverted at c by the corner test. Here the quads are split through c instead, into the
+    // tets (c, b, bj, bk) and (c, bj, bk, c1); the wall prisms on either side of the edge then
+    // split their side quad the same way (BlendBuilder::finish).
     const int c = b.vertex(C, 0), c1 = b.vertex(C, 1), bb = b.vertex(F[j], 0);
     const int bj = b.vertex(F[j], 1), bk = b.vertex(F[j + 1], 1);
-    const std::array<int, 6> wedge = single == 0 ? std::array<int, 6>{c, c1, c1, bb, bj, bk}
-                                                 : std::array<int, 6>{bb, bj, bk, c, c1, c1};
-    const Vec3 mid = 0.5 * (b.p(bj) + b.p(bk));
-    const Vec3 centroid = (b.p(c) + b.p(c1) + b.p(bb) + b.p(bj) + b.p(bk)) / 5;
-    // The Steiner point goes just inside, near the midpoint of the triangles' shared edge, along
-    // their mean inward normal (Sec. II-C): not at the centroid, so the two pyramids, whose bases
-    // share three vertices, keep volume. Of a few such points the one whose worst piece is best
-    // is taken.
-    Vec3 n1 = triangle_normal(b.p(bb), b.p(bj), b.p(bk)).normalized();
-    Vec3 n2 = triangle_normal(b.p(c1), b.p(bj), b.p(bk)).normalized();
-    if (n1.dot(centroid - mid) < 0) n1 = -n1;
-    if (n2.dot(centroid - mid) < 0) n2 = -n2;
-    Vec3 inward = (n1 + n2).normalized();
-    if (!finite(inward)) inward = (centroid - mid).normalized();
-    const double reach = (centroid - mid).norm();
-    const int sp = b.add_point(mid);
-    auto pieces = [&] { return pieces_around(CellType::prism, wedge.data(), sp, nullptr, b.ctx.mesh.points); };
-    double best = -1;
-    Vec3 best_pos = mid + 0.25 * reach * inward;
-    for (double t : {0.25, 0.4, 0.15, 0.6, 0.08, 0.8}) {
-      for (const Vec3& x : {Vec3(mid + t * reach * inward), Vec3(mid + t * (centroid - mid))}) {
-        b.ctx.mesh.points[sp] = x;
-        double q = 1;
-        for (const Piece& p : pieces()) q = std::min(q, b.quality(p.type, p.nodes.data()));
-        if (q > best) best = q, best_pos = x;
-      }
-    }
-    // With no valid candidate the wedge stays invalid for the heights stage to resolve.
-    b.ctx.mesh.points[sp] = best_pos;
-    for (const Piece& p : pieces()) b.add(p.type, p.nodes.data(), {1, CellKind::cusp_blend, cls8});
+    const std::array<int, 4> t1 = single == 0 ? std::array<int, 4>{bb, bk, bj, c}
+                                              : std::array<int, 4>{bb, bj, bk, c};
+    const std::array<int, 4> t2 = single == 0 ? std::array<int, 4>{c1, bj, bk, c}
+                                              : std::array<int, 4>{bj, c1, bk, c};
+    b.add(CellType::tet, t1.data(), {1, CellKind::cusp_blend, cls8});
+    b.add(CellType::tet, t2.data(), {1, CellKind::cusp_blend, cls8});
     for (int i = 2; i <= N; ++i) {
       // The ridge stack's hex with the single end collapsed: a prism.
       const int u = b.vertex(C, i - 1), w = b.vertex(C, i);

@@ -29,6 +29,7 @@ BlendCounts emit_blends(Context& ctx) {
       ctx.templates.of(b.node_class(v))->node_elements(b, v);
       ++n.corners;
     }
+  b.finish();
   n.cells = static_cast<long>(ctx.mesh.cell_count() - before);
   return n;
 }

@@ -73,8 +73,8 @@ class Heights : public Stage {
   }
 
  private:
-  // Wall nodes under the layer cells that are not valid.
-  static std::vector<int> invalid_nodes(const Context& ctx) {
+  // Wall nodes under the layer cells that are not valid; `first` describes one such cell.
+  static std::vector<int> invalid_nodes(const Context& ctx, std::string* first = nullptr) {
     const VolumeMesh& M = ctx.mesh;
     const GrowthCurves& C = ctx.curves;
     std::vector<int> base(ctx.layer_points, -1);
@@ -87,6 +87,12 @@ class Heights : public Stage {
       for (size_t c = 0; c < M.count(ct); ++c) {
         const int* v = M.cell(ct, c);
         if (min_corner_det(M.points, ct, v) > 0) continue;
+        if (first && first->empty()) {
+          const CellInfo& i = M.info[t][c];
+          *first = std::string("first: ") + name(i.kind) + " " + name(ct) + " in layer " +
+                   std::to_string(i.layer) +
+                   (i.node_class >= 0 ? std::string(" of a ") + name(static_cast<NodeClass>(i.node_class)) : "");
+        }
         for (int k = 0; k < cell_nodes(ct); ++k)
           if (v[k] < ctx.layer_points) mark[base[v[k]]] = 1;
       }
@@ -115,9 +121,11 @@ class Heights : public Stage {
 
   static std::string where(const Context& ctx, const std::vector<int>& bad) {
     std::ostringstream o;
+    std::string first;
+    invalid_nodes(ctx, &first);
     o << "near node " << bad.front() << " at "
       << to_string(point(ctx.surface, ctx.surface.vertex_handle(bad.front()))) << " ("
-      << bad.size() << " nodes)";
+      << bad.size() << " nodes; " << first << ")";
     return o.str();
   }
 

@@ -84,6 +84,17 @@ SplitCounts split_outer(Context& ctx) {
   std::array<std::vector<char>, cell_type_count> removed;
   for (int t = 0; t < cell_type_count; ++t) removed[t].assign(M.count(static_cast<CellType>(t)), 0);
   std::vector<std::pair<CellType, std::vector<int>>> pieces;
+  Vec3 best_s = Vec3::Zero();
+  // The exposed quads among a cell's faces.
+  auto exposed_quads_of = [&](CellType ct, const int* v) {
+    std::vector<std::array<int, 4>> out;
+    for (const auto& f : faces(ct)) {
+      if (f[3] < 0) continue;
+      std::array<int, 4> q = {v[f[0]], v[f[1]], v[f[2]], v[f[3]]};
+      if (std::binary_search(exposed_quads.begin(), exposed_quads.end(), key_of(q, 4))) out.push_back(q);
+    }
+    return out;
+  };
   std::vector<CellInfo> piece_info;
   for (const auto& [t, c] : split) {
     const CellType ct = static_cast<CellType>(t);
@@ -95,13 +106,36 @@ SplitCounts split_outer(Context& ctx) {
     for (int k : nodes) centre += M.points[k];
     const int s = b.add_point(centre / nn);
     info.kind = CellKind::outer_split;
-    auto exposed_quad = [&](const std::array<int, 4>& q) {
-    return std::binary_search(exposed_quads.begin(), exposed_quads.end(), key_of(q, 4));
-  };
-  for (const Piece& p : pieces_around(ct, nodes.data(), s, exposed_quad, M.points)) {
-    pieces.push_back({p.type, std::vector<int>(p.nodes.begin(), p.nodes.begin() + cell_nodes(p.type))});
-    piece_info.push_back(info);
-  }
+    // The centroid (paper Sec. II-F) and the shorter diagonal of the exposed quad, unless a
+    // twisted outer cell needs the other diagonal or the point moved away from the exposed face:
+    // of these candidates the one whose worst piece is best is taken.
+    Vec3 outer = Vec3::Zero();
+    int n_outer = 0;
+    for (const auto& q : exposed_quads_of(ct, nodes.data()))
+      for (int v : q) outer += M.points[v], ++n_outer;
+    outer /= std::max(n_outer, 1);
+    const Vec3 mid = centre / nn;
+    std::vector<Piece> best_pieces;
+    double best = -1e300;
+    for (int longer = 0; longer < 2; ++longer) {
+      auto exposed_quad = [&](const std::array<int, 4>& q) {
+        if (!std::binary_search(exposed_quads.begin(), exposed_quads.end(), key_of(q, 4))) return -1;
+        const bool d02 = (M.points[q[0]] - M.points[q[2]]).norm() <= (M.points[q[1]] - M.points[q[3]]).norm();
+        return d02 != (longer == 1) ? q[0] : q[1];
+      };
+      for (double t : {0.0, 0.3, 0.6}) {
+        M.points[s] = mid + t * (mid - outer);
+        auto ps = pieces_around(ct, nodes.data(), s, exposed_quad);
+        double q = 1e300;
+        for (const Piece& p : ps) q = std::min(q, b.valid(p.type, p.nodes.data()) ? b.quality(p.type, p.nodes.data()) : -1.0);
+        if (q > best + 1e-12) best = q, best_pieces = ps, best_s = M.points[s];
+      }
+    }
+    M.points[s] = best_s;
+    for (const Piece& p : best_pieces) {
+      pieces.push_back({p.type, std::vector<int>(p.nodes.begin(), p.nodes.begin() + cell_nodes(p.type))});
+      piece_info.push_back(info);
+    }
   removed[t][c] = 1;
   }
   // Drop the split cells (order kept), then add their pieces.

@@ -1,7 +1,7 @@
 // prismesh — template wedge (convex cusp, convex-concave ridge, mostly concave corner): a node
 // with one convex ridge keeps one normal when it is visible from all its faces (the mostly
 // concave corner always splits); otherwise its faces split into two groups at the ridge and at the non-concave edge with the largest convex
-// turn (ALGORITHM.md Sec. 3, paper Sec. II-D-2). Where its one curve meets the fan of the ridge
+// turn (ALGORITHM.md Sec. 3, paper Sec. II-D-2) whose groups open a gap for the blend. Where its one curve meets the fan of the ridge
 // neighbour, the five-vertex wedge of layer 1 is split into 2 tets + 2 pyramids, prisms above
 // (Sec. II-C, Fig. 8).
 #include "core/errors.h"
@@ -28,11 +28,35 @@ class WedgeCusp : public SingleCurveTemplate {
     auto turn = OpenMesh::getProperty<OpenMesh::EdgeHandle, double>(const_cast<SurfaceMesh&>(m),
                                                                      prop::edge_turn);
     std::vector<bool> d = convex_ridges(m, s);
+    // Of the non-concave edges, the paper takes the most convex. Among near-equal ones (a flat
+    // region has many), the one whose two groups open a gap at both dividing edges is needed:
+    // across edge k from face k to face k+1 the blend has volume only if
+    // (n_k x n_k+1) . (edge direction) > 0 (ALGORITHM.md Sec. 4, the ridge blend's orientation).
     int best = -1;
+    double best_open = -1e300, best_turn = -1e300;
+    const Vec3 x = point(m, s.v);
     for (size_t k = 0; k < s.size(); ++k) {
       EH e = m.edge_handle(s.after[k]);
       if (d[k] || kind[e] == EdgeKind::concave_ridge) continue;
-      if (best < 0 || turn[e] > turn[m.edge_handle(s.after[best])]) best = static_cast<int>(k);
+      std::vector<bool> dk = d;
+      dk[k] = true;
+      NodeGroups g;
+      try {
+        g = split_groups(m, s, dk, o);
+      } catch (const GeometryError&) {
+        continue;
+      }
+      double open = 1e300;
+      for (size_t i = 0; i < s.size(); ++i) {
+        if (!dk[i]) continue;
+        const Vec3 a = g.direction[g.face_group[i]], b = g.direction[g.face_group[(i + 1) % s.size()]];
+        const Vec3 dir = (point(m, m.to_vertex_handle(s.after[i])) - x).normalized();
+        open = std::min(open, a.cross(b).dot(dir));
+      }
+      // Openings within 0.05 count as equal; then the larger convex turn wins.
+      const bool better = open > best_open + 0.05 ||
+                          (open > best_open - 0.05 && turn[e] > best_turn);
+      if (best < 0 || better) best = static_cast<int>(k), best_open = open, best_turn = turn[e];
     }
     if (best < 0) throw GeometryError("no second dividing edge at node " + std::to_string(s.v.idx()));
     d[best] = true;
