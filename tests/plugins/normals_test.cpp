@@ -38,16 +38,16 @@ std::unique_ptr<Stage> normals_stage() {
 }
 }  // namespace
 
-TEST(NormalsStage, SharpConvexFeaturesAreRefusedClearly) {
+TEST(NormalsStage, ClassesWithoutTemplateAreRefusedClearly) {
   Context ctx;
-  ctx.surface = testing::cube(4);
+  ctx.surface = testing::fan(testing::class_fixtures()[10].z);  // a complex corner
   classify_surface(ctx.surface, {});
   auto stage = normals_stage();
   try {
     stage->run(ctx);
-    FAIL() << "cube accepted";
+    FAIL() << "complex corner accepted";
   } catch (const GeometryError& e) {
-    EXPECT_NE(std::string(e.what()).find("sharp convex feature at 44 nodes, not yet supported"),
+    EXPECT_NE(std::string(e.what()).find("no blend template yet for complex_corner (5 nodes); first: node 0 at (0, 0, 0)"),
               std::string::npos)
         << e.what();
   }
