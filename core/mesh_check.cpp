@@ -1,6 +1,8 @@
 // prismesh — volume mesh validator.
 #include "core/mesh_check.h"
 
+#include "core/face_index.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -9,33 +11,12 @@
 namespace prismesh {
 namespace {
 
-struct FaceRec {
-  std::array<int, 4> key;  // sorted vertex ids, -1 last for triangles
-  std::array<int, 4> cycle;
-  long owner;              // cell index (global), or -(i+1) for listed boundary face i
-};
 
 std::array<int, 4> sorted_key(const std::array<int, 4>& c, int n) {
   std::array<int, 4> k = c;
   std::sort(k.begin(), k.begin() + n);
-  if (n == 3) {
-    k[3] = -1;
-    std::rotate(k.begin(), k.begin() + 3, k.end());  // -1 first, so triangles sort together
-  }
+  if (n == 3) k = {-1, k[0], k[1], k[2]};
   return k;
-}
-
-int size_of(const std::array<int, 4>& c) { return c[3] < 0 ? 3 : 4; }
-
-// True when b is a as the same cycle read backwards (the two sides of one shared face).
-bool reversed(const std::array<int, 4>& a, const std::array<int, 4>& b) {
-  int n = size_of(a);
-  for (int s = 0; s < n; ++s) {
-    bool same = true;
-    for (int k = 0; k < n && same; ++k) same = a[k] == b[((s - k) % n + n) % n];
-    if (same) return true;
-  }
-  return false;
 }
 
 std::string cell_name(const VolumeMesh& m, long g) {
@@ -75,7 +56,6 @@ CheckResult check_mesh(const VolumeMesh& m, const CheckOptions& opt) {
   const Vec3 ref = p.empty() ? Vec3::Zero() : Vec3(0.5 * (lo + hi));
 
   // 1. Corner Jacobians; cell volumes by the divergence theorem.
-  std::vector<FaceRec> recs;
   long g = 0;
   double cell_sum = 0;
   for (int t = 0; t < cell_type_count; ++t) {
@@ -95,11 +75,6 @@ CheckResult check_mesh(const VolumeMesh& m, const CheckOptions& opt) {
         r.fail(cell_name(m, g) + " has a non-positive corner volume (scaled Jacobian " +
                std::to_string(sj) + ")");
       cell_sum += cell_volume(p, ct, v, ref);
-      for (const auto& f : faces(ct)) {
-        int n = f[3] < 0 ? 3 : 4;
-        std::array<int, 4> c = {v[f[0]], v[f[1]], v[f[2]], n == 4 ? v[f[3]] : -1};
-        recs.push_back({sorted_key(c, n), c, g});
-      }
     }
   }
   r.cell_volume = cell_sum;
@@ -107,46 +82,44 @@ CheckResult check_mesh(const VolumeMesh& m, const CheckOptions& opt) {
 
   // 2-3. Conformity and boundary: every face is used by one cell and one listed boundary face,
   // or by two cells wound oppositely.
-  const size_t n_cell_faces = recs.size();
-  for (size_t i = 0; i < m.tris.size(); ++i) {
-    std::array<int, 4> c = {m.tris[i][0], m.tris[i][1], m.tris[i][2], -1};
-    recs.push_back({sorted_key(c, 3), c, -static_cast<long>(i) - 1});
-  }
-  for (size_t i = 0; i < m.quads.size(); ++i) {
-    std::array<int, 4> c = m.quads[i];
-    recs.push_back({sorted_key(c, 4), c, -static_cast<long>(m.tris.size() + i) - 1});
-  }
-  (void)n_cell_faces;
-  std::sort(recs.begin(), recs.end(), [](const FaceRec& a, const FaceRec& b) {
-    return a.key != b.key ? a.key < b.key : a.owner > b.owner;
-  });
+  for (const auto& t : m.tris)
+    for (int v : t)
+      if (v < 0 || v >= np) {
+        r.fail("listed boundary triangle has a vertex index out of range");
+        return r;
+      }
+  for (const auto& q : m.quads)
+    for (int v : q)
+      if (v < 0 || v >= np) {
+        r.fail("listed boundary quad has a vertex index out of range");
+        return r;
+      }
   std::vector<std::array<int, 4>> exposed_quads;
   std::vector<std::array<int, 4>> exposed_tri_keys;
   double boundary_sum = 0;
-  for (size_t i = 0; i < recs.size();) {
-    size_t j = i;
-    while (j < recs.size() && recs[j].key == recs[i].key) ++j;
+  FaceIndex index(m, true);
+  index.for_each_group([&](const FaceRec* f, int count) {
     int cells = 0, listed = 0;
-    for (size_t k = i; k < j; ++k) (recs[k].owner >= 0 ? cells : listed)++;
-    const FaceRec& a = recs[i];
+    for (int k = 0; k < count; ++k) (f[k].owner >= 0 ? cells : listed)++;
+    const FaceRec& a = f[0];
     if (cells == 2 && listed == 0) {
       ++r.interior_faces;
-      if (!reversed(recs[i].cycle, recs[i + 1].cycle))
-        r.fail(face_name(a.cycle) + " shared by " + cell_name(m, recs[i].owner) + " and " +
-               cell_name(m, recs[i + 1].owner) + " is not wound oppositely (overlap or twist)");
+      if (!opposite(f[0].cycle, f[1].cycle))
+        r.fail(face_name(a.cycle) + " shared by " + cell_name(m, f[0].owner) + " and " +
+               cell_name(m, f[1].owner) + " is not wound oppositely (overlap or twist)");
     } else if (cells == 1 && listed == 1) {
       ++r.exposed_faces;
-      if (size_of(a.cycle) == 4) exposed_quads.push_back(a.cycle);
-      else exposed_tri_keys.push_back(a.key);
-      const FaceRec& b = recs[i + 1];
-      if (!reversed(a.cycle, b.cycle))
+      if (a.size() == 4) exposed_quads.push_back(a.cycle);
+      else exposed_tri_keys.push_back(sorted_key(a.cycle, 3));
+      const FaceRec& b = f[1];
+      if (!opposite(a.cycle, b.cycle))
         r.fail("boundary " + face_name(b.cycle) + " is not wound into the domain");
-      boundary_sum -= face_volume(p, b.cycle.data(), size_of(b.cycle), ref);
+      boundary_sum -= face_volume(p, b.cycle.data(), b.size(), ref);
     } else if (cells == 1 && listed == 0) {
       r.fail("exposed " + face_name(a.cycle) + " of " + cell_name(m, a.owner) +
              " is not a listed boundary face (boundary not closed)");
-      if (size_of(a.cycle) == 4) exposed_quads.push_back(a.cycle);
-      else exposed_tri_keys.push_back(a.key);
+      if (a.size() == 4) exposed_quads.push_back(a.cycle);
+      else exposed_tri_keys.push_back(sorted_key(a.cycle, 3));
     } else if (cells == 0) {
       r.fail("listed boundary " + face_name(a.cycle) + " belongs to no cell" +
              (listed > 1 ? " and is listed twice" : ""));
@@ -155,8 +128,7 @@ CheckResult check_mesh(const VolumeMesh& m, const CheckOptions& opt) {
     } else {
       r.fail(face_name(a.cycle) + " is used by " + std::to_string(cells) + " cells");
     }
-    i = j;
-  }
+  });
   // An exposed quad against two exposed triangles is the non-conformal interface of Fig. 3.
   std::sort(exposed_tri_keys.begin(), exposed_tri_keys.end());
   for (const auto& q : exposed_quads) {

@@ -4,15 +4,11 @@
 #include <algorithm>
 
 #include "core/errors.h"
+#include "core/face_index.h"
 #include "plugins/blend/builder.h"
 
 namespace prismesh {
 namespace {
-
-struct Face {
-  std::array<int, 4> key;  // sorted, -1 padded first for triangles
-  int type, cell, local;
-};
 
 std::array<int, 4> key_of(std::array<int, 4> c, int n) {
   std::sort(c.begin(), c.begin() + n);
@@ -21,32 +17,12 @@ std::array<int, 4> key_of(std::array<int, 4> c, int n) {
 }
 
 // Faces used by exactly one cell, in a deterministic order.
-std::vector<Face> exposed_faces(const VolumeMesh& M) {
-  std::vector<Face> all;
-  for (int t = 0; t < cell_type_count; ++t) {
-  const CellType ct = static_cast<CellType>(t);
-  for (size_t c = 0; c < M.count(ct); ++c) {
-    const int* v = M.cell(ct, c);
-    const auto& fs = faces(ct);
-    for (size_t l = 0; l < fs.size(); ++l) {
-      const int n = fs[l][3] < 0 ? 3 : 4;
-      std::array<int, 4> cyc = {v[fs[l][0]], v[fs[l][1]], v[fs[l][2]], n == 4 ? v[fs[l][3]] : -1};
-      all.push_back({key_of(cyc, n), t, static_cast<int>(c), static_cast<int>(l)});
-    }
-  }
-  }
-  std::sort(all.begin(), all.end(), [](const Face& a, const Face& b) {
-  return a.key != b.key ? a.key < b.key : std::tie(a.type, a.cell) < std::tie(b.type, b.cell);
+std::vector<FaceRec> exposed_faces(const VolumeMesh& M) {
+  std::vector<FaceRec> out;
+  FaceIndex(M, false).for_each_group([&](const FaceRec* f, int n) {
+    if (n == 1) out.push_back(f[0]);
+    else if (n > 2) throw GeometryError("a layer face is shared by " + std::to_string(n) + " cells");
   });
-  std::vector<Face> out;
-  for (size_t i = 0; i < all.size();) {
-  size_t j = i;
-  while (j < all.size() && all[j].key == all[i].key) ++j;
-  if (j - i == 1) out.push_back(all[i]);
-  else if (j - i > 2)
-    throw GeometryError("a layer face is shared by " + std::to_string(j - i) + " cells");
-  i = j;
-  }
   return out;
 }
 
@@ -71,13 +47,16 @@ SplitCounts split_outer(Context& ctx) {
   auto exposed = exposed_faces(M);
   // Cells with an exposed quad.
   std::vector<std::pair<int, int>> split;  // (type, cell)
-  for (const Face& f : exposed)
-    if (f.key[0] >= 0) split.push_back({f.type, f.cell});
+  for (const FaceRec& f : exposed)
+    if (f.size() == 4) {
+      const auto [t, c] = cell_of(M, f.owner);
+      split.push_back({static_cast<int>(t), static_cast<int>(c)});
+    }
   std::sort(split.begin(), split.end());
   split.erase(std::unique(split.begin(), split.end()), split.end());
   std::vector<std::array<int, 4>> exposed_quads;
-  for (const Face& f : exposed)
-    if (f.key[0] >= 0) exposed_quads.push_back(f.key);
+  for (const FaceRec& f : exposed)
+    if (f.size() == 4) exposed_quads.push_back(key_of(f.cycle, 4));
   std::sort(exposed_quads.begin(), exposed_quads.end());
 
   BlendBuilder b(ctx);
@@ -159,15 +138,13 @@ SplitCounts split_outer(Context& ctx) {
   std::sort(wall.begin(), wall.end());
   ctx.envelope.clear();
   long quads_left = 0;
-  for (const Face& f : exposed_faces(M)) {
-    if (f.key[0] >= 0) {
+  for (const FaceRec& f : exposed_faces(M)) {
+    if (f.size() == 4) {
       ++quads_left;
       continue;
     }
-    if (std::binary_search(wall.begin(), wall.end(), f.key)) continue;
-    const int* v = M.cell(static_cast<CellType>(f.type), f.cell);
-    const auto& lf = faces(static_cast<CellType>(f.type))[f.local];
-    ctx.envelope.push_back({v[lf[0]], v[lf[1]], v[lf[2]]});
+    if (std::binary_search(wall.begin(), wall.end(), key_of(f.cycle, 3))) continue;
+    ctx.envelope.push_back({f.cycle[0], f.cycle[1], f.cycle[2]});
   }
   if (quads_left) throw GeometryError(std::to_string(quads_left) + " exposed quads remain after the split");
   counts.cells_split = static_cast<long>(split.size());

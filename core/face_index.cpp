@@ -1,0 +1,104 @@
+// prismesh — face index.
+#include "core/face_index.h"
+
+#include <algorithm>
+
+namespace prismesh {
+namespace {
+
+template <class Fn>
+void for_each_face(const VolumeMesh& m, bool listed, Fn fn) {
+  long g = 0;
+  for (int t = 0; t < cell_type_count; ++t) {
+    const CellType ct = static_cast<CellType>(t);
+    const auto& fs = faces(ct);
+    for (size_t i = 0; i < m.count(ct); ++i, ++g) {
+      const int* v = m.cell(ct, i);
+      for (const auto& f : fs)
+        fn(std::array<int, 4>{v[f[0]], v[f[1]], v[f[2]], f[3] < 0 ? -1 : v[f[3]]}, g);
+    }
+  }
+  if (!listed) return;
+  long b = 0;
+  for (const auto& t : m.tris) fn(std::array<int, 4>{t[0], t[1], t[2], -1}, -(++b));
+  for (const auto& q : m.quads) fn(q, -(++b));
+}
+
+int smallest(const std::array<int, 4>& c) {
+  return c[3] < 0 ? std::min({c[0], c[1], c[2]}) : std::min({c[0], c[1], c[2], c[3]});
+}
+
+std::array<int, 4> key(const std::array<int, 4>& c) {
+  std::array<int, 4> k = c;
+  const int n = c[3] < 0 ? 3 : 4;
+  std::sort(k.begin(), k.begin() + n);
+  return k;
+}
+
+}  // namespace
+
+FaceIndex::FaceIndex(const VolumeMesh& m, bool listed) {
+  const long np = static_cast<long>(m.points.size());
+  start_.assign(np + 2, 0);
+  long total = 0;
+  for_each_face(m, listed, [&](const std::array<int, 4>& c, long) {
+    const int s = smallest(c);
+    if (s >= 0 && s < np) ++start_[s + 1];
+    ++total;
+  });
+  for (long i = 0; i < np; ++i) start_[i + 1] += start_[i];
+  recs_.resize(start_[np]);
+  std::vector<long> pos(start_.begin(), start_.end() - 1);
+  for_each_face(m, listed, [&](const std::array<int, 4>& c, long owner) {
+    const int s = smallest(c);
+    if (s >= 0 && s < np) recs_[pos[s]++] = {c, owner};
+  });
+  (void)total;
+}
+
+void FaceIndex::for_each_group(const std::function<void(const FaceRec*, int)>& fn) const {
+  std::vector<std::pair<std::array<int, 4>, long>> keyed;
+  std::vector<FaceRec> group;
+  for (size_t b = 0; b + 1 < start_.size(); ++b) {
+    const long lo = start_[b], hi = start_[b + 1];
+    if (lo == hi) continue;
+    keyed.clear();
+    for (long i = lo; i < hi; ++i) keyed.push_back({key(recs_[i].cycle), i});
+    // Same vertex set together; within it cells (owner >= 0) first, in index order.
+    std::sort(keyed.begin(), keyed.end(), [&](const auto& x, const auto& y) {
+      if (x.first != y.first) return x.first < y.first;
+      const long ox = recs_[x.second].owner, oy = recs_[y.second].owner;
+      if ((ox >= 0) != (oy >= 0)) return ox >= 0;
+      return ox >= 0 ? ox < oy : ox > oy;
+    });
+    for (size_t i = 0; i < keyed.size();) {
+      size_t j = i;
+      group.clear();
+      while (j < keyed.size() && keyed[j].first == keyed[i].first) group.push_back(recs_[keyed[j++].second]);
+      fn(group.data(), static_cast<int>(group.size()));
+      i = j;
+    }
+  }
+}
+
+std::pair<CellType, size_t> cell_of(const VolumeMesh& m, long g) {
+  for (int t = 0; t < cell_type_count; ++t) {
+    const long c = static_cast<long>(m.count(static_cast<CellType>(t)));
+    if (g < c) return {static_cast<CellType>(t), static_cast<size_t>(g)};
+    g -= c;
+  }
+  return {CellType::hex, 0};
+}
+
+bool opposite(const std::array<int, 4>& a, const std::array<int, 4>& b) {
+  const int n = a[3] < 0 ? 3 : 4;
+  if ((b[3] < 0 ? 3 : 4) != n) return false;
+  for (int s = 0; s < n; ++s) {
+    bool same = true;
+    for (int k = 0; k < n && same; ++k) same = a[k] == b[((s - k) % n + n) % n];
+    if (same) return true;
+  }
+  return false;
+}
+
+}  // namespace prismesh
