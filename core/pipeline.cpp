@@ -69,9 +69,13 @@ Pipeline Pipeline::parse(const std::string& text, const std::string& file,
       if (r.name != o.stage) continue;
       found = true;
       if (!r.params.IsMap()) r.params = YAML::Node(YAML::NodeType::Map);
-      r.params[o.key] = YAML::Load(o.value.empty() ? "''" : o.value);
-      if (!r.params[o.key].IsScalar() && !r.params[o.key].IsSequence())
-        r.params[o.key] = o.value;
+      YAML::Node v;
+      try {
+        v = YAML::Load(o.value.empty() ? "''" : o.value);
+      } catch (const YAML::Exception&) {
+        v = YAML::Node(o.value);  // not YAML: taken as a plain string
+      }
+      r.params[o.key] = v.IsDefined() && !v.IsNull() ? v : YAML::Node(o.value);
       r.from_cli.insert(o.key);
     }
     if (!found) {

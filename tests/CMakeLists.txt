@@ -1,14 +1,16 @@
 find_package(GTest 1.12 CONFIG REQUIRED)
 include(GoogleTest)
 
-add_library(prismesh_fixtures STATIC fixtures/fan_fixture.cpp fixtures/volume_fixture.cpp)
-target_link_libraries(prismesh_fixtures PUBLIC prismesh_core)
+add_library(prismesh_fixtures STATIC fixtures/fan_fixture.cpp fixtures/volume_fixture.cpp
+  fixtures/layer_run.cpp)
+target_link_libraries(prismesh_fixtures PUBLIC prismesh_core GTest::gtest)
 
 add_executable(unit_tests
   core/node_class_test.cpp core/growth_test.cpp core/pipeline_test.cpp core/mesh_check_test.cpp
   core/mesh_file_test.cpp core/intersect_test.cpp core/shapes_test.cpp
   plugins/classify_test.cpp plugins/normals_test.cpp plugins/growth_params_test.cpp
-  plugins/surface_checks_test.cpp plugins/tetgen_call_test.cpp)
+  plugins/surface_checks_test.cpp plugins/tetgen_call_test.cpp
+  plugins/blend_templates_test.cpp)
 target_link_libraries(unit_tests PRIVATE prismesh_plugins prismesh_fixtures GTest::gtest_main)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
 

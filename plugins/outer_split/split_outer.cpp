@@ -110,6 +110,26 @@ SplitCounts split_outer(Context& ctx) {
         if (q > best + 1e-12) best = q, best_pieces = ps, best_s = M.points[s];
       }
     }
+    const auto outer_quads = exposed_quads_of(ct, nodes.data());
+    if (best <= 0 && outer_quads.size() == 1) {
+      // A cell too twisted to split: the paper's other option, a pyramid standing on the
+      // exposed quad (Sec. II-F), keeps the cell and shields the quad with four triangles.
+      const auto& q = outer_quads[0];
+      Vec3 qc = Vec3::Zero();
+      double len = 0;
+      for (int k = 0; k < 4; ++k) qc += M.points[q[k]] / 4, len += (M.points[q[k]] - M.points[q[(k + 1) % 4]]).norm() / 4;
+      const Vec3 normal = (M.points[q[2]] - M.points[q[0]]).cross(M.points[q[3]] - M.points[q[1]]).normalized();
+      for (double h : {0.5, 1.0, 0.25, 2.0, 4.0}) {
+        M.points[s] = qc + h * len * normal;
+        const int pyr[5] = {q[0], q[1], q[2], q[3], s};
+        if (b.valid(CellType::pyramid, pyr)) {
+          pieces.push_back({CellType::pyramid, std::vector<int>(pyr, pyr + 5)});
+          piece_info.push_back(info);
+          break;
+        }
+      }
+      if (!pieces.empty() && pieces.back().second.back() == s) continue;  // cell kept
+    }
     M.points[s] = best_s;
     for (const Piece& p : best_pieces) {
       pieces.push_back({p.type, std::vector<int>(p.nodes.begin(), p.nodes.begin() + cell_nodes(p.type))});

@@ -1,5 +1,6 @@
 // prismesh — stage report: Table-3-style counts (paper Sec. III), stage timings, layer coverage
 // and node classes; a human summary on stderr and, if asked, JSON.
+#include <array>
 #include <cstdio>
 
 #include "core/io/atomic_file.h"
@@ -46,6 +47,22 @@ class Report : public Stage {
     c["layer_tets"] = Json(layer_tets);
     c["inviscid_tets"] = Json(inviscid);
     c["wall_triangles"] = Json(static_cast<long>(ctx.surface.n_faces()));
+    // Smallest scaled corner Jacobian of the boundary-layer cells, by what made them.
+    Json& q = ctx.report["layer_quality"];
+    q = Json::object();
+    {
+      std::array<double, 6> worst;
+      worst.fill(2.0);
+      for (int t = 0; t < cell_type_count; ++t)
+        for (size_t i = 0; i < M.count(static_cast<CellType>(t)); ++i) {
+          const CellKind k = M.info[t][i].kind;
+          if (k == CellKind::inviscid) continue;
+          double& w = worst[static_cast<int>(k)];
+          w = std::min(w, min_scaled_jacobian(M.points, static_cast<CellType>(t), M.cell(static_cast<CellType>(t), i)));
+        }
+      for (int k = 0; k < 5; ++k)
+        if (worst[k] <= 1.0) q[name(static_cast<CellKind>(k))] = Json(worst[k]);
+    }
     const double cov = coverage(ctx);
     ctx.report["layers"]["coverage"] = Json(cov);
     const double total =

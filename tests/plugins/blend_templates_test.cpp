@@ -1,0 +1,155 @@
+// prismesh tests — blend templates on in-code fixtures: groups and fan normals per node, the
+// elements each template emits (exact counts on the cube), and a valid, conformal layer mesh.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "core/errors.h"
+#include "core/pipeline.h"
+#include "tests/fixtures/fan_fixture.h"
+#include "tests/fixtures/layer_run.h"
+
+namespace prismesh {
+namespace {
+
+std::map<CellKind, std::array<long, cell_type_count>> census(const VolumeMesh& M) {
+  std::map<CellKind, std::array<long, cell_type_count>> c;
+  for (int t = 0; t < cell_type_count; ++t)
+    for (const auto& i : M.info[t]) c[i.kind][t]++;
+  return c;
+}
+
+// Groups a template of this class gives a node (Sec. 3).
+int expected_groups(NodeClass c, int convex) {
+  switch (c) {
+    case NodeClass::convex_convex_ridge:
+    case NodeClass::dual_convex_corner:
+    case NodeClass::non_lipschitz:
+    case NodeClass::mostly_concave_corner: return 2;
+    case NodeClass::pure_convex_corner: return convex;
+    default: return 1;  // single normal; a cusp may split to 2 when one is not visible
+  }
+}
+
+}  // namespace
+
+class CubeTemplates : public ::testing::TestWithParam<std::string> {};
+
+// Unit cube, 4x4 quads per face, N = 3: every count follows from the fan size.
+TEST_P(CubeTemplates, ExactElementCounts) {
+  const std::string ridge = GetParam();
+  Context ctx = testing::run_layers(testing::cube(4), "cube_" + ridge, "{h1: 0.004, N: 3, H: 0.3}",
+                                    "{convex_convex_ridge: " + ridge + "}");
+  ASSERT_EQ(testing::layer_mesh_problem(ctx), "");
+  const Json* chains = ctx.report.find("layers")->find("fans")->find("chains_by_segments");
+  ASSERT_EQ(chains->size(), 1u) << "one fan size along all 12 ridge chains";
+  const int seg = std::stoi(chains->members()[0].first);
+  EXPECT_EQ(chains->members()[0].second.number(), 12);
+  if (ridge == "single_hex") EXPECT_EQ(seg, 1);
+  else EXPECT_EQ(seg, 2);  // 90 degrees x H 0.3 / edge ~0.29
+  const int N = 3, ridge_edges = 48, corners = 8;
+  auto c = census(ctx.mesh);
+  const int P = static_cast<int>(CellType::prism), X = static_cast<int>(CellType::hex),
+            Y = static_cast<int>(CellType::pyramid), T = static_cast<int>(CellType::tet);
+  EXPECT_EQ(c[CellKind::layer][P], 6 * 32 * N);
+  // Ridge stacks: per fan segment a prism in layer 1, hexes above; the layer-N hexes are split.
+  EXPECT_EQ(c[CellKind::ridge_blend][P], ridge_edges * seg);
+  EXPECT_EQ(c[CellKind::ridge_blend][X], ridge_edges * seg * (N - 2));
+  // Corner caps: the polygon has 3 fans of seg segments: 3 seg triangles from the centroid.
+  EXPECT_EQ(c[CellKind::corner_blend][T], corners * 3 * seg);
+  EXPECT_EQ(c[CellKind::corner_blend][P], corners * 3 * seg * (N - 1));
+  // Outer split of each layer-N hex: 5 pyramids and 2 tets.
+  EXPECT_EQ(c[CellKind::outer_split][Y], ridge_edges * seg * 5);
+  EXPECT_EQ(c[CellKind::outer_split][T], ridge_edges * seg * 2);
+  // Normals: 1 group on faces, 2 on ridges, 3 at corners; fan curves seg - 1 per ridge node.
+  auto set = OpenMesh::getProperty<OpenMesh::VertexHandle, NormalSet>(ctx.surface, prop::normal_set);
+  auto cls = OpenMesh::getProperty<OpenMesh::VertexHandle, NodeClass>(ctx.surface, prop::node_class);
+  std::vector<int> curves_at(ctx.surface.n_vertices(), 0);
+  for (int b : ctx.curves.base) curves_at[b]++;
+  for (auto v : ctx.surface.vertices()) {
+    const int groups = static_cast<int>(set[v].curves.size());
+    if (cls[v] == NodeClass::normal) EXPECT_EQ(curves_at[v.idx()], 1);
+    if (cls[v] == NodeClass::convex_convex_ridge) {
+      EXPECT_EQ(groups, 2);
+      EXPECT_EQ(curves_at[v.idx()], 2 + (seg - 1));
+    }
+    if (cls[v] == NodeClass::pure_convex_corner) {
+      EXPECT_EQ(groups, 3);
+      EXPECT_EQ(curves_at[v.idx()], 3 + 3 * (seg - 1) + 1);  // groups, 3 fans, cap centre
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Ridges, CubeTemplates, ::testing::Values("fan", "single_hex"));
+
+// Each node-class fixture made a closed body: the layer mesh over it is valid and conformal, and
+// the centre node has the groups its class's template gives.
+TEST(PlateauFixtures, EveryHandledClassGivesAValidConformalLayerMesh) {
+  std::set<NodeClass> seen;
+  for (const auto& f : testing::class_fixtures()) {
+    SurfaceMesh m = testing::plateau(f.z);
+    const std::string nm = std::string("plateau_") + name(f.cls);
+    // Bodies the templates cannot mesh yet must fail with a clear error, never a bad mesh:
+    // complex corners (no template yet), and the pure-concave pattern, whose centre becomes a
+    // dual convex corner with eight concave creases between two nearly parallel groups, so the
+    // outer blend cells along its ridges are too twisted to split or cap.
+    const std::map<NodeClass, std::string> known = {
+        {NodeClass::complex_corner, "no blend template yet for complex_corner"},
+        {NodeClass::dual_convex_corner, "no blend template yet for complex_corner"},
+        {NodeClass::pure_concave_corner, "heights: near node 0 at (0, 0, 0)"}};
+    if (known.count(f.cls)) {
+      try {
+        testing::run_layers(m, nm, "{h1: 0.001, N: 4, H: 0.02}");
+        ADD_FAILURE() << nm << " now meshes: move it out of the known failures";
+      } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find(known.at(f.cls)), std::string::npos) << e.what();
+      }
+      continue;
+    }
+    Context ctx;
+    try {
+      ctx = testing::run_layers(m, nm, "{h1: 0.001, N: 4, H: 0.02}");
+    } catch (const Error& e) {
+      ADD_FAILURE() << name(f.cls) << ": " << e.what();
+      continue;
+    }
+    EXPECT_EQ(testing::layer_mesh_problem(ctx), "") << name(f.cls);
+    auto set = OpenMesh::getProperty<OpenMesh::VertexHandle, NormalSet>(ctx.surface, prop::normal_set);
+    auto cls = OpenMesh::getProperty<OpenMesh::VertexHandle, NodeClass>(ctx.surface, prop::node_class);
+    auto kind = OpenMesh::getProperty<OpenMesh::EdgeHandle, EdgeKind>(ctx.surface, prop::edge_kind);
+    for (auto v : ctx.surface.vertices()) {
+      seen.insert(cls[v]);
+      int cx = 0;
+      for (auto e : ctx.surface.ve_range(v)) cx += kind[e] == EdgeKind::convex_ridge;
+      const int groups = static_cast<int>(set[v].curves.size());
+      const int want = expected_groups(cls[v], cx);
+      if (cls[v] == NodeClass::convex_cusp || cls[v] == NodeClass::convex_concave_ridge)
+        EXPECT_TRUE(groups == 1 || groups == 2) << name(cls[v]);
+      else
+        EXPECT_EQ(groups, want) << name(cls[v]) << " in " << nm;
+    }
+  }
+  // The fixtures exercise every class with a template (the cube adds the pure convex corner).
+  for (NodeClass c : {NodeClass::normal, NodeClass::convex_cusp, NodeClass::concave_cusp,
+                      NodeClass::convex_convex_ridge, NodeClass::convex_concave_ridge,
+                      NodeClass::concave_concave_ridge, NodeClass::pure_concave_corner,
+                      NodeClass::mostly_concave_corner, NodeClass::dual_convex_corner,
+                      NodeClass::non_lipschitz})
+    EXPECT_TRUE(seen.count(c)) << name(c);
+}
+
+TEST(TemplateChoice, UnknownTemplateOrClassFailsAtLoad) {
+  auto err = [](const std::string& t) {
+    try {
+      Pipeline::parse("stages:\n  - read_surface: {input: x.stl}\n  - classify\n  - normals: {templates: " + t + "}\n", "p.yaml");
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(err("{convex_convex_ridge: spline}").find("no blend template 'spline' for convex_convex_ridge (valid: fan, single_hex)"),
+            std::string::npos);
+  EXPECT_NE(err("{ridge: fan}").find("unknown node class 'ridge'"), std::string::npos);
+}
+
+}  // namespace prismesh
