@@ -12,7 +12,7 @@ stages:
       h1: auto                            # 1e-4 chord
       r: auto                             # 1.2, adjusted so the total height is H
       N: auto
-      H: auto                             # ~0.02 chord
+      H: auto                             # 0.01 chord
   - blends: {}
   - outer_split: {}
   - heights: {}                        # local height reduction where a layer cell is invalid

@@ -53,8 +53,8 @@ ResolvedGrowth resolve_growth(const GrowthRequest& q, double chord) {
   } else {
     r = q.r.value_or(1.2);
     if (!q.r) d << "r = 1.2; ";
-    const double H = q.H.value_or(0.02 * chord);
-    if (!q.H) d << "H ~ 0.02 chord; ";
+    const double H = q.H.value_or(0.01 * chord);
+    if (!q.H) d << "H = 0.01 chord; ";
     // N from h1, r, H, then r adjusted so the total height is H exactly.
     double x = std::abs(r - 1) < 1e-12 ? H / h1 : std::log1p(H * (r - 1) / h1) / std::log(r);
     n = std::max(1, static_cast<int>(std::lround(x)));

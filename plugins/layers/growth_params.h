@@ -1,6 +1,6 @@
 // prismesh — resolving the growth function from what the user gave (ALGORITHM.md Sec. 0: any
 // two or three of h1, r, N, H; the rest derived, defaults from the chord: h1 = 1e-4 chord,
-// r = 1.2, H ~ 2% chord).
+// r = 1.2, H = 1% chord).
 #pragma once
 #include <optional>
 #include <string>

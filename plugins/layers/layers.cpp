@@ -19,7 +19,7 @@ class Layers : public Stage {
     q_.h1 = p.number_or_auto("h1", "first layer height; auto = 1e-4 chord", Range::positive());
     q_.r = p.number_or_auto("r", "growth ratio; auto = 1.2 (or solved)", Range{0, 100, true, false});
     q_.n = p.integer_or_auto("N", "number of layers; auto = from H", Range{1, 10000});
-    q_.H = p.number_or_auto("H", "total layer height; auto = ~0.02 chord", Range::positive());
+    q_.H = p.number_or_auto("H", "total layer height; auto = 0.01 chord", Range::positive());
   }
   std::vector<std::string> needs() const override { return {"normals"}; }
   std::vector<std::string> provides() const override { return {"layers"}; }

@@ -10,7 +10,7 @@ namespace prismesh {
 TEST(GrowthParams, DefaultsFromChord) {
   ResolvedGrowth g = resolve_growth({}, 2.0);
   EXPECT_DOUBLE_EQ(g.law.h1, 2e-4);
-  EXPECT_NEAR(g.law.total(), 0.04, 1e-10);
+  EXPECT_NEAR(g.law.total(), 0.02, 1e-10);
   EXPECT_NEAR(g.law.r, 1.2, 0.05);
   EXPECT_GE(g.law.n, 10);
 }
