@@ -29,7 +29,8 @@ else()
   set(meshcheck_bin "")
 endif()
 
-add_executable(e2e_tests e2e/cli.cpp e2e/smooth_bodies_test.cpp e2e/bad_input_test.cpp)
+add_executable(e2e_tests e2e/cli.cpp e2e/smooth_bodies_test.cpp e2e/bad_input_test.cpp
+  e2e/sharp_bodies_test.cpp)
 target_link_libraries(e2e_tests PRIVATE prismesh_core GTest::gtest_main)
 target_compile_definitions(e2e_tests PRIVATE
   PRISMESH_BIN="$<TARGET_FILE:prismesh>" MESHCHECK_BIN="${meshcheck_bin}"
@@ -41,8 +42,18 @@ endif()
 gtest_discover_tests(e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 if(EXISTS "${PRISMESH_SHARED_DIR}/tools/openfoam/env.sh")
-  add_test(NAME openfoam_sphere_mesh_ok
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/openfoam_sphere.sh $<TARGET_FILE:prismesh>
-            ${PROJECT_SOURCE_DIR} ${PRISMESH_SHARED_DIR})
-  set_tests_properties(openfoam_sphere_mesh_ok PROPERTIES TIMEOUT 300)
+  set(catalog "${PRISMESH_SHARED_DIR}/geometry/catalog")
+  foreach(body "sphere|shape:sphere radius=0.5 spacing=0.05"
+               "hemisphere_cylinder|${catalog}/09_hemisphere_cylinder.stl"
+               "payload_sharp_rim|${catalog}/10a_payload_sharp_rim.stl"
+               "double_cone|${catalog}/10b_double_cone.stl"
+               "flat_cylinder|shape:cylinder radius=0.5 length=2 spacing=0.05")
+    string(REPLACE "|" ";" parts "${body}")
+    list(GET parts 0 name)
+    list(GET parts 1 input)
+    add_test(NAME openfoam_${name}_mesh_ok
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/openfoam_check.sh $<TARGET_FILE:prismesh>
+              ${PROJECT_SOURCE_DIR} ${PRISMESH_SHARED_DIR} "${input}")
+    set_tests_properties(openfoam_${name}_mesh_ok PROPERTIES TIMEOUT 300)
+  endforeach()
 endif()

@@ -63,6 +63,20 @@ class Report : public Stage {
       for (int k = 0; k < 5; ++k)
         if (worst[k] <= 1.0) q[name(static_cast<CellKind>(k))] = Json(worst[k]);
     }
+    // Cells by what made them and by type (the blends a user sees in ParaView's `kind`).
+    Json& by_kind = ctx.report["cells_by_kind"];
+    by_kind = Json::object();
+    for (int k = 0; k < 6; ++k) {
+      Json entry = Json::object();
+      long total = 0;
+      for (int t = 0; t < cell_type_count; ++t) {
+        long n = 0;
+        for (const auto& i : M.info[t]) n += static_cast<int>(i.kind) == k;
+        if (n) entry[name(static_cast<CellType>(t))] = Json(n);
+        total += n;
+      }
+      if (total) by_kind[name(static_cast<CellKind>(k))] = entry;
+    }
     const double cov = coverage(ctx);
     ctx.report["layers"]["coverage"] = Json(cov);
     const double total =

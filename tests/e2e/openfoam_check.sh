@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# prismesh e2e — OpenFOAM accepts a default-pipeline mesh: gmshToFoam -keepOrientation (without
+# it gmshToFoam silently re-orients cells), then checkMesh must say "Mesh OK." (checkMesh exits 0
+# even on failure; the verdict script reads its log).
+# usage: openfoam_check.sh PRISMESH SOURCE_DIR SHARED_DIR SURFACE|shape:ARGS
+set -euo pipefail
+bin=$1 source=$2 shared=$3 surface=$4
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+if [[ $surface == shape:* ]]; then
+  # shellcheck disable=SC2086
+  "$bin" shape ${surface#shape:} --output "$work/body.stl"
+  surface=$work/body.stl
+fi
+"$bin" run "$source/pipelines/default.yaml" --input "$surface" --output "$work/mesh.msh" 2>"$work/run.log" \
+  || { tail -1 "$work/run.log"; exit 1; }
+cp -r "$shared/tools/openfoam/case-skeleton" "$work/case"
+chmod -R u+w "$work/case"
+. "$shared/tools/openfoam/env.sh"
+gmshToFoam -case "$work/case" -keepOrientation "$work/mesh.msh" > "$work/gmshToFoam.log" 2>&1 \
+  || { tail -5 "$work/gmshToFoam.log"; exit 1; }
+bash "$shared/tools/openfoam/check_mesh_verdict.sh" "$work/case"
+grep -q '^Mesh OK\.$' "$work/case/log.checkMesh"
