@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/blend_template.h"
 #include "core/errors.h"
 #include "core/io/mesh_file.h"
 #include "core/io/surface_file.h"
@@ -24,7 +25,7 @@ const char* kUsage =
     "  prismesh check MESH [--surface SURFACE]\n"
     "      validate MESH (.ugrid, .lb8.ugrid, .b8.ugrid, .msh); exit 0 iff valid\n"
     "  prismesh list\n"
-    "      the registered stages with their descriptions\n"
+    "      the registered stages and blend templates with their descriptions\n"
     "  prismesh shape NAME [key=value ...] --output SURFACE.stl\n"
     "      write a smooth test body (sphere, ellipsoid, torus, capsule, cylinder, ...)\n"
     "  prismesh --help | --version\n";
@@ -94,6 +95,15 @@ int cmd_list() {
   for (const auto* e : stage_registry().sorted())
     std::printf("  %-14s %s  [%s:%d]\n", e->name.c_str(), e->description.c_str(), e->file.c_str(),
                 e->line);
+  std::printf("blend templates (node class/name, * = default; choose with normals.templates):\n");
+  for (const auto* e : template_registry().sorted())
+    std::printf("  %-36s %s %s  [%s:%d]\n", e->name.c_str(), e->make.is_default ? "*" : " ",
+                e->description.c_str(), e->file.c_str(), e->line);
+  std::string missing;
+  for (int c = 0; c < node_class_count; ++c)
+    if (default_template(static_cast<NodeClass>(c)).empty())
+      missing += std::string(missing.empty() ? "" : ", ") + name(static_cast<NodeClass>(c));
+  if (!missing.empty()) std::printf("node classes without a template yet: %s\n", missing.c_str());
   return 0;
 }
 

@@ -38,13 +38,17 @@ TemplateChoice choose_templates(const std::vector<std::pair<std::string, std::st
       for (int i = 0; i < node_class_count; ++i) all += (i ? ", " : "") + std::string(name(NodeClass(i)));
       throw InputError(where, "unknown node class '" + cls + "' in templates (valid: " + all + ")");
     }
+    if (tmpl == "refuse") {  // the user forbids this class: its nodes are an error
+      t.names[static_cast<int>(c)].clear();
+      continue;
+    }
     const std::string full = cls + "/" + tmpl;
     if (!template_registry().find(full)) {
       std::string list;
       for (const auto* e : template_registry().sorted())
         if (e->make.cls == c) list += (list.empty() ? "" : ", ") + e->name.substr(cls.size() + 1);
       throw InputError(where, "no blend template '" + tmpl + "' for " + cls +
-                                  " (valid: " + (list.empty() ? "none yet" : list) + ")");
+                                  " (valid: " + (list.empty() ? "none yet" : list) + ", refuse)");
     }
     t.names[static_cast<int>(c)] = full;
   }

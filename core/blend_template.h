@@ -90,7 +90,8 @@ struct TemplateChoice {
   std::array<std::string, node_class_count> names;
   const BlendTemplate* of(NodeClass c) const { return by_class[static_cast<int>(c)].get(); }
 };
-// Defaults overridden by `chosen` (class name -> template name); throws InputError(where, ...).
+// Defaults overridden by `chosen` (class name -> template name, or "refuse" to make nodes of
+// that class an error); throws InputError(where, ...).
 TemplateChoice choose_templates(const std::vector<std::pair<std::string, std::string>>& chosen,
                                 const std::string& where);
 

@@ -82,4 +82,10 @@ void cusp_stack(BlendBuilder& b, EH e) {
   }
 }
 
+void edge_stack(BlendBuilder& b, EH e) {
+  const EdgeFan& f = b.fan(e);
+  if (f.seq[0].size() == 1 || f.seq[1].size() == 1) cusp_stack(b, e);
+  else ridge_stack(b, e);
+}
+
 }  // namespace prismesh

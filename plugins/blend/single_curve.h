@@ -1,5 +1,5 @@
-// prismesh — base of templates whose node keeps one growth curve: a blended edge reaching such a
-// node from a fan is a cusp stack, emitted by this node (paper Sec. II-C).
+// prismesh — base of templates whose node may keep one growth curve across an edge: a blended
+// edge reaching it from a fan is a cusp stack, emitted by this node (paper Sec. II-C).
 #pragma once
 #include "core/blend_template.h"
 #include "plugins/blend/edge_stacks.h"

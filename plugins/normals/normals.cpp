@@ -41,9 +41,9 @@ class Normals : public Stage {
         first = "node " + std::to_string(v.idx()) + " at " + to_string(point(m, v));
     if (!unsupported.empty()) {
       std::ostringstream s;
-      s << "no blend template yet for";
+      s << "no blend template for";
       for (const auto& [c, n] : unsupported) s << " " << name(static_cast<NodeClass>(c)) << " (" << n << " nodes)";
-      s << "; first: " << first << " (corner classes come with the corner templates)";
+      s << "; first: " << first;
       throw GeometryError(s.str());
     }
 

@@ -138,6 +138,11 @@ TEST(Cli, ListHelpVersionAndUnknownCommand) {
                         "write", "report"})
     EXPECT_NE(l.out.find(s), std::string::npos) << s;
   EXPECT_NE(l.out.find("plugins/layers/layers.cpp:"), std::string::npos) << l.out;
+  for (const char* t : {"convex_convex_ridge/fan", "convex_convex_ridge/single_hex", "convex_cusp/wedge",
+                        "complex_corner/ridge_pairs", "non_lipschitz/shared_fan",
+                        "pure_convex_corner/centroid_cap", "concave_concave_ridge/single_normal"})
+    EXPECT_NE(l.out.find(t), std::string::npos) << t;
+  EXPECT_EQ(l.out.find("node classes without a template"), std::string::npos) << "every class has one";
   EXPECT_EQ(run_command(testing::prismesh_bin() + " --help").exit_code, 0);
   testing::Run v = run_command(testing::prismesh_bin() + " --version");
   EXPECT_EQ(v.out.rfind("prismesh ", 0), 0u);

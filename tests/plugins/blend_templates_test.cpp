@@ -27,6 +27,7 @@ int expected_groups(NodeClass c, int convex) {
     case NodeClass::non_lipschitz:
     case NodeClass::mostly_concave_corner: return 2;
     case NodeClass::pure_convex_corner: return convex;
+    case NodeClass::complex_corner: return 2;  // two convex ridges share the fan
     default: return 1;  // single normal; a cusp may split to 2 when one is not visible
   }
 }
@@ -89,13 +90,11 @@ TEST(PlateauFixtures, EveryHandledClassGivesAValidConformalLayerMesh) {
   for (const auto& f : testing::class_fixtures()) {
     SurfaceMesh m = testing::plateau(f.z);
     const std::string nm = std::string("plateau_") + name(f.cls);
-    // Bodies the templates cannot mesh yet must fail with a clear error, never a bad mesh:
-    // complex corners (no template yet), and the pure-concave pattern, whose centre becomes a
-    // dual convex corner with eight concave creases between two nearly parallel groups, so the
-    // outer blend cells along its ridges are too twisted to split or cap.
+    // A body the templates cannot mesh must fail with a clear error, never a bad mesh: the
+    // pure-concave pattern, whose centre becomes a dual convex corner with eight concave creases
+    // between two nearly parallel groups, so the outer blend cells along its ridges are too
+    // twisted to split or cap.
     const std::map<NodeClass, std::string> known = {
-        {NodeClass::complex_corner, "no blend template yet for complex_corner"},
-        {NodeClass::dual_convex_corner, "no blend template yet for complex_corner"},
         {NodeClass::pure_concave_corner, "heights: near node 0 at (0, 0, 0)"}};
     if (known.count(f.cls)) {
       try {
@@ -129,8 +128,8 @@ TEST(PlateauFixtures, EveryHandledClassGivesAValidConformalLayerMesh) {
         EXPECT_EQ(groups, want) << name(cls[v]) << " in " << nm;
     }
   }
-  // The fixtures exercise every class with a template (the cube adds the pure convex corner).
-  for (NodeClass c : {NodeClass::normal, NodeClass::convex_cusp, NodeClass::concave_cusp,
+  // The fixtures exercise every class (the cube adds the pure convex corner).
+  for (NodeClass c : {NodeClass::complex_corner, NodeClass::normal, NodeClass::convex_cusp, NodeClass::concave_cusp,
                       NodeClass::convex_convex_ridge, NodeClass::convex_concave_ridge,
                       NodeClass::concave_concave_ridge, NodeClass::pure_concave_corner,
                       NodeClass::mostly_concave_corner, NodeClass::dual_convex_corner,
@@ -147,7 +146,7 @@ TEST(TemplateChoice, UnknownTemplateOrClassFailsAtLoad) {
     }
     return std::string();
   };
-  EXPECT_NE(err("{convex_convex_ridge: spline}").find("no blend template 'spline' for convex_convex_ridge (valid: fan, single_hex)"),
+  EXPECT_NE(err("{convex_convex_ridge: spline}").find("no blend template 'spline' for convex_convex_ridge (valid: fan, single_hex, refuse)"),
             std::string::npos);
   EXPECT_NE(err("{ridge: fan}").find("unknown node class 'ridge'"), std::string::npos);
 }

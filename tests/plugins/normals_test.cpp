@@ -32,13 +32,13 @@ TEST(NodeNormal, MostVisibleImprovesTheWorstFace) {
 
 namespace {
 std::unique_ptr<Stage> normals_stage() {
-  YAML::Node none(YAML::NodeType::Map);
-  Params p(none, "normals", "test.yaml");
+  YAML::Node params = YAML::Load("{templates: {complex_corner: refuse}}");
+  Params p(params, "normals", "test.yaml");
   return stage_registry().get("normals", "test").make(p);
 }
 }  // namespace
 
-TEST(NormalsStage, ClassesWithoutTemplateAreRefusedClearly) {
+TEST(NormalsStage, RefusedClassesFailClearly) {
   Context ctx;
   ctx.surface = testing::fan(testing::class_fixtures()[10].z);  // a complex corner
   classify_surface(ctx.surface, {});
@@ -47,7 +47,7 @@ TEST(NormalsStage, ClassesWithoutTemplateAreRefusedClearly) {
     stage->run(ctx);
     FAIL() << "complex corner accepted";
   } catch (const GeometryError& e) {
-    EXPECT_NE(std::string(e.what()).find("no blend template yet for complex_corner (5 nodes); first: node 0 at (0, 0, 0)"),
+    EXPECT_NE(std::string(e.what()).find("no blend template for complex_corner (5 nodes); first: node 0 at (0, 0, 0)"),
               std::string::npos)
         << e.what();
   }

@@ -17,7 +17,7 @@ class FanRidge : public BlendTemplate {
   int fan_segments(double turn, double H, double edge_length) const override {
     return std::clamp(static_cast<int>(std::ceil(turn * H / edge_length - 1e-9)), 1, 64);
   }
-  void edge_elements(BlendBuilder& b, EH e) const override { ridge_stack(b, e); }
+  void edge_elements(BlendBuilder& b, EH e) const override { edge_stack(b, e); }
 };
 
 }  // namespace

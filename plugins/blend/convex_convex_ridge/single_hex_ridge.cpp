@@ -13,7 +13,7 @@ class SingleHexRidge : public BlendTemplate {
     return split_groups(m, s, convex_ridges(m, s), o);
   }
   int fan_segments(double, double, double) const override { return 1; }
-  void edge_elements(BlendBuilder& b, EH e) const override { ridge_stack(b, e); }
+  void edge_elements(BlendBuilder& b, EH e) const override { edge_stack(b, e); }
 };
 
 }  // namespace

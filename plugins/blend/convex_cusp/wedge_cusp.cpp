@@ -1,9 +1,10 @@
 // prismesh — template wedge (convex cusp, convex-concave ridge, mostly concave corner): a node
 // with one convex ridge keeps one normal when it is visible from all its faces (the mostly
-// concave corner always splits); otherwise its faces split into two groups at the ridge and at the non-concave edge with the largest convex
-// turn (ALGORITHM.md Sec. 3, paper Sec. II-D-2) whose groups open a gap for the blend. Where its one curve meets the fan of the ridge
-// neighbour, the five-vertex wedge of layer 1 is split into 2 tets + 2 pyramids, prisms above
-// (Sec. II-C, Fig. 8).
+// concave corner always splits); otherwise its faces split into two groups at the ridge and at
+// the non-concave edge with the largest convex turn whose groups open a gap for the blend
+// (ALGORITHM.md Sec. 3, paper Sec. II-D-2). Where its one curve meets the fan of the ridge
+// neighbour, the cusp stack fills the five-vertex wedge of layer 1 (Sec. II-C, Fig. 8; see
+// edge_stacks.h) with prisms above.
 #include "core/errors.h"
 #include "plugins/blend/single_curve.h"
 
@@ -82,7 +83,7 @@ class SplitWedgeCusp : public WedgeCusp {
 }  // namespace
 
 PRISMESH_TEMPLATE(WedgeCusp, NodeClass::convex_cusp, "wedge",
-                  "one normal if visible (else two groups); wedge split into 2 tets + 2 pyramids",
+                  "one normal if visible (else two groups); the cusp wedge as 2 tets per fan segment",
                   true);
 PRISMESH_TEMPLATE(SmoothedWedgeCusp, NodeClass::convex_concave_ridge, "wedge",
                   "one smoothed normal if visible (else two groups); cusp wedge on the convex ridge",

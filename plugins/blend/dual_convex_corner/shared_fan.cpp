@@ -7,7 +7,7 @@
 namespace prismesh {
 namespace {
 
-class SharedFan : public BlendTemplate {
+class SharedFan : public SingleCurveTemplate {
  public:
   NodeGroups groups(const SurfaceMesh& m, const NodeStar& s, const NormalOptions& o) const override {
     return split_groups(m, s, convex_ridges(m, s), o);

@@ -4,7 +4,10 @@
 // Under each cap triangle: a tet in layer 1, prisms above.
 #include <sstream>
 
+#include "plugins/blend/pure_convex_corner/centroid_cap.h"
+
 #include "core/errors.h"
+#include "plugins/blend/edge_stacks.h"
 #include "plugins/blend/single_curve.h"
 
 namespace prismesh {
@@ -30,12 +33,12 @@ std::vector<int> corner_polygon(SurfaceMesh& m, VH v) {
   return poly;
 }
 
-class CentroidCap : public BlendTemplate {
- public:
-  NodeGroups groups(const SurfaceMesh& m, const NodeStar& s, const NormalOptions& o) const override {
+}  // namespace
+
+NodeGroups CentroidCap::groups(const SurfaceMesh& m, const NodeStar& s, const NormalOptions& o) const {
     return split_groups(m, s, convex_ridges(m, s), o);
   }
-  void cavity_curves(Context& ctx, VH v) const override {
+void CentroidCap::cavity_curves(Context& ctx, VH v) const {
     std::vector<int> poly = corner_polygon(ctx.surface, v);
     if (poly.size() < 3)
       throw GeometryError("corner cap at node " + std::to_string(v.idx()) + " has " +
@@ -48,7 +51,7 @@ class CentroidCap : public BlendTemplate {
       cap.triangles.push_back({centre, poly[k], poly[(k + 1) % poly.size()]});
     OpenMesh::getOrMakeProperty<OpenMesh::VertexHandle, Cap>(ctx.surface, prop::cap)[v] = cap;
   }
-  void node_elements(BlendBuilder& b, VH v) const override {
+void CentroidCap::node_elements(BlendBuilder& b, VH v) const {
     auto caps = OpenMesh::getProperty<OpenMesh::VertexHandle, Cap>(b.m, prop::cap);
     const auto cls8 = static_cast<std::int8_t>(b.node_class(v));
     // The polygon runs in star order, clockwise seen from the fluid, so the cap triangle
@@ -64,9 +67,8 @@ class CentroidCap : public BlendTemplate {
       }
     }
   }
-};
 
-}  // namespace
+void CentroidCap::edge_elements(BlendBuilder& b, EH e) const { cusp_stack(b, e); }
 
 PRISMESH_TEMPLATE(CentroidCap, NodeClass::pure_convex_corner, "centroid_cap",
                   "groups at the ridges; cap over the fans from one centroid curve; tet + prisms",

@@ -1,0 +1,19 @@
+// prismesh — the corner cap of nodes with 3+ face groups (paper Sec. II-D-1, Fig. 9): the fans
+// of the node's dividing edges bound a spherical polygon of directions, covered here by
+// triangles from one curve at its centroid direction (the paper's fallback); under each cap
+// triangle a tet in layer 1 and prisms above.
+#pragma once
+#include "core/blend_template.h"
+
+namespace prismesh {
+
+class CentroidCap : public BlendTemplate {
+ public:
+  NodeGroups groups(const SurfaceMesh& m, const NodeStar& s, const NormalOptions& o) const override;
+  void cavity_curves(Context& ctx, VH v) const override;
+  void node_elements(BlendBuilder& b, VH v) const override;
+  // An edge whose curves at this node are one (a second dividing edge of a neighbour).
+  void edge_elements(BlendBuilder& b, EH e) const override;
+};
+
+}  // namespace prismesh
