@@ -15,6 +15,7 @@ stages:
       H: auto                             # 0.01 chord
   - blends: {}
   - outer_split: {}
+  - collisions: {}                     # fronts that meet: local height reduction, a gap kept
   - heights: {}                        # local height reduction where a layer cell is invalid
   - farfield:
       D: 20                               # chords from the wall's bounding box

@@ -6,14 +6,11 @@
 // minimum scale.
 #include <cmath>
 #include <cstdio>
-#include <deque>
 #include <sstream>
 
 #include "core/errors.h"
 #include "core/stage.h"
-#include "plugins/blends/emit_blends.h"
-#include "plugins/layers/layer_mesh.h"
-#include "plugins/outer_split/split_outer.h"
+#include "plugins/heights/rebuild.h"
 
 namespace prismesh {
 namespace {
@@ -33,10 +30,7 @@ class Heights : public Stage {
   std::vector<std::string> provides() const override { return {"heights"}; }
 
   void run(Context& ctx) override {
-    SurfaceMesh& m = ctx.surface;
-    GrowthCurves& C = ctx.curves;
-    std::vector<double> s(m.n_vertices(), 1.0);
-    for (int j = 0; j < C.size(); ++j) s[C.base[j]] = std::min(s[C.base[j]], C.scale[j]);
+    std::vector<double> s = node_scales(ctx);
     int round = 0;
     long reduced_total = 0;
     for (;; ++round) {
@@ -52,12 +46,8 @@ class Heights : public Stage {
                               std::to_string(min_scale_) + " of the layer height");
       }
       reduced_total += static_cast<long>(bad.size());
-      grade(m, s);
-      for (int j = 0; j < C.size(); ++j) C.scale[j] = s[C.base[j]];
-      place_points(ctx);
-      face_prisms(ctx);
-      emit_blends(ctx);
-      split_outer(ctx);
+      apply_scales(ctx, s, grade_);
+      rebuild_layers(ctx);
     }
     double smin = 1;
     long scaled = 0;
@@ -76,11 +66,7 @@ class Heights : public Stage {
   // Wall nodes under the layer cells that are not valid; `first` describes one such cell.
   static std::vector<int> invalid_nodes(const Context& ctx, std::string* first = nullptr) {
     const VolumeMesh& M = ctx.mesh;
-    const GrowthCurves& C = ctx.curves;
-    std::vector<int> base(ctx.layer_points, -1);
-    for (int v = 0; v < static_cast<int>(ctx.surface.n_vertices()); ++v) base[v] = v;
-    for (int j = 0; j < C.size(); ++j)
-      for (int i = 1; i <= C.points[j]; ++i) base[C.vertex(j, i)] = C.base[j];
+    const std::vector<int> base = point_bases(ctx);
     std::vector<char> mark(ctx.surface.n_vertices(), 0);
     for (int t = 0; t < cell_type_count; ++t) {
       const CellType ct = static_cast<CellType>(t);
@@ -94,29 +80,13 @@ class Heights : public Stage {
                    (i.node_class >= 0 ? std::string(" of a ") + name(static_cast<NodeClass>(i.node_class)) : "");
         }
         for (int k = 0; k < cell_nodes(ct); ++k)
-          if (v[k] < ctx.layer_points) mark[base[v[k]]] = 1;
+          if (base[v[k]] >= 0) mark[base[v[k]]] = 1;
       }
     }
     std::vector<int> out;
     for (size_t v = 0; v < mark.size(); ++v)
       if (mark[v]) out.push_back(static_cast<int>(v));
     return out;
-  }
-
-  // s[v] <= s[u] + grade for neighbours: a breadth-first relaxation from the reduced nodes.
-  void grade(const SurfaceMesh& m, std::vector<double>& s) const {
-    std::deque<int> q;
-    for (size_t v = 0; v < s.size(); ++v)
-      if (s[v] < 1) q.push_back(static_cast<int>(v));
-    while (!q.empty()) {
-      const int v = q.front();
-      q.pop_front();
-      for (auto u : m.vv_range(m.vertex_handle(v)))
-        if (s[u.idx()] > s[v] + grade_ + 1e-12) {
-          s[u.idx()] = s[v] + grade_;
-          q.push_back(u.idx());
-        }
-    }
   }
 
   static std::string where(const Context& ctx, const std::vector<int>& bad) {

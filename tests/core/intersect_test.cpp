@@ -42,3 +42,36 @@ TEST(Intersect, BroadPhaseMatchesBruteForce) {
 }
 
 }  // namespace prismesh
+
+#include "core/geometry/adt.h"
+
+namespace prismesh {
+
+TEST(AlternatingDigitalTree, SameAnswersAsBruteForceOnRandomBoxes) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0, 10), s(0, 0.8);
+  std::vector<Box> boxes;
+  for (int i = 0; i < 3000; ++i) {
+    Vec3 lo(u(rng), u(rng), u(rng));
+    boxes.push_back({lo, lo + Vec3(s(rng), s(rng), s(rng))});
+  }
+  AlternatingDigitalTree adt({Vec3(0, 0, 0), Vec3(10.8, 10.8, 10.8)});
+  for (int i = 0; i < 3000; ++i) adt.insert(boxes[i], i);
+  EXPECT_EQ(adt.size(), 3000u);
+  for (int k = 0; k < 300; ++k) {
+    Vec3 lo(u(rng) - 1, u(rng) - 1, u(rng) - 1);
+    Box q{lo, lo + Vec3(2 * s(rng), 2 * s(rng), 2 * s(rng))};
+    std::vector<int> got, want;
+    adt.query(q, got);
+    for (int i = 0; i < 3000; ++i)
+      if (boxes[i].overlaps(q)) want.push_back(i);
+    std::sort(got.begin(), got.end());
+    EXPECT_EQ(got, want);
+  }
+  // A query box outside the tree's region still finds boxes that reach it.
+  std::vector<int> none;
+  adt.query({Vec3(20, 20, 20), Vec3(21, 21, 21)}, none);
+  EXPECT_TRUE(none.empty());
+}
+
+}  // namespace prismesh

@@ -1,0 +1,33 @@
+// prismesh — alternating digital tree (Bonet & Peraire; paper Sec. II-E, Fig. 15): axis-aligned
+// boxes stored as 6-D points (lo, hi); level k of the tree halves its region along coordinate
+// k mod 6. A box query is the 6-D region lo' <= q.hi, hi' >= q.lo, visited in O(log n + hits)
+// for well-spread data.
+#pragma once
+#include <array>
+#include <vector>
+
+#include "core/geometry/intersect.h"
+
+namespace prismesh {
+
+class AlternatingDigitalTree {
+ public:
+  // The region all boxes lie in (a box outside it is clamped when descending).
+  explicit AlternatingDigitalTree(const Box& bounds);
+  void insert(const Box& b, int id);
+  // Ids of the stored boxes that overlap q (closed boxes), in no particular order.
+  void query(const Box& q, std::vector<int>& out) const;
+  size_t size() const { return nodes_.size(); }
+
+ private:
+  struct Node {
+    std::array<double, 6> x;  // normalised lo, hi
+    int id;
+    int child[2] = {-1, -1};
+  };
+  std::array<double, 6> normalise(const Box& b) const;
+  std::vector<Node> nodes_;
+  Vec3 lo_, scale_;
+};
+
+}  // namespace prismesh

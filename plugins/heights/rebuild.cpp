@@ -1,0 +1,53 @@
+// prismesh — layer rebuild and height scales.
+#include "plugins/heights/rebuild.h"
+
+#include <deque>
+
+#include "plugins/blends/emit_blends.h"
+#include "plugins/layers/layer_mesh.h"
+#include "plugins/outer_split/split_outer.h"
+
+namespace prismesh {
+
+void rebuild_layers(Context& ctx) {
+  place_points(ctx);
+  face_prisms(ctx);
+  emit_blends(ctx);
+  split_outer(ctx);
+}
+
+std::vector<double> node_scales(const Context& ctx) {
+  const GrowthCurves& C = ctx.curves;
+  std::vector<double> s(ctx.surface.n_vertices(), 1.0);
+  for (int j = 0; j < C.size(); ++j) s[C.base[j]] = std::min(s[C.base[j]], C.scale[j]);
+  return s;
+}
+
+void apply_scales(Context& ctx, std::vector<double>& s, double grade) {
+  const SurfaceMesh& m = ctx.surface;
+  std::deque<int> q;
+  for (size_t v = 0; v < s.size(); ++v)
+    if (s[v] < 1) q.push_back(static_cast<int>(v));
+  while (!q.empty()) {
+    const int v = q.front();
+    q.pop_front();
+    for (auto u : m.vv_range(m.vertex_handle(v)))
+      if (s[u.idx()] > s[v] + grade + 1e-12) {
+        s[u.idx()] = s[v] + grade;
+        q.push_back(u.idx());
+      }
+  }
+  GrowthCurves& C = ctx.curves;
+  for (int j = 0; j < C.size(); ++j) C.scale[j] = s[C.base[j]];
+}
+
+std::vector<int> point_bases(const Context& ctx) {
+  const GrowthCurves& C = ctx.curves;
+  std::vector<int> base(ctx.mesh.points.size(), -1);
+  for (int v = 0; v < static_cast<int>(ctx.surface.n_vertices()); ++v) base[v] = v;
+  for (int j = 0; j < C.size(); ++j)
+    for (int i = 1; i <= C.points[j]; ++i) base[C.vertex(j, i)] = C.base[j];
+  return base;
+}
+
+}  // namespace prismesh
