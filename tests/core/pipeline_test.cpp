@@ -29,7 +29,7 @@ TEST(Pipeline, UnknownStageListsValidOnes) {
   std::string e = load_error("stages:\n  - read_surface: {}\n  - smooth_everything: {}\n");
   EXPECT_NE(e.find("p.yaml:3"), std::string::npos) << e;
   EXPECT_NE(e.find("unknown stage 'smooth_everything'"), std::string::npos) << e;
-  EXPECT_NE(e.find("(valid: blends, classify, farfield, heights, layers"), std::string::npos) << e;
+  EXPECT_NE(e.find("(valid: blends, classify, collisions, farfield, heights, layers"), std::string::npos) << e;
 }
 
 TEST(Pipeline, UnknownKeyNamesFileLineAndValidKeys) {
@@ -92,7 +92,7 @@ TEST(Registry, EveryStageIsRegisteredOnce) {
   auto stages = stage_registry().sorted();
   std::vector<std::string> names;
   for (auto* e : stages) names.push_back(e->name);
-  for (const char* s : {"read_surface", "classify", "normals", "smooth_normals", "layers", "blends",
+  for (const char* s : {"read_surface", "classify", "normals", "smooth_normals", "layers", "blends", "collisions",
                         "outer_split", "heights", "farfield", "tetgen_fill", "write", "report"})
     EXPECT_NE(std::find(names.begin(), names.end(), s), names.end()) << s;
 }

@@ -125,7 +125,7 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"intersecting_shells", "shells 1 and 2 intersect"},
         Case{"nan_coordinates", "non-finite (NaN or infinite) vertex coordinate"},
         Case{"missing_input_file", "cannot open surface file"},
-        Case{"unknown_stage", "p.yaml:3: unknown stage 'blend_everything' (valid: blends, classify"},
+        Case{"unknown_stage", "p.yaml:3: unknown stage 'blend_everything' (valid: blends, classify, collisions"},
         Case{"unknown_key", "p.yaml:4: unknown key 'ridge_angel' for stage 'classify'"},
         Case{"negative_h1", "--set layers.h1: layers.h1 must be positive, got -1e-4"},
         Case{"bad_value_type", "--set farfield.D: farfield.D must be a number, got 'far'"}),
