@@ -35,7 +35,9 @@ std::string shape_help() {
          "  torus      R=1 r=0.3 spacing=0.05\n"
          "  capsule    radius=0.5 length=2 (cylinder part) spacing=0.05\n"
          "  cylinder   radius=0.5 length=2 spacing=0.05   (flat ends: sharp convex rims)\n"
-         "  hemisphere_cylinder radius=0.5 length=10 spacing=0.05 (nose at x=0, flat base)\n";
+         "  hemisphere_cylinder radius=0.5 length=10 spacing=0.05 (nose at x=0, flat base)\n"
+         "  two_spheres radius=0.5 gap=0.03 spacing=0.05   (two shells, gap between them on x)\n"
+         "  tube radius=0.5 hole=0.1 length=1 spacing=0.05   (sharp-edged tube, hole radius)\n";
 }
 
 Triangulation make_shape(const std::string& name, const std::map<std::string, double>& p) {
@@ -70,6 +72,21 @@ Triangulation make_shape(const std::string& name, const std::map<std::string, do
     double R = get(p, "radius", 0.5), L = get(p, "length", 10.0);
     return revolve({arc(R, 0, R, R, kPi, kPi / 2), line(R, R, R + L, R), line(R + L, R, R + L, 0)},
                    uniform, false);
+  }
+  if (name == "two_spheres") {
+    const double R = get(p, "radius", 0.5), gap = get(p, "gap", 0.03);
+    Triangulation a = revolve({arc(0, 0, R, R, kPi, 0)}, uniform, false);
+    Triangulation b = a;
+    const int off = static_cast<int>(a.points.size());
+    for (const auto& x : b.points) a.points.push_back(x + Vec3(2 * R + gap, 0, 0));
+    for (const auto& t : b.tris) a.tris.push_back({t[0] + off, t[1] + off, t[2] + off});
+    return a;
+  }
+  if (name == "tube") {
+    const double R = get(p, "radius", 0.5), r = get(p, "hole", 0.1), L = get(p, "length", 1.0);
+    if (r >= R) throw InputError("hole", "must be smaller than radius");
+    return revolve({line(0, r, 0, R), line(0, R, L, R), line(L, R, L, r), line(L, r, 0, r)}, uniform,
+                   true);
   }
   throw InputError(name, "unknown shape\n" + shape_help());
 }

@@ -8,8 +8,9 @@
 
 namespace prismesh {
 
-// name: sphere | ellipsoid | torus | capsule | cylinder | hemisphere_cylinder.
-// params (all optional, defaults in shapes.cpp): spacing, radius, length, a, b, R, r.
+// name: sphere | ellipsoid | torus | capsule | cylinder | hemisphere_cylinder | two_spheres |
+// tube. params (all optional, defaults in shapes.cpp): spacing, radius, length, a, b, R, r, gap,
+// hole.
 Triangulation make_shape(const std::string& name, const std::map<std::string, double>& params);
 std::string shape_help();
 
