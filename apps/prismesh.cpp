@@ -9,6 +9,7 @@
 #include "core/blend_template.h"
 #include "core/errors.h"
 #include "core/io/mesh_file.h"
+#include "core/io/slice_svg.h"
 #include "core/io/surface_file.h"
 #include "core/mesh_check.h"
 #include "core/pipeline.h"
@@ -26,6 +27,8 @@ const char* kUsage =
     "      validate MESH (.ugrid, .lb8.ugrid, .b8.ugrid, .msh); exit 0 iff valid\n"
     "  prismesh list\n"
     "      the registered stages and blend templates with their descriptions\n"
+    "  prismesh slice MESH --plane x|y|z=VALUE [--window U0,U1,V0,V1] --output CUT.svg\n"
+    "      picture of the cells cut by a plane (layers and blends), coloured by cell type\n"
     "  prismesh shape NAME [key=value ...] --output SURFACE.stl\n"
     "      write a smooth test body (sphere, ellipsoid, torus, capsule, cylinder, ...)\n"
     "  prismesh --help | --version\n";
@@ -107,6 +110,44 @@ int cmd_list() {
   return 0;
 }
 
+int cmd_slice(int argc, char** argv) {
+  std::string mesh, out;
+  SliceOptions o;
+  bool plane = false;
+  for (int i = 2; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a == "--output" || a == "-o") {
+      out = need_value(i, argc, argv);
+    } else if (a == "--plane") {
+      const std::string p = need_value(i, argc, argv);
+      if (p.size() < 3 || p[1] != '=' || p[0] < 'x' || p[0] > 'z')
+        throw InputError("--plane " + p, "expected x=VALUE, y=VALUE or z=VALUE");
+      o.axis = p[0] - 'x';
+      char* end = nullptr;
+      o.value = std::strtod(p.c_str() + 2, &end);
+      if (*end) throw InputError("--plane " + p, "value must be a number");
+      plane = true;
+    } else if (a == "--window") {
+      const std::string wv = need_value(i, argc, argv);
+      if (std::sscanf(wv.c_str(), "%lf,%lf,%lf,%lf", &o.window[0], &o.window[1], &o.window[2],
+                      &o.window[3]) != 4 || !(o.window[1] > o.window[0]) || !(o.window[3] > o.window[2]))
+        throw InputError("--window " + wv, "expected U0,U1,V0,V1 with U0 < U1 and V0 < V1");
+      o.has_window = true;
+    } else if (a.rfind("--", 0) == 0) {
+      throw InputError(a, "unknown option for slice");
+    } else if (mesh.empty()) {
+      mesh = a;
+    } else {
+      throw InputError(a, "unexpected argument (one mesh file)");
+    }
+  }
+  if (mesh.empty() || out.empty() || !plane)
+    throw InputError("slice", "needs MESH, --plane and --output FILE.svg");
+  const long n = write_slice_svg(read_mesh(mesh), o, out);
+  std::fprintf(stderr, "%s: %ld cells cut\n", out.c_str(), n);
+  return 0;
+}
+
 int cmd_shape(int argc, char** argv) {
   if (argc < 3) throw InputError("shape", "needs a NAME\n" + shape_help());
   std::string name = argv[2], out;
@@ -159,6 +200,7 @@ int main(int argc, char** argv) {
     if (cmd == "check") return cmd_check(argc, argv);
     if (cmd == "list") return cmd_list();
     if (cmd == "shape") return cmd_shape(argc, argv);
+    if (cmd == "slice") return cmd_slice(argc, argv);
     std::fprintf(stderr, "prismesh: error: unknown command '%s'\n%s", cmd.c_str(), kUsage);
     return 2;
   } catch (const Error& e) {

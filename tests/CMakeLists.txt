@@ -30,7 +30,7 @@ else()
 endif()
 
 add_executable(e2e_tests e2e/cli.cpp e2e/smooth_bodies_test.cpp e2e/bad_input_test.cpp
-  e2e/sharp_bodies_test.cpp e2e/collisions_test.cpp)
+  e2e/sharp_bodies_test.cpp e2e/collisions_test.cpp e2e/corners_test.cpp)
 target_link_libraries(e2e_tests PRIVATE prismesh_core GTest::gtest_main)
 target_compile_definitions(e2e_tests PRIVATE
   PRISMESH_BIN="$<TARGET_FILE:prismesh>" MESHCHECK_BIN="${meshcheck_bin}"
