@@ -43,13 +43,20 @@ int cmd_run(int argc, char** argv) {
   std::vector<Override> ov;
   for (int i = 2; i < argc; ++i) {
     std::string a = argv[i];
-    if (a == "--input") ov.push_back({"read_surface", "input", need_value(i, argc, argv)});
-    else if (a == "--output") ov.push_back({"write", "output", need_value(i, argc, argv)});
-    else if (a == "--report") ov.push_back({"report", "json", need_value(i, argc, argv)});
-    else if (a == "--set") ov.push_back(parse_override(need_value(i, argc, argv)));
-    else if (a.rfind("--", 0) == 0) throw InputError(a, "unknown option for run");
-    else if (pipeline.empty()) pipeline = a;
-    else throw InputError(a, "unexpected argument (one pipeline file)");
+    if (a == "--input")
+      ov.push_back({"read_surface", "input", need_value(i, argc, argv)});
+    else if (a == "--output")
+      ov.push_back({"write", "output", need_value(i, argc, argv)});
+    else if (a == "--report")
+      ov.push_back({"report", "json", need_value(i, argc, argv)});
+    else if (a == "--set")
+      ov.push_back(parse_override(need_value(i, argc, argv)));
+    else if (a.rfind("--", 0) == 0)
+      throw InputError(a, "unknown option for run");
+    else if (pipeline.empty())
+      pipeline = a;
+    else
+      throw InputError(a, "unexpected argument (one pipeline file)");
   }
   if (pipeline.empty()) throw InputError("run", "needs a PIPELINE.yaml");
   Pipeline p = Pipeline::load(pipeline, ov);
@@ -62,10 +69,14 @@ int cmd_check(int argc, char** argv) {
   std::string mesh, surface;
   for (int i = 2; i < argc; ++i) {
     std::string a = argv[i];
-    if (a == "--surface") surface = need_value(i, argc, argv);
-    else if (a.rfind("--", 0) == 0) throw InputError(a, "unknown option for check");
-    else if (mesh.empty()) mesh = a;
-    else throw InputError(a, "unexpected argument (one mesh file)");
+    if (a == "--surface")
+      surface = need_value(i, argc, argv);
+    else if (a.rfind("--", 0) == 0)
+      throw InputError(a, "unknown option for check");
+    else if (mesh.empty())
+      mesh = a;
+    else
+      throw InputError(a, "unexpected argument (one mesh file)");
   }
   if (mesh.empty()) throw InputError("check", "needs a MESH file");
   VolumeMesh m = read_mesh(mesh);
@@ -78,8 +89,9 @@ int cmd_check(int argc, char** argv) {
     bool tagged = false;
     for (const auto& t : m.tags) tagged |= t.kind == BoundaryKind::farfield;
     if (!tagged)
-      throw InputError(mesh, "no boundary tag is marked farfield (missing .mapbc or names), so "
-                             "the wall cannot be told apart");
+      throw InputError(mesh,
+                       "no boundary tag is marked farfield (missing .mapbc or names), so "
+                       "the wall cannot be told apart");
   }
   CheckResult r = check_mesh(m, opt);
   std::printf("%s: %zu points, %zu cells (tet %zu, pyramid %zu, prism %zu, hex %zu)\n",
@@ -130,7 +142,8 @@ int cmd_slice(int argc, char** argv) {
     } else if (a == "--window") {
       const std::string wv = need_value(i, argc, argv);
       if (std::sscanf(wv.c_str(), "%lf,%lf,%lf,%lf", &o.window[0], &o.window[1], &o.window[2],
-                      &o.window[3]) != 4 || !(o.window[1] > o.window[0]) || !(o.window[3] > o.window[2]))
+                      &o.window[3]) != 4 ||
+          !(o.window[1] > o.window[0]) || !(o.window[3] > o.window[2]))
         throw InputError("--window " + wv, "expected U0,U1,V0,V1 with U0 < U1 and V0 < V1");
       o.has_window = true;
     } else if (a.rfind("--", 0) == 0) {

@@ -28,14 +28,16 @@ std::string default_template(NodeClass c) {
 TemplateChoice choose_templates(const std::vector<std::pair<std::string, std::string>>& chosen,
                                 const std::string& where) {
   TemplateChoice t;
-  for (int c = 0; c < node_class_count; ++c) t.names[c] = default_template(static_cast<NodeClass>(c));
+  for (int c = 0; c < node_class_count; ++c)
+    t.names[c] = default_template(static_cast<NodeClass>(c));
   for (const auto& [cls, tmpl] : chosen) {
     NodeClass c;
     try {
       c = node_class_from_name(cls);
     } catch (const std::out_of_range&) {
       std::string all;
-      for (int i = 0; i < node_class_count; ++i) all += (i ? ", " : "") + std::string(name(NodeClass(i)));
+      for (int i = 0; i < node_class_count; ++i)
+        all += (i ? ", " : "") + std::string(name(NodeClass(i)));
       throw InputError(where, "unknown node class '" + cls + "' in templates (valid: " + all + ")");
     }
     if (tmpl == "refuse") {  // the user forbids this class: its nodes are an error
@@ -96,9 +98,10 @@ std::vector<int> split_at(const NodeStar& s, const std::vector<bool>& dividing, 
 
 std::vector<bool> convex_ridges(const SurfaceMesh& m, const NodeStar& s) {
   auto kind = OpenMesh::getProperty<OpenMesh::EdgeHandle, EdgeKind>(const_cast<SurfaceMesh&>(m),
-                                                                     prop::edge_kind);
+                                                                    prop::edge_kind);
   std::vector<bool> d(s.size());
-  for (size_t k = 0; k < s.size(); ++k) d[k] = kind[m.edge_handle(s.after[k])] == EdgeKind::convex_ridge;
+  for (size_t k = 0; k < s.size(); ++k)
+    d[k] = kind[m.edge_handle(s.after[k])] == EdgeKind::convex_ridge;
   return d;
 }
 

@@ -101,8 +101,11 @@ TemplateChoice choose_templates(const std::vector<std::pair<std::string, std::st
 #define PRISMESH_CONCAT(a, b) PRISMESH_CONCAT_(a, b)
 // One line per (class, template) in the template's source file; a template class may serve
 // several classes with one line each.
-#define PRISMESH_TEMPLATE(Type, node_class, template_name, description, is_default)           \
-  static const bool PRISMESH_CONCAT(prismesh_template_registered_, __LINE__) =                  \
-      ::prismesh::template_registry().add(                                                     \
-          {std::string(::prismesh::name(node_class)) + "/" + template_name, description,       \
-           __FILE__, __LINE__, {node_class, is_default, [] { return std::make_unique<Type>(); }}})
+#define PRISMESH_TEMPLATE(Type, node_class, template_name, description, is_default) \
+  static const bool PRISMESH_CONCAT(prismesh_template_registered_, __LINE__) =      \
+      ::prismesh::template_registry().add(                                          \
+          {std::string(::prismesh::name(node_class)) + "/" + template_name,         \
+           description,                                                             \
+           __FILE__,                                                                \
+           __LINE__,                                                                \
+           {node_class, is_default, [] { return std::make_unique<Type>(); }}})

@@ -20,10 +20,10 @@ namespace prismesh {
 struct Context {
   // read_surface
   std::string input_path;
-  SurfaceMesh surface;                 // wall, normals into the fluid
+  SurfaceMesh surface;                   // wall, normals into the fluid
   std::vector<std::string> patch_names;  // wall patch p (face property prop::patch) -> name
   int shell_count = 0;
-  double chord = 0;                    // largest bounding-box extent unless given
+  double chord = 0;  // largest bounding-box extent unless given
   Vec3 bbox_lo = Vec3::Zero(), bbox_hi = Vec3::Zero();
   // classify: edge and node properties on `surface` (see surface_mesh.h)
   // normals: the blend templates in force, prop::normal_set, prop::corner_curve, and the curves
@@ -32,10 +32,10 @@ struct Context {
   GrowthCurves curves;
   // layers
   GrowthLaw law;
-  VolumeMesh mesh;                     // layer cells first, TetGen cells appended by tetgen_fill
-  long layer_points = 0;               // points of the curves; Steiner points follow
+  VolumeMesh mesh;        // layer cells first, TetGen cells appended by tetgen_fill
+  long layer_points = 0;  // points of the curves; Steiner points follow
   std::vector<std::array<int, 3>> envelope;  // outer boundary of the layers, wound outward
-  std::vector<Vec3> holes;                    // one point inside each envelope
+  std::vector<Vec3> holes;                   // one point inside each envelope
   // farfield
   std::vector<std::array<int, 3>> farfield;  // wound into the domain
   std::vector<double> target_size;           // per mesh point; set on envelope and farfield
@@ -43,7 +43,7 @@ struct Context {
 
   Json report = Json::object();
   std::ostream* log = &std::cerr;
-  std::set<std::string> has;           // named data present
+  std::set<std::string> has;  // named data present
   int threads = 1;
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
 

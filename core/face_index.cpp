@@ -74,7 +74,8 @@ void FaceIndex::for_each_group(const std::function<void(const FaceRec*, int)>& f
     for (size_t i = 0; i < keyed.size();) {
       size_t j = i;
       group.clear();
-      while (j < keyed.size() && keyed[j].first == keyed[i].first) group.push_back(recs_[keyed[j++].second]);
+      while (j < keyed.size() && keyed[j].first == keyed[i].first)
+        group.push_back(recs_[keyed[j++].second]);
       fn(group.data(), static_cast<int>(group.size()));
       i = j;
     }

@@ -11,7 +11,7 @@ struct GrowthLaw {
   double h1 = 0;
   double r = 1;
   int n = 0;
-  double height(int i) const;       // distance of layer point i from the wall (height(0) = 0)
+  double height(int i) const;  // distance of layer point i from the wall (height(0) = 0)
   double total() const { return height(n); }
 };
 
@@ -22,8 +22,8 @@ struct GrowthCurves {
   std::vector<int> base;
   std::vector<Vec3> direction;
   std::vector<double> scale;
-  std::vector<int> points;        // layer points on the curve (N, fewer only if stopped early)
-  std::vector<long> first_vertex; // id of the curve's layer-1 point, set by assign_vertex_ids
+  std::vector<int> points;         // layer points on the curve (N, fewer only if stopped early)
+  std::vector<long> first_vertex;  // id of the curve's layer-1 point, set by assign_vertex_ids
 
   int add(int base_node, const Vec3& dir, int n_points);
   int size() const { return static_cast<int>(base.size()); }

@@ -29,13 +29,16 @@ void Json::push_back(Json v) {
 static void write_string(std::ostream& os, const std::string& s) {
   os << '"';
   for (char c : s) {
-    if (c == '"' || c == '\\') os << '\\' << c;
-    else if (c == '\n') os << "\\n";
+    if (c == '"' || c == '\\')
+      os << '\\' << c;
+    else if (c == '\n')
+      os << "\\n";
     else if (static_cast<unsigned char>(c) < 0x20) {
       char buf[8];
       std::snprintf(buf, sizeof buf, "\\u%04x", c);
       os << buf;
-    } else os << c;
+    } else
+      os << c;
   }
   os << '"';
 }
@@ -43,17 +46,28 @@ static void write_string(std::ostream& os, const std::string& s) {
 void Json::write(std::ostream& os, int indent) const {
   std::string pad(indent + 2, ' ');
   switch (type_) {
-    case Type::null: os << "null"; break;
-    case Type::boolean: os << (b_ ? "true" : "false"); break;
-    case Type::integer: os << i_; break;
+    case Type::null:
+      os << "null";
+      break;
+    case Type::boolean:
+      os << (b_ ? "true" : "false");
+      break;
+    case Type::integer:
+      os << i_;
+      break;
     case Type::number: {
-      if (!std::isfinite(d_)) { os << "null"; break; }
+      if (!std::isfinite(d_)) {
+        os << "null";
+        break;
+      }
       char buf[32];
       std::snprintf(buf, sizeof buf, "%.10g", d_);
       os << buf;
       break;
     }
-    case Type::string: write_string(os, s_); break;
+    case Type::string:
+      write_string(os, s_);
+      break;
     case Type::array:
       os << '[';
       for (size_t i = 0; i < items_.size(); ++i) {
@@ -63,7 +77,10 @@ void Json::write(std::ostream& os, int indent) const {
       os << ']';
       break;
     case Type::object:
-      if (members_.empty()) { os << "{}"; break; }
+      if (members_.empty()) {
+        os << "{}";
+        break;
+      }
       os << "{\n";
       for (size_t i = 0; i < members_.size(); ++i) {
         os << pad;

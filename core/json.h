@@ -21,8 +21,16 @@ class Json {
   Json(unsigned long i) : type_(Type::integer), i_(static_cast<long long>(i)) {}
   Json(const char* s) : type_(Type::string), s_(s) {}
   Json(std::string s) : type_(Type::string), s_(std::move(s)) {}
-  static Json array() { Json j; j.type_ = Type::array; return j; }
-  static Json object() { Json j; j.type_ = Type::object; return j; }
+  static Json array() {
+    Json j;
+    j.type_ = Type::array;
+    return j;
+  }
+  static Json object() {
+    Json j;
+    j.type_ = Type::object;
+    return j;
+  }
 
   // Object access: inserts a null member when missing (keeps first-insertion order).
   Json& operator[](const std::string& key);

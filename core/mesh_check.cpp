@@ -1,16 +1,15 @@
 // prismesh — volume mesh validator.
 #include "core/mesh_check.h"
 
-#include "core/face_index.h"
-
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
 
+#include "core/face_index.h"
+
 namespace prismesh {
 namespace {
-
 
 std::array<int, 4> sorted_key(const std::array<int, 4>& c, int n) {
   std::array<int, 4> k = c;
@@ -109,8 +108,10 @@ CheckResult check_mesh(const VolumeMesh& m, const CheckOptions& opt) {
                cell_name(m, f[1].owner) + " is not wound oppositely (overlap or twist)");
     } else if (cells == 1 && listed == 1) {
       ++r.exposed_faces;
-      if (a.size() == 4) exposed_quads.push_back(a.cycle);
-      else exposed_tri_keys.push_back(sorted_key(a.cycle, 3));
+      if (a.size() == 4)
+        exposed_quads.push_back(a.cycle);
+      else
+        exposed_tri_keys.push_back(sorted_key(a.cycle, 3));
       const FaceRec& b = f[1];
       if (!opposite(a.cycle, b.cycle))
         r.fail("boundary " + face_name(b.cycle) + " is not wound into the domain");
@@ -118,8 +119,10 @@ CheckResult check_mesh(const VolumeMesh& m, const CheckOptions& opt) {
     } else if (cells == 1 && listed == 0) {
       r.fail("exposed " + face_name(a.cycle) + " of " + cell_name(m, a.owner) +
              " is not a listed boundary face (boundary not closed)");
-      if (a.size() == 4) exposed_quads.push_back(a.cycle);
-      else exposed_tri_keys.push_back(sorted_key(a.cycle, 3));
+      if (a.size() == 4)
+        exposed_quads.push_back(a.cycle);
+      else
+        exposed_tri_keys.push_back(sorted_key(a.cycle, 3));
     } else if (cells == 0) {
       r.fail("listed boundary " + face_name(a.cycle) + " belongs to no cell" +
              (listed > 1 ? " and is listed twice" : ""));

@@ -10,7 +10,7 @@
 namespace prismesh {
 
 struct CheckOptions {
-  double volume_tolerance = 1e-9;  // relative
+  double volume_tolerance = 1e-9;                             // relative
   const std::vector<std::array<Vec3, 3>>* surface = nullptr;  // input wall triangles, if given
   double surface_tolerance = 1e-9;  // relative to the bounding-box diagonal
 };

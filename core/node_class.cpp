@@ -23,27 +23,42 @@ NodeClass classify_counts(int cx, int cc) {
 
 const char* name(NodeClass c) {
   switch (c) {
-    case NodeClass::normal: return "normal";
-    case NodeClass::convex_cusp: return "convex_cusp";
-    case NodeClass::concave_cusp: return "concave_cusp";
-    case NodeClass::convex_convex_ridge: return "convex_convex_ridge";
-    case NodeClass::convex_concave_ridge: return "convex_concave_ridge";
-    case NodeClass::concave_concave_ridge: return "concave_concave_ridge";
-    case NodeClass::pure_concave_corner: return "pure_concave_corner";
-    case NodeClass::mostly_concave_corner: return "mostly_concave_corner";
-    case NodeClass::dual_convex_corner: return "dual_convex_corner";
-    case NodeClass::pure_convex_corner: return "pure_convex_corner";
-    case NodeClass::complex_corner: return "complex_corner";
-    case NodeClass::non_lipschitz: return "non_lipschitz";
+    case NodeClass::normal:
+      return "normal";
+    case NodeClass::convex_cusp:
+      return "convex_cusp";
+    case NodeClass::concave_cusp:
+      return "concave_cusp";
+    case NodeClass::convex_convex_ridge:
+      return "convex_convex_ridge";
+    case NodeClass::convex_concave_ridge:
+      return "convex_concave_ridge";
+    case NodeClass::concave_concave_ridge:
+      return "concave_concave_ridge";
+    case NodeClass::pure_concave_corner:
+      return "pure_concave_corner";
+    case NodeClass::mostly_concave_corner:
+      return "mostly_concave_corner";
+    case NodeClass::dual_convex_corner:
+      return "dual_convex_corner";
+    case NodeClass::pure_convex_corner:
+      return "pure_convex_corner";
+    case NodeClass::complex_corner:
+      return "complex_corner";
+    case NodeClass::non_lipschitz:
+      return "non_lipschitz";
   }
   return "unknown";
 }
 
 const char* name(EdgeKind k) {
   switch (k) {
-    case EdgeKind::normal: return "normal";
-    case EdgeKind::convex_ridge: return "convex_ridge";
-    case EdgeKind::concave_ridge: return "concave_ridge";
+    case EdgeKind::normal:
+      return "normal";
+    case EdgeKind::convex_ridge:
+      return "convex_ridge";
+    case EdgeKind::concave_ridge:
+      return "concave_ridge";
   }
   return "unknown";
 }

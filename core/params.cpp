@@ -27,9 +27,10 @@ std::string Range::describe() const {
   return s.str();
 }
 
-Params::Params(YAML::Node node, std::string stage, std::string file,
-               std::set<std::string> from_cli)
-    : node_(std::move(node)), stage_(std::move(stage)), file_(std::move(file)),
+Params::Params(YAML::Node node, std::string stage, std::string file, std::set<std::string> from_cli)
+    : node_(std::move(node)),
+      stage_(std::move(stage)),
+      file_(std::move(file)),
       from_cli_(std::move(from_cli)) {
   if (node_ && !node_.IsNull() && !node_.IsMap())
     throw InputError(file_ + ":" + std::to_string(node_.Mark().line + 1),
@@ -113,8 +114,7 @@ std::string Params::text(const std::string& key, const std::string& def, const s
   return v.Scalar();
 }
 
-std::vector<std::string> Params::texts(const std::string& key,
-                                       const std::vector<std::string>& def,
+std::vector<std::string> Params::texts(const std::string& key, const std::vector<std::string>& def,
                                        const std::string& doc) {
   std::string d;
   for (const auto& s : def) d += (d.empty() ? "" : ", ") + s;
@@ -150,7 +150,7 @@ std::string Params::choice(const std::string& key, const std::string& def,
 }
 
 std::vector<std::pair<std::string, std::string>> Params::words(const std::string& key,
-                                                              const std::string& doc) {
+                                                               const std::string& doc) {
   docs_.push_back({key, doc, "{}"});
   std::vector<std::pair<std::string, std::string>> out;
   if (!node_ || !node_.IsMap() || !node_[key] || node_[key].IsNull()) return out;
@@ -174,8 +174,8 @@ void Params::done() const {
     for (const auto& d : docs_) list += (list.empty() ? "" : ", ") + d.key;
     std::string where = from_cli_.count(k) ? "--set " + stage_ + "." + k
                                            : file_ + ":" + std::to_string(kv.first.Mark().line + 1);
-    throw InputError(where, "unknown key '" + k + "' for stage '" + stage_ + "' (valid: " +
-                                (list.empty() ? "none" : list) + ")");
+    throw InputError(where, "unknown key '" + k + "' for stage '" + stage_ +
+                                "' (valid: " + (list.empty() ? "none" : list) + ")");
   }
 }
 

@@ -81,9 +81,9 @@ Pipeline Pipeline::parse(const std::string& text, const std::string& file,
     if (!found) {
       std::string list;
       for (const auto& r : raw) list += (list.empty() ? "" : ", ") + r.name;
-      throw InputError("--set " + o.stage + "." + o.key,
-                       "the pipeline " + file + " has no stage '" + o.stage + "' (stages: " +
-                           list + ")");
+      throw InputError(
+          "--set " + o.stage + "." + o.key,
+          "the pipeline " + file + " has no stage '" + o.stage + "' (stages: " + list + ")");
     }
   }
 
@@ -97,8 +97,8 @@ Pipeline Pipeline::parse(const std::string& text, const std::string& file,
     params.done();
     for (const auto& need : stage->needs())
       if (!have.count(need))
-        throw InputError(where, "stage '" + r.name + "' needs '" + need +
-                                    "', which no earlier stage provides");
+        throw InputError(
+            where, "stage '" + r.name + "' needs '" + need + "', which no earlier stage provides");
     for (const auto& p : stage->provides()) have.insert(p);
     pl.steps_.push_back({r.name, std::move(stage)});
   }

@@ -27,9 +27,9 @@ StageRegistry& stage_registry();
 }  // namespace prismesh
 
 // One line per stage, in its source file: PRISMESH_STAGE(ReadSurface, "read_surface", "...");
-#define PRISMESH_STAGE(Type, stage_name, description)                                      \
-  static const bool prismesh_stage_registered_##Type = ::prismesh::stage_registry().add(    \
-      {stage_name, description, __FILE__, __LINE__,                                         \
-       [](::prismesh::Params& p) -> std::unique_ptr<::prismesh::Stage> {                    \
-         return std::make_unique<Type>(p);                                                  \
+#define PRISMESH_STAGE(Type, stage_name, description)                                    \
+  static const bool prismesh_stage_registered_##Type = ::prismesh::stage_registry().add( \
+      {stage_name, description, __FILE__, __LINE__,                                      \
+       [](::prismesh::Params& p) -> std::unique_ptr<::prismesh::Stage> {                 \
+         return std::make_unique<Type>(p);                                               \
        }})

@@ -19,12 +19,12 @@ using SurfaceMesh = OpenMesh::TriMesh_ArrayKernelT<SurfaceTraits>;
 
 // Property names (persistent OpenMesh properties, written by the stage named in the comment).
 namespace prop {
-inline constexpr const char* patch = "prismesh:patch";            // face int, read_surface
-inline constexpr const char* shell = "prismesh:shell";            // face int, read_surface
-inline constexpr const char* edge_kind = "prismesh:edge_kind";    // edge EdgeKind, classify
-inline constexpr const char* edge_turn = "prismesh:edge_turn";    // edge double (rad), classify
-inline constexpr const char* node_class = "prismesh:node_class";  // vertex NodeClass, classify
-inline constexpr const char* normal_set = "prismesh:normal_set";  // vertex NormalSet, normals
+inline constexpr const char* patch = "prismesh:patch";                // face int, read_surface
+inline constexpr const char* shell = "prismesh:shell";                // face int, read_surface
+inline constexpr const char* edge_kind = "prismesh:edge_kind";        // edge EdgeKind, classify
+inline constexpr const char* edge_turn = "prismesh:edge_turn";        // edge double (rad), classify
+inline constexpr const char* node_class = "prismesh:node_class";      // vertex NodeClass, classify
+inline constexpr const char* normal_set = "prismesh:normal_set";      // vertex NormalSet, normals
 inline constexpr const char* corner_curve = "prismesh:corner_curve";  // halfedge int, normals:
 // the growth curve that the face of a halfedge uses at the halfedge's target vertex.
 inline constexpr const char* edge_fan = "prismesh:edge_fan";  // edge EdgeFan, layers

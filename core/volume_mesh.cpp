@@ -17,37 +17,53 @@ const char* name(CellType t) {
 }
 
 const char* name(CellKind k) {
-  static const char* n[] = {"layer", "ridge_blend", "cusp_blend", "corner_blend", "outer_split",
-                            "inviscid"};
+  static const char* n[] = {"layer",        "ridge_blend", "cusp_blend",
+                            "corner_blend", "outer_split", "inviscid"};
   return n[static_cast<int>(k)];
 }
 
 size_t VolumeMesh::count(CellType t) const {
   switch (t) {
-    case CellType::tet: return tets.size();
-    case CellType::pyramid: return pyramids.size();
-    case CellType::prism: return prisms.size();
-    case CellType::hex: return hexes.size();
+    case CellType::tet:
+      return tets.size();
+    case CellType::pyramid:
+      return pyramids.size();
+    case CellType::prism:
+      return prisms.size();
+    case CellType::hex:
+      return hexes.size();
   }
   return 0;
 }
 
 const int* VolumeMesh::cell(CellType t, size_t i) const {
   switch (t) {
-    case CellType::tet: return tets[i].data();
-    case CellType::pyramid: return pyramids[i].data();
-    case CellType::prism: return prisms[i].data();
-    case CellType::hex: return hexes[i].data();
+    case CellType::tet:
+      return tets[i].data();
+    case CellType::pyramid:
+      return pyramids[i].data();
+    case CellType::prism:
+      return prisms[i].data();
+    case CellType::hex:
+      return hexes[i].data();
   }
   return nullptr;
 }
 
 void VolumeMesh::add(CellType t, const int* v, CellInfo ci) {
   switch (t) {
-    case CellType::tet: tets.push_back({v[0], v[1], v[2], v[3]}); break;
-    case CellType::pyramid: pyramids.push_back({v[0], v[1], v[2], v[3], v[4]}); break;
-    case CellType::prism: prisms.push_back({v[0], v[1], v[2], v[3], v[4], v[5]}); break;
-    case CellType::hex: hexes.push_back({v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]}); break;
+    case CellType::tet:
+      tets.push_back({v[0], v[1], v[2], v[3]});
+      break;
+    case CellType::pyramid:
+      pyramids.push_back({v[0], v[1], v[2], v[3], v[4]});
+      break;
+    case CellType::prism:
+      prisms.push_back({v[0], v[1], v[2], v[3], v[4], v[5]});
+      break;
+    case CellType::hex:
+      hexes.push_back({v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7]});
+      break;
   }
   info[static_cast<int>(t)].push_back(ci);
 }
@@ -66,10 +82,14 @@ const std::vector<Corner>& corners(CellType t) {
   static const std::vector<Corner> hex = {{0, 1, 3, 4}, {1, 2, 0, 5}, {2, 3, 1, 6}, {3, 0, 2, 7},
                                           {4, 7, 5, 0}, {5, 4, 6, 1}, {6, 5, 7, 2}, {7, 6, 4, 3}};
   switch (t) {
-    case CellType::tet: return tet;
-    case CellType::pyramid: return pyr;
-    case CellType::prism: return pri;
-    case CellType::hex: return hex;
+    case CellType::tet:
+      return tet;
+    case CellType::pyramid:
+      return pyr;
+    case CellType::prism:
+      return pri;
+    case CellType::hex:
+      return hex;
   }
   return tet;
 }
@@ -81,13 +101,17 @@ const std::vector<std::array<int, 4>>& faces(CellType t) {
       {0, 3, 2, 1}, {0, 1, 4, -1}, {1, 2, 4, -1}, {2, 3, 4, -1}, {3, 0, 4, -1}};
   static const std::vector<std::array<int, 4>> pri = {
       {0, 2, 1, -1}, {3, 4, 5, -1}, {0, 1, 4, 3}, {1, 2, 5, 4}, {2, 0, 3, 5}};
-  static const std::vector<std::array<int, 4>> hex = {
-      {0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  static const std::vector<std::array<int, 4>> hex = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
+                                                      {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
   switch (t) {
-    case CellType::tet: return tet;
-    case CellType::pyramid: return pyr;
-    case CellType::prism: return pri;
-    case CellType::hex: return hex;
+    case CellType::tet:
+      return tet;
+    case CellType::pyramid:
+      return pyr;
+    case CellType::prism:
+      return pri;
+    case CellType::hex:
+      return hex;
   }
   return tet;
 }

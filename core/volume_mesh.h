@@ -19,17 +19,17 @@ const char* name(CellType t);
 
 // What made a cell, for reports and the VTU cell data (lets a user see blends in ParaView).
 enum class CellKind : std::uint8_t {
-  layer = 0,       // extruded from a wall triangle
-  ridge_blend,     // convex-ridge blend (prism in layer 1, hexes above)
-  cusp_blend,      // convex-cusp wedge split (tets, pyramids) and prisms above
-  corner_blend,    // corner cap elements
-  outer_split,     // pieces of a split exposed outer-layer hex
-  inviscid,        // TetGen
+  layer = 0,     // extruded from a wall triangle
+  ridge_blend,   // convex-ridge blend (prism in layer 1, hexes above)
+  cusp_blend,    // convex-cusp wedge split (tets, pyramids) and prisms above
+  corner_blend,  // corner cap elements
+  outer_split,   // pieces of a split exposed outer-layer hex
+  inviscid,      // TetGen
 };
 const char* name(CellKind k);
 
 struct CellInfo {
-  std::int16_t layer = 0;     // 1..N in the boundary layer, 0 inviscid
+  std::int16_t layer = 0;  // 1..N in the boundary layer, 0 inviscid
   CellKind kind = CellKind::inviscid;
   std::int8_t node_class = -1;  // NodeClass of the source node of a blend, -1 otherwise
 };
@@ -64,8 +64,11 @@ struct VolumeMesh {
   const BoundaryTag* tag(int id) const;
 };
 
-// Corner tetrahedra of each type: corner k is det(p[c[1]]-p[c[0]], p[c[2]]-p[c[0]], p[c[3]]-p[c[0]]).
-struct Corner { int v, a, b, c; };
+// Corner tetrahedra of each type: corner k is det(p[c[1]]-p[c[0]], p[c[2]]-p[c[0]],
+// p[c[3]]-p[c[0]]).
+struct Corner {
+  int v, a, b, c;
+};
 const std::vector<Corner>& corners(CellType t);
 // Faces of each type, wound outward (right-hand normal out of the cell); size 3 or 4 (-1 pad).
 const std::vector<std::array<int, 4>>& faces(CellType t);

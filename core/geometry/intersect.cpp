@@ -49,7 +49,10 @@ std::vector<std::array<int, 2>> overlapping_pairs(const std::vector<Box>& boxes,
   auto key = [](long long i, long long j, long long k) {
     return (i * 73856093LL) ^ (j * 19349663LL) ^ (k * 83492791LL);
   };
-  struct Item { long long i, j, k; int box; };
+  struct Item {
+    long long i, j, k;
+    int box;
+  };
   std::unordered_map<long long, std::vector<Item>> grid;
   for (int n = 0; n < static_cast<int>(boxes.size()); ++n) {
     const Box& b = boxes[n];

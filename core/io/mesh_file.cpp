@@ -19,7 +19,9 @@ bool ends_with(const std::string& s, const std::string& e) {
 }
 
 // AFLR3 pyramid (base u0,u1,u4,u3, apex u2) <-> Gmsh (base 0..3, apex 4); an involution.
-std::array<int, 5> ugrid_pyramid(const std::array<int, 5>& c) { return {c[0], c[3], c[4], c[1], c[2]}; }
+std::array<int, 5> ugrid_pyramid(const std::array<int, 5>& c) {
+  return {c[0], c[3], c[4], c[1], c[2]};
+}
 
 std::string mapbc_path(const std::string& path) {
   std::string base = path.substr(0, path.size() - std::string(".ugrid").size());
@@ -42,7 +44,8 @@ class BinOut {
     if (buf_.size() >= (1 << 20)) flush();
   }
   void flush() {
-    os_.write(reinterpret_cast<const char*>(buf_.data()), static_cast<std::streamsize>(buf_.size()));
+    os_.write(reinterpret_cast<const char*>(buf_.data()),
+              static_cast<std::streamsize>(buf_.size()));
     buf_.clear();
   }
 
@@ -141,13 +144,22 @@ void write_vtu(const VolumeMesh& m, const std::string& path) {
   AtomicFile f(path);
   auto& os = f.stream();
   const size_t nc = m.cell_count();
-  size_t nconn = 4 * m.tets.size() + 5 * m.pyramids.size() + 6 * m.prisms.size() + 8 * m.hexes.size();
-  struct Array { const char* type; const char* name; int comps; size_t bytes; };
-  std::vector<Array> arrays = {
-      {"Float64", "Points", 3, 24 * m.points.size()}, {"Int64", "connectivity", 1, 8 * nconn},
-      {"Int64", "offsets", 1, 8 * nc},                {"UInt8", "types", 1, nc},
-      {"Int32", "element_type", 1, 4 * nc},           {"Int32", "layer", 1, 4 * nc},
-      {"Int32", "kind", 1, 4 * nc},                   {"Int32", "node_class", 1, 4 * nc}};
+  size_t nconn =
+      4 * m.tets.size() + 5 * m.pyramids.size() + 6 * m.prisms.size() + 8 * m.hexes.size();
+  struct Array {
+    const char* type;
+    const char* name;
+    int comps;
+    size_t bytes;
+  };
+  std::vector<Array> arrays = {{"Float64", "Points", 3, 24 * m.points.size()},
+                               {"Int64", "connectivity", 1, 8 * nconn},
+                               {"Int64", "offsets", 1, 8 * nc},
+                               {"UInt8", "types", 1, nc},
+                               {"Int32", "element_type", 1, 4 * nc},
+                               {"Int32", "layer", 1, 4 * nc},
+                               {"Int32", "kind", 1, 4 * nc},
+                               {"Int32", "node_class", 1, 4 * nc}};
   std::vector<size_t> offset(arrays.size());
   size_t o = 0;
   for (size_t i = 0; i < arrays.size(); ++i) {
@@ -161,12 +173,18 @@ void write_vtu(const VolumeMesh& m, const std::string& path) {
   };
   os << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
         "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n<UnstructuredGrid>\n<Piece "
-        "NumberOfPoints=\"" << m.points.size() << "\" NumberOfCells=\"" << nc << "\">\n<Points>\n";
+        "NumberOfPoints=\""
+     << m.points.size() << "\" NumberOfCells=\"" << nc << "\">\n<Points>\n";
   da(0);
   os << "</Points>\n<Cells>\n";
-  da(1); da(2); da(3);
+  da(1);
+  da(2);
+  da(3);
   os << "</Cells>\n<CellData Scalars=\"kind\">\n";
-  da(4); da(5); da(6); da(7);
+  da(4);
+  da(5);
+  da(6);
+  da(7);
   os << "</CellData>\n</Piece>\n</UnstructuredGrid>\n<AppendedData encoding=\"raw\">\n_";
   BinOut b(os, false);
   b.put(static_cast<std::uint64_t>(arrays[0].bytes));
@@ -261,35 +279,43 @@ VolumeMesh read_ugrid(const std::string& path, MeshFormat fmt) {
   long h[7];
   auto fill_cells = [&](auto next_int) {
     auto check = [&](long v) {
-      if (v < 1 || v > h[0]) throw InputError(path, "node index " + std::to_string(v) + " out of range");
+      if (v < 1 || v > h[0])
+        throw InputError(path, "node index " + std::to_string(v) + " out of range");
       return static_cast<int>(v - 1);
     };
     m.tris.resize(h[1]);
-    for (auto& t : m.tris) for (int& v : t) v = check(next_int());
+    for (auto& t : m.tris)
+      for (int& v : t) v = check(next_int());
     m.quads.resize(h[2]);
-    for (auto& t : m.quads) for (int& v : t) v = check(next_int());
+    for (auto& t : m.quads)
+      for (int& v : t) v = check(next_int());
     m.tri_tags.resize(h[1]);
     for (int& t : m.tri_tags) t = static_cast<int>(next_int());
     m.quad_tags.resize(h[2]);
     for (int& t : m.quad_tags) t = static_cast<int>(next_int());
     m.tets.resize(h[3]);
-    for (auto& t : m.tets) for (int& v : t) v = check(next_int());
+    for (auto& t : m.tets)
+      for (int& v : t) v = check(next_int());
     m.pyramids.resize(h[4]);
     for (auto& t : m.pyramids) {
       for (int& v : t) v = check(next_int());
       t = ugrid_pyramid(t);
     }
     m.prisms.resize(h[5]);
-    for (auto& t : m.prisms) for (int& v : t) v = check(next_int());
+    for (auto& t : m.prisms)
+      for (int& v : t) v = check(next_int());
     m.hexes.resize(h[6]);
-    for (auto& t : m.hexes) for (int& v : t) v = check(next_int());
+    for (auto& t : m.hexes)
+      for (int& v : t) v = check(next_int());
   };
   if (fmt == MeshFormat::ugrid_ascii) {
     Scanner s(path);
     for (long& x : h) x = s.integer();
-    for (long x : h) if (x < 0) throw InputError(path, "negative count in UGRID header");
+    for (long x : h)
+      if (x < 0) throw InputError(path, "negative count in UGRID header");
     m.points.resize(h[0]);
-    for (auto& p : m.points) for (int d = 0; d < 3; ++d) p[d] = s.real();
+    for (auto& p : m.points)
+      for (int d = 0; d < 3; ++d) p[d] = s.real();
     fill_cells([&] { return s.integer(); });
   } else {
     std::ifstream in(path, std::ios::binary);
@@ -297,7 +323,8 @@ VolumeMesh read_ugrid(const std::string& path, MeshFormat fmt) {
     const bool big = fmt == MeshFormat::ugrid_b8;
     auto get = [&](auto& v) {
       unsigned char b[sizeof(v)];
-      if (!in.read(reinterpret_cast<char*>(b), sizeof(v))) throw InputError(path, "UGRID file ends early");
+      if (!in.read(reinterpret_cast<char*>(b), sizeof(v)))
+        throw InputError(path, "UGRID file ends early");
       if (big) std::reverse(b, b + sizeof(v));
       std::memcpy(&v, b, sizeof(v));
     };
@@ -308,8 +335,13 @@ VolumeMesh read_ugrid(const std::string& path, MeshFormat fmt) {
       x = v;
     }
     m.points.resize(h[0]);
-    for (auto& p : m.points) for (int d = 0; d < 3; ++d) get(p[d]);
-    fill_cells([&] { std::int32_t v; get(v); return static_cast<long>(v); });
+    for (auto& p : m.points)
+      for (int d = 0; d < 3; ++d) get(p[d]);
+    fill_cells([&] {
+      std::int32_t v;
+      get(v);
+      return static_cast<long>(v);
+    });
   }
   read_mapbc(m, mapbc_path(path));
   return m;
@@ -367,17 +399,44 @@ VolumeMesh read_msh(const std::string& path) {
           if (k == 0) phys = static_cast<int>(t);
         }
         int v[8];
-        auto read_nodes = [&](int k) { for (int j = 0; j < k; ++j) v[j] = node(s.integer()); };
+        auto read_nodes = [&](int k) {
+          for (int j = 0; j < k; ++j) v[j] = node(s.integer());
+        };
         switch (type) {
-          case 2: read_nodes(3); m.tris.push_back({v[0], v[1], v[2]}); m.tri_tags.push_back(phys); break;
-          case 3: read_nodes(4); m.quads.push_back({v[0], v[1], v[2], v[3]}); m.quad_tags.push_back(phys); break;
-          case 4: read_nodes(4); m.add(CellType::tet, v, {}); break;
-          case 7: read_nodes(5); m.add(CellType::pyramid, v, {}); break;
-          case 6: read_nodes(6); m.add(CellType::prism, v, {}); break;
-          case 5: read_nodes(8); m.add(CellType::hex, v, {}); break;
-          case 15: read_nodes(1); break;
-          case 1: read_nodes(2); break;
-          default: throw InputError(path, "unsupported Gmsh element type " + std::to_string(type));
+          case 2:
+            read_nodes(3);
+            m.tris.push_back({v[0], v[1], v[2]});
+            m.tri_tags.push_back(phys);
+            break;
+          case 3:
+            read_nodes(4);
+            m.quads.push_back({v[0], v[1], v[2], v[3]});
+            m.quad_tags.push_back(phys);
+            break;
+          case 4:
+            read_nodes(4);
+            m.add(CellType::tet, v, {});
+            break;
+          case 7:
+            read_nodes(5);
+            m.add(CellType::pyramid, v, {});
+            break;
+          case 6:
+            read_nodes(6);
+            m.add(CellType::prism, v, {});
+            break;
+          case 5:
+            read_nodes(8);
+            m.add(CellType::hex, v, {});
+            break;
+          case 15:
+            read_nodes(1);
+            break;
+          case 1:
+            read_nodes(2);
+            break;
+          default:
+            throw InputError(path, "unsupported Gmsh element type " + std::to_string(type));
         }
       }
     }
@@ -403,15 +462,22 @@ void write_mesh(const VolumeMesh& m, const std::string& path) {
   switch (f) {
     case MeshFormat::ugrid_ascii:
     case MeshFormat::ugrid_lb8:
-    case MeshFormat::ugrid_b8: write_ugrid(m, path, f); break;
-    case MeshFormat::msh: write_msh(m, path); break;
-    case MeshFormat::vtu: write_vtu(m, path); break;
+    case MeshFormat::ugrid_b8:
+      write_ugrid(m, path, f);
+      break;
+    case MeshFormat::msh:
+      write_msh(m, path);
+      break;
+    case MeshFormat::vtu:
+      write_vtu(m, path);
+      break;
   }
 }
 
 VolumeMesh read_mesh(const std::string& path) {
   MeshFormat f = mesh_format(path);
-  if (f == MeshFormat::vtu) throw InputError(path, "reading .vtu is not supported; check .ugrid or .msh");
+  if (f == MeshFormat::vtu)
+    throw InputError(path, "reading .vtu is not supported; check .ugrid or .msh");
   if (f == MeshFormat::msh) return read_msh(path);
   return read_ugrid(path, f);
 }

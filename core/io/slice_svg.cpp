@@ -13,18 +13,24 @@ namespace {
 
 // Edges of each cell type (vertex pairs), for the plane crossings.
 const std::vector<std::array<int, 2>>& edges(CellType t) {
-  static const std::vector<std::array<int, 2>> tet = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+  static const std::vector<std::array<int, 2>> tet = {{0, 1}, {0, 2}, {0, 3},
+                                                      {1, 2}, {1, 3}, {2, 3}};
   static const std::vector<std::array<int, 2>> pyr = {{0, 1}, {1, 2}, {2, 3}, {3, 0},
                                                       {0, 4}, {1, 4}, {2, 4}, {3, 4}};
   static const std::vector<std::array<int, 2>> pri = {{0, 1}, {1, 2}, {2, 0}, {3, 4}, {4, 5},
                                                       {5, 3}, {0, 3}, {1, 4}, {2, 5}};
-  static const std::vector<std::array<int, 2>> hex = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
-                                                      {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+  static const std::vector<std::array<int, 2>> hex = {{0, 1}, {1, 2}, {2, 3}, {3, 0},
+                                                      {4, 5}, {5, 6}, {6, 7}, {7, 4},
+                                                      {0, 4}, {1, 5}, {2, 6}, {3, 7}};
   switch (t) {
-    case CellType::tet: return tet;
-    case CellType::pyramid: return pyr;
-    case CellType::prism: return pri;
-    case CellType::hex: return hex;
+    case CellType::tet:
+      return tet;
+    case CellType::pyramid:
+      return pyr;
+    case CellType::prism:
+      return pri;
+    case CellType::hex:
+      return hex;
   }
   return tet;
 }
@@ -63,7 +69,8 @@ long write_slice_svg(const VolumeMesh& m, const SliceOptions& o, const std::stri
       bool inside = !o.has_window;
       for (const auto& q : poly.p) {
         if (o.has_window)
-          inside |= q[0] >= o.window[0] && q[0] <= o.window[1] && q[1] >= o.window[2] && q[1] <= o.window[3];
+          inside |= q[0] >= o.window[0] && q[0] <= o.window[1] && q[1] >= o.window[2] &&
+                    q[1] <= o.window[3];
       }
       if (!inside) continue;
       for (const auto& q : poly.p)
@@ -72,7 +79,8 @@ long write_slice_svg(const VolumeMesh& m, const SliceOptions& o, const std::stri
     }
   }
   if (polys.empty()) throw InputError(path, "no cell crosses the slice plane");
-  if (o.has_window) lo[0] = o.window[0], hi[0] = o.window[1], lo[1] = o.window[2], hi[1] = o.window[3];
+  if (o.has_window)
+    lo[0] = o.window[0], hi[0] = o.window[1], lo[1] = o.window[2], hi[1] = o.window[3];
   const double sx = o.width_px / (hi[0] - lo[0]);
   const int height = static_cast<int>(std::ceil((hi[1] - lo[1]) * sx));
   // tet, pyramid, prism, hex
@@ -80,13 +88,17 @@ long write_slice_svg(const VolumeMesh& m, const SliceOptions& o, const std::stri
   AtomicFile f(path);
   auto& os = f.stream();
   char buf[128];
-  std::snprintf(buf, sizeof buf, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%d\" height=\"%d\">\n",
+  std::snprintf(buf, sizeof buf,
+                "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%d\" height=\"%d\">\n",
                 o.width_px, height + 24);
-  os << buf << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<g stroke=\"black\" stroke-width=\"0.4\">\n";
+  os << buf
+     << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<g stroke=\"black\" "
+        "stroke-width=\"0.4\">\n";
   for (const auto& poly : polys) {
     os << "<polygon fill=\"" << fill[poly.type] << "\" points=\"";
     for (const auto& q : poly.p) {
-      std::snprintf(buf, sizeof buf, "%.2f,%.2f ", (q[0] - lo[0]) * sx, height - (q[1] - lo[1]) * sx);
+      std::snprintf(buf, sizeof buf, "%.2f,%.2f ", (q[0] - lo[0]) * sx,
+                    height - (q[1] - lo[1]) * sx);
       os << buf;
     }
     os << "\"/>\n";
@@ -94,10 +106,13 @@ long write_slice_svg(const VolumeMesh& m, const SliceOptions& o, const std::stri
   os << "</g>\n<g font-family=\"sans-serif\" font-size=\"14\">\n";
   const char* names[] = {"tet", "pyramid", "prism", "hex"};
   for (int t = 0; t < 4; ++t) {
-    std::snprintf(buf, sizeof buf, "<rect x=\"%d\" y=\"%d\" width=\"14\" height=\"14\" fill=\"%s\" stroke=\"black\"/>",
-                  10 + 110 * t, height + 5, fill[t]);
+    std::snprintf(
+        buf, sizeof buf,
+        "<rect x=\"%d\" y=\"%d\" width=\"14\" height=\"14\" fill=\"%s\" stroke=\"black\"/>",
+        10 + 110 * t, height + 5, fill[t]);
     os << buf;
-    std::snprintf(buf, sizeof buf, "<text x=\"%d\" y=\"%d\">%s</text>\n", 30 + 110 * t, height + 17, names[t]);
+    std::snprintf(buf, sizeof buf, "<text x=\"%d\" y=\"%d\">%s</text>\n", 30 + 110 * t, height + 17,
+                  names[t]);
     os << buf;
   }
   os << "</g>\n</svg>\n";

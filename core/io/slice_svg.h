@@ -9,7 +9,7 @@
 namespace prismesh {
 
 struct SliceOptions {
-  int axis = 2;        // 0 x, 1 y, 2 z: the plane is coordinate[axis] = value
+  int axis = 2;  // 0 x, 1 y, 2 z: the plane is coordinate[axis] = value
   double value = 0;
   // Drawn window (u0, u1, v0, v1) in the other two coordinates in order (empty: the cut).
   double window[4] = {0, 0, 0, 0};

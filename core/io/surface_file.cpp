@@ -95,8 +95,7 @@ void read_stl_ascii(RawSurface& r, const std::string& text) {
     } else if (w == "vertex") {
       std::string a, b, c;
       double x, y, z;
-      if (!(ls >> a >> b >> c) || !parse_double(a, x) || !parse_double(b, y) ||
-          !parse_double(c, z))
+      if (!(ls >> a >> b >> c) || !parse_double(a, x) || !parse_double(b, y) || !parse_double(c, z))
         throw InputError(here(), "malformed STL vertex line");
       loop.emplace_back(x, y, z);
     } else if (w == "endfacet") {
@@ -175,7 +174,8 @@ int obj_index(const std::string& tok, int n_points, const std::string& where) {
   std::string idx = tok.substr(0, tok.find('/'));
   char* end = nullptr;
   long v = std::strtol(idx.c_str(), &end, 10);
-  if (idx.empty() || *end != 0 || v == 0) throw InputError(where, "bad OBJ face index '" + tok + "'");
+  if (idx.empty() || *end != 0 || v == 0)
+    throw InputError(where, "bad OBJ face index '" + tok + "'");
   long i = v > 0 ? v - 1 : n_points + v;
   if (i < 0 || i >= n_points) throw InputError(where, "OBJ face index " + idx + " out of range");
   return static_cast<int>(i);
@@ -203,8 +203,7 @@ void read_obj(RawSurface& r, const std::string& text) {
     if (w == "v") {
       std::string a, b, c;
       double x, y, z;
-      if (!(ls >> a >> b >> c) || !parse_double(a, x) || !parse_double(b, y) ||
-          !parse_double(c, z))
+      if (!(ls >> a >> b >> c) || !parse_double(a, x) || !parse_double(b, y) || !parse_double(c, z))
         throw InputError(here, "malformed OBJ vertex");
       r.points.emplace_back(x, y, z);
     } else if (w == "f") {
@@ -217,8 +216,8 @@ void read_obj(RawSurface& r, const std::string& text) {
       std::string name;
       ls >> name;
       patch = patch_id(r, name);
-    } else if (w != "vn" && w != "vt" && w != "s" && w != "usemtl" && w != "mtllib" &&
-               w != "l" && w != "vp") {
+    } else if (w != "vn" && w != "vt" && w != "s" && w != "usemtl" && w != "mtllib" && w != "l" &&
+               w != "vp") {
       throw InputError(here, "unexpected '" + w + "' in OBJ");
     }
   }
@@ -266,8 +265,15 @@ void read_ply(RawSurface& r, const std::string& data) {
   size_t body = data.find('\n', end);
   if (body == std::string::npos) throw InputError(r.path, "PLY ends after its header");
   ++body;
-  struct Prop { std::string name, type, count_type; bool list = false; };
-  struct Elem { std::string name; long n = 0; std::vector<Prop> props; };
+  struct Prop {
+    std::string name, type, count_type;
+    bool list = false;
+  };
+  struct Elem {
+    std::string name;
+    long n = 0;
+    std::vector<Prop> props;
+  };
   std::vector<Elem> elems;
   std::string format;
   std::istringstream hs(data.substr(0, end));
@@ -276,7 +282,8 @@ void read_ply(RawSurface& r, const std::string& data) {
     std::istringstream ls(line);
     std::string w;
     ls >> w;
-    if (w == "format") ls >> format;
+    if (w == "format")
+      ls >> format;
     else if (w == "element") {
       Elem e;
       ls >> e.name >> e.n;
@@ -301,7 +308,8 @@ void read_ply(RawSurface& r, const std::string& data) {
     if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
     if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
     if (t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" ||
-        t == "float32") return 4;
+        t == "float32")
+      return 4;
     if (t == "double" || t == "float64") return 8;
     throw InputError(r.path, "unknown PLY type '" + t + "'");
   };
@@ -320,13 +328,29 @@ void read_ply(RawSurface& r, const std::string& data) {
     std::memcpy(b, data.data() + pos, n);
     pos += n;
     if (big) std::reverse(b, b + n);
-    if (t == "float" || t == "float32") { float f; std::memcpy(&f, b, 4); return f; }
-    if (t == "double" || t == "float64") { double d; std::memcpy(&d, b, 8); return d; }
+    if (t == "float" || t == "float32") {
+      float f;
+      std::memcpy(&f, b, 4);
+      return f;
+    }
+    if (t == "double" || t == "float64") {
+      double d;
+      std::memcpy(&d, b, 8);
+      return d;
+    }
     bool sign = t[0] != 'u';
     long long v = 0;
     if (n == 1) v = sign ? static_cast<long long>(static_cast<std::int8_t>(b[0])) : b[0];
-    if (n == 2) { std::uint16_t u; std::memcpy(&u, b, 2); v = sign ? static_cast<std::int16_t>(u) : u; }
-    if (n == 4) { std::uint32_t u; std::memcpy(&u, b, 4); v = sign ? static_cast<std::int32_t>(u) : u; }
+    if (n == 2) {
+      std::uint16_t u;
+      std::memcpy(&u, b, 2);
+      v = sign ? static_cast<std::int16_t>(u) : u;
+    }
+    if (n == 4) {
+      std::uint32_t u;
+      std::memcpy(&u, b, 4);
+      v = sign ? static_cast<std::int32_t>(u) : u;
+    }
     return static_cast<double>(v);
   };
   int patch = patch_id(r, "wall");
@@ -379,11 +403,16 @@ RawSurface read_surface_file(const std::string& path) {
   const std::string data = slurp(path);
   if (data.empty()) throw InputError(path, "empty file");
   const std::string ext = extension(path);
-  if (ext == "stl") read_stl(r, data);
-  else if (ext == "obj") read_obj(r, data);
-  else if (ext == "off") read_off(r, data);
-  else if (ext == "ply") read_ply(r, data);
-  else throw InputError(path, "unknown surface format '." + ext + "' (use .stl, .obj, .off, .ply)");
+  if (ext == "stl")
+    read_stl(r, data);
+  else if (ext == "obj")
+    read_obj(r, data);
+  else if (ext == "off")
+    read_off(r, data);
+  else if (ext == "ply")
+    read_ply(r, data);
+  else
+    throw InputError(path, "unknown surface format '." + ext + "' (use .stl, .obj, .off, .ply)");
   if (r.tris.empty()) throw InputError(path, "surface has no triangles");
   return r;
 }

@@ -15,9 +15,9 @@ struct RawSurface {
   std::string path;
   std::vector<Vec3> points;
   std::vector<std::array<int, 3>> tris;
-  std::vector<int> patch;               // per triangle
+  std::vector<int> patch;  // per triangle
   std::vector<std::string> patch_names;
-  std::vector<long> source;             // per triangle: line (text) or record number (binary)
+  std::vector<long> source;  // per triangle: line (text) or record number (binary)
   bool binary = false;
   // "path:line" or "path (triangle record k)" of triangle t, for error messages.
   std::string where(size_t t) const;

@@ -28,7 +28,8 @@ std::vector<Eigen::Vector2d> sample_piece(const ProfilePiece& f, const Spacing& 
     while (j < dense && s[j + 1] < target) ++j;
     double w = s[j + 1] > s[j] ? (target - s[j]) / (s[j + 1] - s[j]) : 0.0;
     w = std::min(1.0, std::max(0.0, w));
-    out.push_back(k == n ? p[dense] : Eigen::Vector2d((1 - w) * p[j] + w * p[std::min(j + 1, dense)]));
+    out.push_back(k == n ? p[dense]
+                         : Eigen::Vector2d((1 - w) * p[j] + w * p[std::min(j + 1, dense)]));
   }
   return out;
 }
@@ -45,7 +46,10 @@ Triangulation revolve(const std::vector<ProfilePiece>& pieces, const Spacing& h,
   if (closed) prof.pop_back();  // last == first
   const double axis_tol = 1e-12;
   Triangulation T;
-  struct Ring { int first, n; double phase; };
+  struct Ring {
+    int first, n;
+    double phase;
+  };
   std::vector<Ring> rings;
   for (size_t i = 0; i < prof.size(); ++i) {
     const double x = prof[i].x(), rho = prof[i].y();
@@ -68,11 +72,13 @@ Triangulation revolve(const std::vector<ProfilePiece>& pieces, const Spacing& h,
   // Ring A to ring B by merging their angle sequences; a pole is a ring of one point.
   auto stitch = [&](const Ring& A, const Ring& B) {
     if (A.n == 1) {
-      for (int j = 0; j < B.n; ++j) T.tris.push_back({A.first, B.first + (j + 1) % B.n, B.first + j});
+      for (int j = 0; j < B.n; ++j)
+        T.tris.push_back({A.first, B.first + (j + 1) % B.n, B.first + j});
       return;
     }
     if (B.n == 1) {
-      for (int i = 0; i < A.n; ++i) T.tris.push_back({A.first + i, A.first + (i + 1) % A.n, B.first});
+      for (int i = 0; i < A.n; ++i)
+        T.tris.push_back({A.first + i, A.first + (i + 1) % A.n, B.first});
       return;
     }
     int i = 0, j = 0;

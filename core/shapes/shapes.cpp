@@ -85,8 +85,8 @@ Triangulation make_shape(const std::string& name, const std::map<std::string, do
   if (name == "tube") {
     const double R = get(p, "radius", 0.5), r = get(p, "hole", 0.1), L = get(p, "length", 1.0);
     if (r >= R) throw InputError("hole", "must be smaller than radius");
-    return revolve({line(0, r, 0, R), line(0, R, L, R), line(L, R, L, r), line(L, r, 0, r)}, uniform,
-                   true);
+    return revolve({line(0, r, 0, R), line(0, R, L, R), line(L, R, L, r), line(L, r, 0, r)},
+                   uniform, true);
   }
   throw InputError(name, "unknown shape\n" + shape_help());
 }

@@ -54,7 +54,8 @@ void BlendBuilder::finish() {
   for (size_t i = 0; i < wall_splits_.size();) {
     const int f = wall_splits_[i].first;
     std::vector<std::array<int, 2>> edges;
-    for (; i < wall_splits_.size() && wall_splits_[i].first == f; ++i) edges.push_back(wall_splits_[i].second);
+    for (; i < wall_splits_.size() && wall_splits_[i].first == f; ++i)
+      edges.push_back(wall_splits_[i].second);
     const size_t cell = static_cast<size_t>(f) * layers();  // layer 1 of face f (face_prisms)
     const auto nodes = M.prisms[cell];
     Vec3 centre = Vec3::Zero();
@@ -63,11 +64,13 @@ void BlendBuilder::finish() {
     // The side quad on a marked wall edge splits through the edge's cusp corner.
     auto split = [&](const std::array<int, 4>& q) {
       for (const auto& e : edges)
-        if (std::count(q.begin(), q.end(), e[0]) && std::count(q.begin(), q.end(), e[1])) return e[0];
+        if (std::count(q.begin(), q.end(), e[0]) && std::count(q.begin(), q.end(), e[1]))
+          return e[0];
       return -1;
     };
     const CellInfo info{1, CellKind::cusp_blend, M.info[2][cell].node_class};
-    for (const Piece& p : pieces_around(CellType::prism, nodes.data(), s, split)) add_later.push_back({p, info});
+    for (const Piece& p : pieces_around(CellType::prism, nodes.data(), s, split))
+      add_later.push_back({p, info});
     drop[cell] = 1;
   }
   size_t w = 0;

@@ -11,7 +11,8 @@ namespace {
 std::string where(const BlendBuilder& b, EH e, const char* what) {
   std::ostringstream s;
   auto h = b.m.halfedge_handle(e, 0);
-  s << what << " of edge " << b.m.from_vertex_handle(h).idx() << "-" << b.m.to_vertex_handle(h).idx();
+  s << what << " of edge " << b.m.from_vertex_handle(h).idx() << "-"
+    << b.m.to_vertex_handle(h).idx();
   return s.str();
 }
 
@@ -34,7 +35,7 @@ void ridge_stack(BlendBuilder& b, EH e) {
     b.add(CellType::prism, pri, {1, CellKind::ridge_blend, cls8});
     for (int i = 2; i <= N; ++i) {
       int hex[8] = {b.vertex(A[j], i - 1), b.vertex(A[j + 1], i - 1), b.vertex(B[j + 1], i - 1),
-                    b.vertex(B[j], i - 1), b.vertex(A[j], i),     b.vertex(A[j + 1], i),
+                    b.vertex(B[j], i - 1), b.vertex(A[j], i),         b.vertex(A[j + 1], i),
                     b.vertex(B[j + 1], i), b.vertex(B[j], i)};
       b.add(CellType::hex, hex, {static_cast<std::int16_t>(i), CellKind::ridge_blend, cls8});
     }
@@ -46,7 +47,8 @@ void cusp_stack(BlendBuilder& b, EH e) {
   const int single = f.seq[0].size() == 1 ? 0 : 1;
   const auto& F = f.seq[1 - single];
   if (f.seq[single].size() != 1 || F.size() < 2)
-    throw GeometryError(where(b, e, "cusp blend") + ": needs one curve at one end and a fan at the other");
+    throw GeometryError(where(b, e, "cusp blend") +
+                        ": needs one curve at one end and a fan at the other");
   auto h = b.m.halfedge_handle(e, 0);
   VH cnode = single == 0 ? b.m.from_vertex_handle(h) : b.m.to_vertex_handle(h);
   const auto cls8 = static_cast<std::int8_t>(b.node_class(cnode));
@@ -64,10 +66,10 @@ void cusp_stack(BlendBuilder& b, EH e) {
     // split their side quad the same way (BlendBuilder::finish).
     const int c = b.vertex(C, 0), c1 = b.vertex(C, 1), bb = b.vertex(F[j], 0);
     const int bj = b.vertex(F[j], 1), bk = b.vertex(F[j + 1], 1);
-    const std::array<int, 4> t1 = single == 0 ? std::array<int, 4>{bb, bk, bj, c}
-                                              : std::array<int, 4>{bb, bj, bk, c};
-    const std::array<int, 4> t2 = single == 0 ? std::array<int, 4>{c1, bj, bk, c}
-                                              : std::array<int, 4>{bj, c1, bk, c};
+    const std::array<int, 4> t1 =
+        single == 0 ? std::array<int, 4>{bb, bk, bj, c} : std::array<int, 4>{bb, bj, bk, c};
+    const std::array<int, 4> t2 =
+        single == 0 ? std::array<int, 4>{c1, bj, bk, c} : std::array<int, 4>{bj, c1, bk, c};
     b.add(CellType::tet, t1.data(), {1, CellKind::cusp_blend, cls8});
     b.add(CellType::tet, t2.data(), {1, CellKind::cusp_blend, cls8});
     for (int i = 2; i <= N; ++i) {
@@ -77,15 +79,18 @@ void cusp_stack(BlendBuilder& b, EH e) {
       const int qj = b.vertex(F[j], i), qk = b.vertex(F[j + 1], i);
       const std::array<int, 6> pri = single == 0 ? std::array<int, 6>{u, pk, pj, w, qk, qj}
                                                  : std::array<int, 6>{pj, pk, u, qj, qk, w};
-      b.add(CellType::prism, pri.data(), {static_cast<std::int16_t>(i), CellKind::cusp_blend, cls8});
+      b.add(CellType::prism, pri.data(),
+            {static_cast<std::int16_t>(i), CellKind::cusp_blend, cls8});
     }
   }
 }
 
 void edge_stack(BlendBuilder& b, EH e) {
   const EdgeFan& f = b.fan(e);
-  if (f.seq[0].size() == 1 || f.seq[1].size() == 1) cusp_stack(b, e);
-  else ridge_stack(b, e);
+  if (f.seq[0].size() == 1 || f.seq[1].size() == 1)
+    cusp_stack(b, e);
+  else
+    ridge_stack(b, e);
 }
 
 }  // namespace prismesh

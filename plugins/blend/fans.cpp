@@ -59,8 +59,10 @@ FanSummary build_fans(Context& ctx, const BlendTemplate& ridge, double H) {
       EH e = m.edge_handle(h);
       const int end = m.from_vertex_handle(m.halfedge_handle(e, 0)) == v ? 0 : 1;
       if (ends[e.idx()][end][0] == ends[e.idx()][end][1]) continue;
-      if (first < 0) first = e.idx();
-      else uf.join(first, e.idx());
+      if (first < 0)
+        first = e.idx();
+      else
+        uf.join(first, e.idx());
     }
   }
   // Fan size per chain: the largest the ridge template asks for at any dividing end.
@@ -78,7 +80,8 @@ FanSummary build_fans(Context& ctx, const BlendTemplate& ridge, double H) {
       double len = 0;
       int n = 0;
       for (auto u : m.vv_range(v)) len += (point(m, u) - point(m, v)).norm(), ++n;
-      const double turn = std::acos(std::clamp(C.direction[x[0]].dot(C.direction[x[1]]), -1.0, 1.0));
+      const double turn =
+          std::acos(std::clamp(C.direction[x[0]].dot(C.direction[x[1]]), -1.0, 1.0));
       seg = std::max(seg, ridge.fan_segments(turn, H, len / n));
     }
   }
@@ -109,7 +112,8 @@ FanSummary build_fans(Context& ctx, const BlendTemplate& ridge, double H) {
       } else if (groups(v) == 2) {
         auto it = node_fan.find(v.idx());
         if (it == node_fan.end())
-          it = node_fan.emplace(v.idx(), make_fan(v, set[v].curves[0], set[v].curves[1], seg)).first;
+          it =
+              node_fan.emplace(v.idx(), make_fan(v, set[v].curves[0], set[v].curves[1], seg)).first;
         std::vector<int> f = it->second;
         if (static_cast<int>(f.size()) != seg + 1)
           throw GeometryError("fan sizes disagree at node " + std::to_string(v.idx()));

@@ -44,7 +44,8 @@ class Collisions : public Stage {
       const std::string at = "near node " + std::to_string(bad.front()) + " at " +
                              to_string(point(ctx.surface, ctx.surface.vertex_handle(bad.front())));
       if (round == rounds_)
-        throw GeometryError(at + ": layers still collide after " + std::to_string(rounds_) + " reductions");
+        throw GeometryError(at + ": layers still collide after " + std::to_string(rounds_) +
+                            " reductions");
       for (int v : bad)
         if ((s[v] *= factor_) < min_scale_)
           throw GeometryError(at + ": layers collide even at " + std::to_string(min_scale_) +
@@ -61,7 +62,8 @@ class Collisions : public Stage {
     r["nodes_reduced"] = Json(scaled);
     r["min_height_ratio"] = Json(smin);
     char buf[160];
-    std::snprintf(buf, sizeof buf, "%ld crossing curves; %d rounds; %ld nodes reduced (min height ratio %.3g)",
+    std::snprintf(buf, sizeof buf,
+                  "%ld crossing curves; %d rounds; %ld nodes reduced (min height ratio %.3g)",
                   hits_first, round, scaled, smin);
     ctx.out() << "      " << buf << "\n";
   }
@@ -105,7 +107,8 @@ class Collisions : public Stage {
         bool local = false;
         for (int k = 0; k < 3; ++k) local |= base[T[k]] < 0 || near[base[T[k]]];
         if (local) continue;
-        if (!segment_crosses_triangle(p0, p1, M.points[T[0]], M.points[T[1]], M.points[T[2]])) continue;
+        if (!segment_crosses_triangle(p0, p1, M.points[T[0]], M.points[T[1]], M.points[T[2]]))
+          continue;
         hit = true;
         for (int k = 0; k < 3; ++k)
           if (base[T[k]] >= 0) mark[base[T[k]]] = 1;

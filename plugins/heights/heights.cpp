@@ -18,8 +18,9 @@ namespace {
 class Heights : public Stage {
  public:
   explicit Heights(Params& p) {
-    factor_ = p.number("factor", 0.7, "height scale applied to the nodes of an invalid cell per round",
-                       Range{0, 1, true, true});
+    factor_ =
+        p.number("factor", 0.7, "height scale applied to the nodes of an invalid cell per round",
+                 Range{0, 1, true, true});
     grade_ = p.number("grade", 0.25, "largest scale increase from a node to its neighbour",
                       Range{0, 1, true, false});
     min_scale_ = p.number("min_scale", 0.02, "smallest height scale before giving up",
@@ -57,8 +58,9 @@ class Heights : public Stage {
     r["nodes_scaled"] = Json(scaled);
     r["min_scale"] = Json(smin);
     char buf[160];
-    std::snprintf(buf, sizeof buf, "%d reduction rounds; %ld nodes with reduced height (min scale %.3g)",
-                  round, scaled, smin);
+    std::snprintf(buf, sizeof buf,
+                  "%d reduction rounds; %ld nodes with reduced height (min scale %.3g)", round,
+                  scaled, smin);
     ctx.out() << "      " << buf << "\n";
   }
 
@@ -77,7 +79,9 @@ class Heights : public Stage {
           const CellInfo& i = M.info[t][c];
           *first = std::string("first: ") + name(i.kind) + " " + name(ct) + " in layer " +
                    std::to_string(i.layer) +
-                   (i.node_class >= 0 ? std::string(" of a ") + name(static_cast<NodeClass>(i.node_class)) : "");
+                   (i.node_class >= 0
+                        ? std::string(" of a ") + name(static_cast<NodeClass>(i.node_class))
+                        : "");
         }
         for (int k = 0; k < cell_nodes(ct); ++k)
           if (base[v[k]] >= 0) mark[base[v[k]]] = 1;
@@ -94,8 +98,8 @@ class Heights : public Stage {
     std::string first;
     invalid_nodes(ctx, &first);
     o << "near node " << bad.front() << " at "
-      << to_string(point(ctx.surface, ctx.surface.vertex_handle(bad.front()))) << " ("
-      << bad.size() << " nodes; " << first << ")";
+      << to_string(point(ctx.surface, ctx.surface.vertex_handle(bad.front()))) << " (" << bad.size()
+      << " nodes; " << first << ")";
     return o.str();
   }
 

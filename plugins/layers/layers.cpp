@@ -17,7 +17,8 @@ class Layers : public Stage {
  public:
   explicit Layers(Params& p) {
     q_.h1 = p.number_or_auto("h1", "first layer height; auto = 1e-4 chord", Range::positive());
-    q_.r = p.number_or_auto("r", "growth ratio; auto = 1.2 (or solved)", Range{0, 100, true, false});
+    q_.r =
+        p.number_or_auto("r", "growth ratio; auto = 1.2 (or solved)", Range{0, 100, true, false});
     q_.n = p.integer_or_auto("N", "number of layers; auto = from H", Range{1, 10000});
     q_.H = p.number_or_auto("H", "total layer height; auto = 0.01 chord", Range::positive());
   }
@@ -61,9 +62,9 @@ class Layers : public Stage {
     seg = Json::object();
     for (const auto& [k, n] : fans.chains_by_segments) seg[std::to_string(k)] = Json(n);
     ctx.out() << "      " << ctx.mesh.prisms.size() << " prisms, " << C.size() << " curves, "
-              << ctx.mesh.points.size()
-              << " vertices; " << fans.blended_edges << " blended edges in " << fans.chains
-              << " chains, " << fans.fan_curves << " fan curves\n";
+              << ctx.mesh.points.size() << " vertices; " << fans.blended_edges
+              << " blended edges in " << fans.chains << " chains, " << fans.fan_curves
+              << " fan curves\n";
   }
 
  private:

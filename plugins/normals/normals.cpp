@@ -21,7 +21,8 @@ class Normals : public Stage {
                                   "move toward the most visible direction below this visibility",
                                   Range{0, 1, false, false});
     choice_ = choose_templates(
-        p.words("templates", "blend template per node class, e.g. {convex_convex_ridge: single_hex}"),
+        p.words("templates",
+                "blend template per node class, e.g. {convex_convex_ridge: single_hex}"),
         p.where("templates"));
   }
   std::vector<std::string> needs() const override { return {"classification"}; }
@@ -42,7 +43,8 @@ class Normals : public Stage {
     if (!unsupported.empty()) {
       std::ostringstream s;
       s << "no blend template for";
-      for (const auto& [c, n] : unsupported) s << " " << name(static_cast<NodeClass>(c)) << " (" << n << " nodes)";
+      for (const auto& [c, n] : unsupported)
+        s << " " << name(static_cast<NodeClass>(c)) << " (" << n << " nodes)";
       s << "; first: " << first;
       throw GeometryError(s.str());
     }

@@ -20,8 +20,10 @@ std::array<int, 4> key_of(std::array<int, 4> c, int n) {
 std::vector<FaceRec> exposed_faces(const VolumeMesh& M) {
   std::vector<FaceRec> out;
   FaceIndex(M, false).for_each_group([&](const FaceRec* f, int n) {
-    if (n == 1) out.push_back(f[0]);
-    else if (n > 2) throw GeometryError("a layer face is shared by " + std::to_string(n) + " cells");
+    if (n == 1)
+      out.push_back(f[0]);
+    else if (n > 2)
+      throw GeometryError("a layer face is shared by " + std::to_string(n) + " cells");
   });
   return out;
 }
@@ -33,16 +35,16 @@ SplitCounts split_outer(Context& ctx) {
   SplitCounts counts;
   // One hole point per shell: the centroid of a first-layer wall prism lies inside its envelope.
   {
-  auto shell = OpenMesh::getProperty<OpenMesh::FaceHandle, int>(ctx.surface, prop::shell);
-  std::vector<int> first(ctx.shell_count, -1);
-  for (auto f : ctx.surface.faces())
-    if (first[shell[f]] < 0) first[shell[f]] = f.idx();
-  ctx.holes.clear();
-  for (int f : first) {
-    Vec3 c = Vec3::Zero();
-    for (int v : M.prisms[static_cast<size_t>(f) * ctx.law.n]) c += M.points[v];
-    ctx.holes.push_back(c / 6);
-  }
+    auto shell = OpenMesh::getProperty<OpenMesh::FaceHandle, int>(ctx.surface, prop::shell);
+    std::vector<int> first(ctx.shell_count, -1);
+    for (auto f : ctx.surface.faces())
+      if (first[shell[f]] < 0) first[shell[f]] = f.idx();
+    ctx.holes.clear();
+    for (int f : first) {
+      Vec3 c = Vec3::Zero();
+      for (int v : M.prisms[static_cast<size_t>(f) * ctx.law.n]) c += M.points[v];
+      ctx.holes.push_back(c / 6);
+    }
   }
   auto exposed = exposed_faces(M);
   // Cells with an exposed quad.
@@ -70,7 +72,8 @@ SplitCounts split_outer(Context& ctx) {
     for (const auto& f : faces(ct)) {
       if (f[3] < 0) continue;
       std::array<int, 4> q = {v[f[0]], v[f[1]], v[f[2]], v[f[3]]};
-      if (std::binary_search(exposed_quads.begin(), exposed_quads.end(), key_of(q, 4))) out.push_back(q);
+      if (std::binary_search(exposed_quads.begin(), exposed_quads.end(), key_of(q, 4)))
+        out.push_back(q);
     }
     return out;
   };
@@ -98,15 +101,19 @@ SplitCounts split_outer(Context& ctx) {
     double best = -1e300;
     for (int longer = 0; longer < 2; ++longer) {
       auto exposed_quad = [&](const std::array<int, 4>& q) {
-        if (!std::binary_search(exposed_quads.begin(), exposed_quads.end(), key_of(q, 4))) return -1;
-        const bool d02 = (M.points[q[0]] - M.points[q[2]]).norm() <= (M.points[q[1]] - M.points[q[3]]).norm();
+        if (!std::binary_search(exposed_quads.begin(), exposed_quads.end(), key_of(q, 4)))
+          return -1;
+        const bool d02 =
+            (M.points[q[0]] - M.points[q[2]]).norm() <= (M.points[q[1]] - M.points[q[3]]).norm();
         return d02 != (longer == 1) ? q[0] : q[1];
       };
       for (double t : {0.0, 0.3, 0.6}) {
         M.points[s] = mid + t * (mid - outer);
         auto ps = pieces_around(ct, nodes.data(), s, exposed_quad);
         double q = 1e300;
-        for (const Piece& p : ps) q = std::min(q, b.valid(p.type, p.nodes.data()) ? b.quality(p.type, p.nodes.data()) : -1.0);
+        for (const Piece& p : ps)
+          q = std::min(q,
+                       b.valid(p.type, p.nodes.data()) ? b.quality(p.type, p.nodes.data()) : -1.0);
         if (q > best + 1e-12) best = q, best_pieces = ps, best_s = M.points[s];
       }
     }
@@ -117,8 +124,10 @@ SplitCounts split_outer(Context& ctx) {
       const auto& q = outer_quads[0];
       Vec3 qc = Vec3::Zero();
       double len = 0;
-      for (int k = 0; k < 4; ++k) qc += M.points[q[k]] / 4, len += (M.points[q[k]] - M.points[q[(k + 1) % 4]]).norm() / 4;
-      const Vec3 normal = (M.points[q[2]] - M.points[q[0]]).cross(M.points[q[3]] - M.points[q[1]]).normalized();
+      for (int k = 0; k < 4; ++k)
+        qc += M.points[q[k]] / 4, len += (M.points[q[k]] - M.points[q[(k + 1) % 4]]).norm() / 4;
+      const Vec3 normal =
+          (M.points[q[2]] - M.points[q[0]]).cross(M.points[q[3]] - M.points[q[1]]).normalized();
       for (double h : {0.5, 1.0, 0.25, 2.0, 4.0}) {
         M.points[s] = qc + h * len * normal;
         const int pyr[5] = {q[0], q[1], q[2], q[3], s};
@@ -132,10 +141,11 @@ SplitCounts split_outer(Context& ctx) {
     }
     M.points[s] = best_s;
     for (const Piece& p : best_pieces) {
-      pieces.push_back({p.type, std::vector<int>(p.nodes.begin(), p.nodes.begin() + cell_nodes(p.type))});
+      pieces.push_back(
+          {p.type, std::vector<int>(p.nodes.begin(), p.nodes.begin() + cell_nodes(p.type))});
       piece_info.push_back(info);
     }
-  removed[t][c] = 1;
+    removed[t][c] = 1;
   }
   // Drop the split cells (order kept), then add their pieces.
   auto compact = [&](auto& cells, int t) {
@@ -166,7 +176,8 @@ SplitCounts split_outer(Context& ctx) {
     if (std::binary_search(wall.begin(), wall.end(), key_of(f.cycle, 3))) continue;
     ctx.envelope.push_back({f.cycle[0], f.cycle[1], f.cycle[2]});
   }
-  if (quads_left) throw GeometryError(std::to_string(quads_left) + " exposed quads remain after the split");
+  if (quads_left)
+    throw GeometryError(std::to_string(quads_left) + " exposed quads remain after the split");
   counts.cells_split = static_cast<long>(split.size());
   counts.envelope = static_cast<long>(ctx.envelope.size());
   return counts;

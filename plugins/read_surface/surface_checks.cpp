@@ -94,8 +94,8 @@ CheckedSurface check_surface(const RawSurface& raw, const SurfaceCheckOptions& o
     std::array<int, 3> w = {map[raw.tris[t][0]], map[raw.tris[t][1]], map[raw.tris[t][2]]};
     const double area2 = triangle_normal(welded[w[0]], welded[w[1]], welded[w[2]]).norm();
     if (w[0] == w[1] || w[1] == w[2] || w[0] == w[2] || !(area2 > 1e-14 * diag * diag))
-      throw InputError(raw.where(t), "zero-area (degenerate) triangle at " +
-                                         to_string(welded[w[0]]));
+      throw InputError(raw.where(t),
+                       "zero-area (degenerate) triangle at " + to_string(welded[w[0]]));
     tris.push_back(w);
   }
   // Keep only used points, in first-use order.
@@ -112,7 +112,10 @@ CheckedSurface check_surface(const RawSurface& raw, const SurfaceCheckOptions& o
   const int nt = static_cast<int>(tris.size());
 
   // Edges: each must be used by exactly two triangles, in opposite directions.
-  struct EdgeUse { int a, b, tri; bool forward; };
+  struct EdgeUse {
+    int a, b, tri;
+    bool forward;
+  };
   std::vector<EdgeUse> uses;
   uses.reserve(3 * nt);
   for (int t = 0; t < nt; ++t)

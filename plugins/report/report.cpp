@@ -58,7 +58,8 @@ class Report : public Stage {
           const CellKind k = M.info[t][i].kind;
           if (k == CellKind::inviscid) continue;
           double& w = worst[static_cast<int>(k)];
-          w = std::min(w, min_scaled_jacobian(M.points, static_cast<CellType>(t), M.cell(static_cast<CellType>(t), i)));
+          w = std::min(w, min_scaled_jacobian(M.points, static_cast<CellType>(t),
+                                              M.cell(static_cast<CellType>(t), i)));
         }
       for (int k = 0; k < 5; ++k)
         if (worst[k] <= 1.0) q[name(static_cast<CellKind>(k))] = Json(worst[k]);
@@ -93,8 +94,9 @@ class Report : public Stage {
                     static_cast<long>(M.prisms.size()), static_cast<long>(M.hexes.size()),
                     static_cast<long>(M.pyramids.size()), layer_tets, inviscid);
       o << buf;
-      std::snprintf(buf, sizeof buf, "  layers: N = %d, h1 = %.6g, r = %.6g, H = %.6g, coverage %.4f\n",
-                    ctx.law.n, ctx.law.h1, ctx.law.r, ctx.law.total(), cov);
+      std::snprintf(buf, sizeof buf,
+                    "  layers: N = %d, h1 = %.6g, r = %.6g, H = %.6g, coverage %.4f\n", ctx.law.n,
+                    ctx.law.h1, ctx.law.r, ctx.law.total(), cov);
       o << buf;
       if (const Json* t = ctx.report.find("timings_s")) {
         o << "  seconds:";

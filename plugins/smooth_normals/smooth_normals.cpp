@@ -54,7 +54,8 @@ class SmoothNormals : public Stage {
         fn.clear();
         for (auto f : m.vf_range(v)) fn.push_back(face_normal(m, f).normalized());
         const int c = set[v].curves[0];
-        if (visibility(next[i], fn) > std::max(margin_, std::min(0.5, visibility(ctx.curves.direction[c], fn)))) {
+        if (visibility(next[i], fn) >
+            std::max(margin_, std::min(0.5, visibility(ctx.curves.direction[c], fn)))) {
           moved += next[i] != ctx.curves.direction[c];
           ctx.curves.direction[c] = next[i];
           set[v].directions[0] = next[i];

@@ -1,9 +1,8 @@
 // prismesh — calling TetGen 1.5 through its library interface.
 #include "plugins/tetgen_fill/tetgen_call.h"
 
-#include <tetgen.h>
-
 #include <fcntl.h>
+#include <tetgen.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -17,13 +16,20 @@ namespace {
 
 std::string reason(int code) {
   switch (code) {
-    case 1: return "out of memory";
-    case 2: return "internal error";
-    case 3: return "the boundary intersects itself (layer envelope crossing itself or another)";
-    case 4: return "a very small input feature (envelope faces too close for the sizes asked)";
-    case 5: return "two very close input facets";
-    case 10: return "input error";
-    default: return "error code " + std::to_string(code);
+    case 1:
+      return "out of memory";
+    case 2:
+      return "internal error";
+    case 3:
+      return "the boundary intersects itself (layer envelope crossing itself or another)";
+    case 4:
+      return "a very small input feature (envelope faces too close for the sizes asked)";
+    case 5:
+      return "two very close input facets";
+    case 10:
+      return "input error";
+    default:
+      return "error code " + std::to_string(code);
   }
 }
 

@@ -14,12 +14,12 @@ struct TetgenInput {
   std::vector<double> target;  // per point (-m)
   std::vector<std::array<int, 3>> triangles;
   std::vector<Vec3> holes;
-  std::string switches;        // e.g. "pYq1.2/18m"; Q and z are added
+  std::string switches;  // e.g. "pYq1.2/18m"; Q and z are added
 };
 
 struct TetgenOutput {
-  std::vector<Vec3> new_points;            // points TetGen added, after the input ones
-  std::vector<std::array<int, 4>> tets;    // indices: input points first, then new_points
+  std::vector<Vec3> new_points;          // points TetGen added, after the input ones
+  std::vector<std::array<int, 4>> tets;  // indices: input points first, then new_points
 };
 
 TetgenOutput run_tetgen(const TetgenInput& in);

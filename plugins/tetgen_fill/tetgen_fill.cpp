@@ -39,8 +39,8 @@ class TetgenFill : public Stage {
     ratio_ = p.number("quality", 1.3, "TetGen radius-edge ratio bound (-q)", Range::above(1.0));
     angle_ = p.number("min_dihedral", 15, "TetGen dihedral angle bound, degrees (-q)",
                       Range{0, 30, false, false});
-    size_scale_ = p.number("size_scale", 1.0,
-                           "multiplies the target lengths at the envelope", Range::positive());
+    size_scale_ = p.number("size_scale", 1.0, "multiplies the target lengths at the envelope",
+                           Range::positive());
   }
   std::vector<std::string> needs() const override { return {"envelope", "farfield"}; }
   std::vector<std::string> provides() const override { return {"volume"}; }
@@ -105,7 +105,8 @@ class TetgenFill : public Stage {
     r["min_dihedral_deg"] = Json(worst);
     r["tets_below_dihedral_bound"] = Json(below);
     char buf[160];
-    std::snprintf(buf, sizeof buf, "%zu tets, %zu new points, min dihedral %.2f deg (%ld below %.4g)",
+    std::snprintf(buf, sizeof buf,
+                  "%zu tets, %zu new points, min dihedral %.2f deg (%ld below %.4g)",
                   out.tets.size(), out.new_points.size(), worst, below, angle_);
     ctx.out() << "      " << buf << "\n";
   }

@@ -56,7 +56,8 @@ class Write : public Stage {
       throw GeometryError(s.str());
     }
     char buf[128];
-    std::snprintf(buf, sizeof buf, "valid: min scaled Jacobian %.4f, volume %.10g (checked in %.2f s)",
+    std::snprintf(buf, sizeof buf,
+                  "valid: min scaled Jacobian %.4f, volume %.10g (checked in %.2f s)",
                   r.min_scaled_jacobian, r.cell_volume, check_s);
     ctx.out() << "      " << buf << "\n";
     for (const auto& o : outputs_) {

@@ -17,7 +17,8 @@ namespace {
 VolumeMesh sample() {
   VolumeMesh m;
   for (int z = 0; z < 2; ++z)
-    for (auto xy : {std::array<int, 2>{0, 0}, {1, 0}, {1, 1}, {0, 1}}) m.points.emplace_back(xy[0], xy[1], z);
+    for (auto xy : {std::array<int, 2>{0, 0}, {1, 0}, {1, 1}, {0, 1}})
+      m.points.emplace_back(xy[0], xy[1], z);
   m.points.emplace_back(0.5, 0.5, 1.6);  // 8: apex over the top face
   m.points.emplace_back(0.5, 0.5, 2.2);  // 9: above the apex
   const int h[8] = {0, 1, 2, 3, 4, 5, 6, 7};

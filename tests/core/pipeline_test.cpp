@@ -21,7 +21,8 @@ std::string load_error(const std::string& yaml, std::vector<Override> ov = {}) {
 }  // namespace
 
 TEST(Pipeline, LoadsStagesInOrder) {
-  Pipeline p = Pipeline::parse("stages:\n  - read_surface: {input: x.stl}\n  - classify\n", "p.yaml");
+  Pipeline p =
+      Pipeline::parse("stages:\n  - read_surface: {input: x.stl}\n  - classify\n", "p.yaml");
   EXPECT_EQ(p.stage_names(), (std::vector<std::string>{"read_surface", "classify"}));
 }
 
@@ -29,7 +30,9 @@ TEST(Pipeline, UnknownStageListsValidOnes) {
   std::string e = load_error("stages:\n  - read_surface: {}\n  - smooth_everything: {}\n");
   EXPECT_NE(e.find("p.yaml:3"), std::string::npos) << e;
   EXPECT_NE(e.find("unknown stage 'smooth_everything'"), std::string::npos) << e;
-  EXPECT_NE(e.find("(valid: blends, classify, collisions, farfield, heights, layers"), std::string::npos) << e;
+  EXPECT_NE(e.find("(valid: blends, classify, collisions, farfield, heights, layers"),
+            std::string::npos)
+      << e;
 }
 
 TEST(Pipeline, UnknownKeyNamesFileLineAndValidKeys) {
@@ -92,8 +95,9 @@ TEST(Registry, EveryStageIsRegisteredOnce) {
   auto stages = stage_registry().sorted();
   std::vector<std::string> names;
   for (auto* e : stages) names.push_back(e->name);
-  for (const char* s : {"read_surface", "classify", "normals", "smooth_normals", "layers", "blends", "collisions",
-                        "outer_split", "heights", "farfield", "tetgen_fill", "write", "report"})
+  for (const char* s :
+       {"read_surface", "classify", "normals", "smooth_normals", "layers", "blends", "collisions",
+        "outer_split", "heights", "farfield", "tetgen_fill", "write", "report"})
     EXPECT_NE(std::find(names.begin(), names.end(), s), names.end()) << s;
 }
 

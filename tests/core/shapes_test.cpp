@@ -29,11 +29,15 @@ bool closed_and_consistent(const Triangulation& t) {
 
 TEST(Shapes, ClosedOutwardWithAnalyticVolumes) {
   const double pi = M_PI;
-  struct Case { std::string name; double volume; };
-  for (const Case& c : {Case{"sphere", 4.0 / 3 * pi * 0.125}, Case{"ellipsoid", 4.0 / 3 * pi * 1.5 * 0.25},
-                        Case{"torus", 2 * pi * pi * 1 * 0.09}, Case{"capsule", 4.0 / 3 * pi * 0.125 + pi * 0.25 * 2},
-                        Case{"cylinder", pi * 0.25 * 2},
-                        Case{"hemisphere_cylinder", 2.0 / 3 * pi * 0.125 + pi * 0.25 * 10}}) {
+  struct Case {
+    std::string name;
+    double volume;
+  };
+  for (const Case& c :
+       {Case{"sphere", 4.0 / 3 * pi * 0.125}, Case{"ellipsoid", 4.0 / 3 * pi * 1.5 * 0.25},
+        Case{"torus", 2 * pi * pi * 1 * 0.09},
+        Case{"capsule", 4.0 / 3 * pi * 0.125 + pi * 0.25 * 2}, Case{"cylinder", pi * 0.25 * 2},
+        Case{"hemisphere_cylinder", 2.0 / 3 * pi * 0.125 + pi * 0.25 * 10}}) {
     Triangulation t = make_shape(c.name, {{"spacing", 0.03}});
     EXPECT_TRUE(closed_and_consistent(t)) << c.name;
     EXPECT_NEAR(volume(t), c.volume, 0.01 * c.volume) << c.name;

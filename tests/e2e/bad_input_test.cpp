@@ -32,7 +32,8 @@ std::string make_case(const std::string& name, const std::string& dir, std::stri
   Triangulation s = make_shape("sphere", {{"spacing", 0.12}});
   input = dir + "/in.stl";
   auto stl = [&](const Triangulation& t) { write_stl_ascii(input, t.points, t.tris, "body"); };
-  if (name == "empty_file") write_text(input, "");
+  if (name == "empty_file")
+    write_text(input, "");
   else if (name == "garbage_bytes") {
     std::mt19937 rng(3);
     std::string g(3000, '\0');
@@ -77,7 +78,8 @@ std::string make_case(const std::string& name, const std::string& dir, std::stri
     if (name == "unknown_stage")
       write_text(yaml, "stages:\n  - read_surface: {}\n  - blend_everything: {}\n" + tail);
     else if (name == "unknown_key")
-      write_text(yaml, "stages:\n  - read_surface: {}\n  - classify:\n      ridge_angel: 30\n" + tail);
+      write_text(yaml,
+                 "stages:\n  - read_surface: {}\n  - classify:\n      ridge_angel: 30\n" + tail);
     else if (name == "negative_h1")
       return "--set layers.h1=-1e-4";
     else if (name == "bad_value_type")
@@ -125,7 +127,8 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"intersecting_shells", "shells 1 and 2 intersect"},
         Case{"nan_coordinates", "non-finite (NaN or infinite) vertex coordinate"},
         Case{"missing_input_file", "cannot open surface file"},
-        Case{"unknown_stage", "p.yaml:3: unknown stage 'blend_everything' (valid: blends, classify, collisions"},
+        Case{"unknown_stage",
+             "p.yaml:3: unknown stage 'blend_everything' (valid: blends, classify, collisions"},
         Case{"unknown_key", "p.yaml:4: unknown key 'ridge_angel' for stage 'classify'"},
         Case{"negative_h1", "--set layers.h1: layers.h1 must be positive, got -1e-4"},
         Case{"bad_value_type", "--set farfield.D: farfield.D must be a number, got 'far'"}),
@@ -138,11 +141,13 @@ TEST(Cli, ListHelpVersionAndUnknownCommand) {
                         "write", "report"})
     EXPECT_NE(l.out.find(s), std::string::npos) << s;
   EXPECT_NE(l.out.find("plugins/layers/layers.cpp:"), std::string::npos) << l.out;
-  for (const char* t : {"convex_convex_ridge/fan", "convex_convex_ridge/single_hex", "convex_cusp/wedge",
-                        "complex_corner/ridge_pairs", "non_lipschitz/shared_fan",
-                        "pure_convex_corner/centroid_cap", "concave_concave_ridge/single_normal"})
+  for (const char* t :
+       {"convex_convex_ridge/fan", "convex_convex_ridge/single_hex", "convex_cusp/wedge",
+        "complex_corner/ridge_pairs", "non_lipschitz/shared_fan", "pure_convex_corner/centroid_cap",
+        "concave_concave_ridge/single_normal"})
     EXPECT_NE(l.out.find(t), std::string::npos) << t;
-  EXPECT_EQ(l.out.find("node classes without a template"), std::string::npos) << "every class has one";
+  EXPECT_EQ(l.out.find("node classes without a template"), std::string::npos)
+      << "every class has one";
   EXPECT_EQ(run_command(testing::prismesh_bin() + " --help").exit_code, 0);
   testing::Run v = run_command(testing::prismesh_bin() + " --version");
   EXPECT_EQ(v.out.rfind("prismesh ", 0), 0u);
@@ -155,8 +160,9 @@ TEST(Cli, ListHelpVersionAndUnknownCommand) {
 TEST(Cli, CheckRejectsABrokenMesh) {
   const std::string dir = testing::temp_dir("broken_mesh");
   // One tet listed with a face missing: an open boundary.
-  write_text(dir + "/m.ugrid", "4 3 0 1 0 0 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
-                               "1 2 3\n1 4 2\n2 4 3\n1 1 1\n1 2 3 4\n");
+  write_text(dir + "/m.ugrid",
+             "4 3 0 1 0 0 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
+             "1 2 3\n1 4 2\n2 4 3\n1 1 1\n1 2 3 4\n");
   testing::Run r = run_command(testing::prismesh_bin() + " check " + dir + "/m.ugrid");
   EXPECT_EQ(r.exit_code, 1) << r.out;
   EXPECT_NE(r.out.find("INVALID"), std::string::npos);

@@ -25,8 +25,8 @@ bool file_exists(const std::string& path) {
 
 Run run_command(const std::string& cmd) {
   static int counter = 0;
-  const std::string base = ::testing::TempDir() + "/cmd" + std::to_string(::getpid()) + "_" +
-                           std::to_string(counter++);
+  const std::string base =
+      ::testing::TempDir() + "/cmd" + std::to_string(::getpid()) + "_" + std::to_string(counter++);
   const std::string full = "(" + cmd + ") >" + base + ".out 2>" + base + ".err </dev/null";
   const int status = std::system(full.c_str());
   Run r;

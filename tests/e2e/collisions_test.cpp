@@ -23,7 +23,8 @@ YAML::Node mesh(const std::string& stl, const std::string& out) {
                                " --report " + out + ".json");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   if (r.exit_code) return YAML::Node();
-  EXPECT_EQ(run_command(testing::prismesh_bin() + " check " + out + " --surface " + stl).exit_code, 0);
+  EXPECT_EQ(run_command(testing::prismesh_bin() + " check " + out + " --surface " + stl).exit_code,
+            0);
   if (!testing::meshcheck_bin().empty()) {
     testing::Run mc = run_command(testing::meshcheck_bin() + " --surface " + stl + " " + out);
     EXPECT_EQ(mc.exit_code, 0) << mc.out;
@@ -37,7 +38,8 @@ YAML::Node mesh(const std::string& stl, const std::string& out) {
 
 std::string shape(const std::string& dir, const std::string& name, const std::string& args) {
   const std::string stl = dir + "/" + name + ".stl";
-  EXPECT_EQ(run_command(testing::prismesh_bin() + " shape " + args + " --output " + stl).exit_code, 0);
+  EXPECT_EQ(run_command(testing::prismesh_bin() + " shape " + args + " --output " + stl).exit_code,
+            0);
   return stl;
 }
 
@@ -45,8 +47,10 @@ class TwoSpheres : public ::testing::TestWithParam<double> {};
 
 TEST_P(TwoSpheres, FrontsKeepAGap) {
   const double gap = GetParam();
-  const std::string dir = testing::temp_dir("two_spheres_" + std::to_string(static_cast<int>(gap * 1e4)));
-  const std::string stl = shape(dir, "s", "two_spheres radius=0.5 gap=" + std::to_string(gap) + " spacing=0.04");
+  const std::string dir =
+      testing::temp_dir("two_spheres_" + std::to_string(static_cast<int>(gap * 1e4)));
+  const std::string stl =
+      shape(dir, "s", "two_spheres radius=0.5 gap=" + std::to_string(gap) + " spacing=0.04");
   YAML::Node rep = mesh(stl, dir + "/m.lb8.ugrid");
   ASSERT_TRUE(rep.IsMap());
   VolumeMesh m = read_mesh(dir + "/m.lb8.ugrid");
@@ -58,8 +62,10 @@ TEST_P(TwoSpheres, FrontsKeepAGap) {
   for (const auto& p : m.prisms)
     for (int k = 0; k < 6; ++k) {
       const double x = m.points[p[k]].x();
-      if (x < 0.5 + gap / 2) a = std::max(a, x);
-      else b = std::min(b, x);
+      if (x < 0.5 + gap / 2)
+        a = std::max(a, x);
+      else
+        b = std::min(b, x);
     }
   EXPECT_GT(b - a, 0.5 * outer) << "fronts " << a << " and " << b;
   if (gap > 2 * rep["layers"]["H"].as<double>() + outer) {

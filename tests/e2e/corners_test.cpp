@@ -24,8 +24,8 @@ YAML::Node mesh_and_check(const std::string& stl, const std::string& out, bool o
   testing::Run own = run_command(testing::prismesh_bin() + " check " + out + " --surface " + stl);
   EXPECT_EQ(own.exit_code, 0) << own.out;
   if (!testing::meshcheck_bin().empty()) {
-    testing::Run mc = run_command(testing::meshcheck_bin() + (one_patch ? " --surface " + stl : "") +
-                                  " " + out);
+    testing::Run mc =
+        run_command(testing::meshcheck_bin() + (one_patch ? " --surface " + stl : "") + " " + out);
     EXPECT_EQ(mc.exit_code, 0) << mc.out;
   }
   return YAML::LoadFile(out + ".json");
@@ -42,12 +42,13 @@ TEST_P(Catalog, DefaultPipelineIsValid) {
   EXPECT_GT(rep["layers"]["coverage"].as<double>(), 0.9);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Corners, Catalog,
-    ::testing::Values("01_unit_box", "02_box_wedge", "03_cube_missing_octant", "04_two_box",
-                      "05_box_through_hole", "06_two_cubes_saddle", "08_sphere",
-                      "09_hemisphere_cylinder", "10a_payload_sharp_rim", "10b_double_cone",
-                      "11_naca0012_wing", "12b_thin_plate_sharp"));
+INSTANTIATE_TEST_SUITE_P(Corners, Catalog,
+                         ::testing::Values("01_unit_box", "02_box_wedge", "03_cube_missing_octant",
+                                           "04_two_box", "05_box_through_hole",
+                                           "06_two_cubes_saddle", "08_sphere",
+                                           "09_hemisphere_cylinder", "10a_payload_sharp_rim",
+                                           "10b_double_cone", "11_naca0012_wing",
+                                           "12b_thin_plate_sharp"));
 
 TEST(RidgeAngle, TwentyThirtySixtyDegreesAllValid) {
   const std::string dir = testing::temp_dir("ridge_angle");
@@ -65,14 +66,19 @@ TEST(RidgeAngle, TwentyThirtySixtyDegreesAllValid) {
 
 TEST(RealCad, OpenFoamExampleSurfaces) {
   const std::string geo = "/usr/share/doc/openfoam-examples/examples/resources/geometry";
-  ASSERT_TRUE(testing::file_exists(geo + "/flange.stl.gz")) << "install openfoam-examples (.ci/setup --tests)";
+  ASSERT_TRUE(testing::file_exists(geo + "/flange.stl.gz"))
+      << "install openfoam-examples (.ci/setup --tests)";
   const std::string dir = testing::temp_dir("cad");
   const std::string car =
-      "/usr/share/doc/openfoam-examples/examples/heatTransfer/buoyantSimpleFoam/simpleCarSolarPanel/"
+      "/usr/share/doc/openfoam-examples/examples/heatTransfer/buoyantSimpleFoam/"
+      "simpleCarSolarPanel/"
       "constant/triSurface/simpleCar.stl.gz";
-  struct Cad { std::string name, gz; bool one_patch; };
-  for (const Cad& c : {Cad{"flange", geo + "/flange.stl.gz", false}, Cad{"bullet", geo + "/bullet.stl.gz", true},
-                       Cad{"simpleCar", car, false}}) {
+  struct Cad {
+    std::string name, gz;
+    bool one_patch;
+  };
+  for (const Cad& c : {Cad{"flange", geo + "/flange.stl.gz", false},
+                       Cad{"bullet", geo + "/bullet.stl.gz", true}, Cad{"simpleCar", car, false}}) {
     const std::string stl = dir + "/" + c.name + ".stl";
     ASSERT_EQ(run_command("zcat " + c.gz + " > " + stl).exit_code, 0) << c.gz;
     YAML::Node rep = mesh_and_check(stl, dir + "/" + c.name + ".lb8.ugrid", c.one_patch);
@@ -82,17 +88,26 @@ TEST(RealCad, OpenFoamExampleSurfaces) {
 
 TEST(Slice, PictureOfTheCutCells) {
   const std::string dir = testing::temp_dir("slice");
-  ASSERT_EQ(run_command(testing::prismesh_bin() + " shape cylinder spacing=0.1 --output " + dir + "/c.stl").exit_code, 0);
-  ASSERT_EQ(run_command(testing::prismesh_bin() + " run " + testing::source_dir() +
-                        "/pipelines/default.yaml --input " + dir + "/c.stl --output " + dir + "/c.msh").exit_code, 0);
-  testing::Run s = run_command(testing::prismesh_bin() + " slice " + dir + "/c.msh --plane x=1 --output " + dir + "/c.svg");
+  ASSERT_EQ(run_command(testing::prismesh_bin() + " shape cylinder spacing=0.1 --output " + dir +
+                        "/c.stl")
+                .exit_code,
+            0);
+  ASSERT_EQ(
+      run_command(testing::prismesh_bin() + " run " + testing::source_dir() +
+                  "/pipelines/default.yaml --input " + dir + "/c.stl --output " + dir + "/c.msh")
+          .exit_code,
+      0);
+  testing::Run s = run_command(testing::prismesh_bin() + " slice " + dir +
+                               "/c.msh --plane x=1 --output " + dir + "/c.svg");
   ASSERT_EQ(s.exit_code, 0) << s.err;
   const std::string svg = testing::read_file(dir + "/c.svg");
   size_t polygons = 0;
-  for (size_t at = svg.find("<polygon"); at != std::string::npos; at = svg.find("<polygon", at + 1)) ++polygons;
+  for (size_t at = svg.find("<polygon"); at != std::string::npos; at = svg.find("<polygon", at + 1))
+    ++polygons;
   EXPECT_GT(polygons, 100u);
   EXPECT_NE(svg.find("#5b8def"), std::string::npos) << "prisms drawn";
-  testing::Run miss = run_command(testing::prismesh_bin() + " slice " + dir + "/c.msh --plane x=1000 --output " + dir + "/none.svg");
+  testing::Run miss = run_command(testing::prismesh_bin() + " slice " + dir +
+                                  "/c.msh --plane x=1000 --output " + dir + "/none.svg");
   EXPECT_EQ(miss.exit_code, 1);
   EXPECT_NE(miss.err.find("no cell crosses the slice plane"), std::string::npos);
   EXPECT_FALSE(testing::file_exists(dir + "/none.svg"));

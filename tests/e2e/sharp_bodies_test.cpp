@@ -22,7 +22,8 @@ void PrintTo(const Body& b, std::ostream* os) { *os << b.name; }
 std::string surface_of(const Body& b, const std::string& dir) {
   if (b.shape.empty()) return testing::shared_dir() + "/geometry/catalog/" + b.surface;
   const std::string stl = dir + "/" + b.name + ".stl";
-  EXPECT_EQ(run_command(testing::prismesh_bin() + " shape " + b.shape + " --output " + stl).exit_code, 0);
+  EXPECT_EQ(
+      run_command(testing::prismesh_bin() + " shape " + b.shape + " --output " + stl).exit_code, 0);
   return stl;
 }
 
@@ -75,8 +76,9 @@ TEST(TemplateSwap, SingleHexRidgeFromYamlIsValidToo) {
   const std::string stl = surface_of(cyl, dir);
   // H = 0.15 makes the default fan several segments wide; single_hex keeps one.
   YAML::Node fan = mesh(stl, dir + "/fan.msh", "--set layers.H=0.15");
-  YAML::Node one = mesh(stl, dir + "/single.msh",
-                        "--set layers.H=0.15 --set 'normals.templates={convex_convex_ridge: single_hex}'");
+  YAML::Node one =
+      mesh(stl, dir + "/single.msh",
+           "--set layers.H=0.15 --set 'normals.templates={convex_convex_ridge: single_hex}'");
   ASSERT_TRUE(fan.IsMap() && one.IsMap());
   EXPECT_EQ(one["normals"]["templates"]["convex_convex_ridge"].as<std::string>(),
             "convex_convex_ridge/single_hex");

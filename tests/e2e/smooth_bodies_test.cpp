@@ -74,7 +74,8 @@ TEST_P(SmoothBody, DefaultPipelineGivesValidLayeredGradedMesh) {
 
   // Grading: median tet edge length rises with distance from the body, by quartiles.
   Vec3 lo = m.points[0], hi = m.points[0];
-  for (long v = 0; v < nwall_vertices; ++v) lo = lo.cwiseMin(m.points[v]), hi = hi.cwiseMax(m.points[v]);
+  for (long v = 0; v < nwall_vertices; ++v)
+    lo = lo.cwiseMin(m.points[v]), hi = hi.cwiseMax(m.points[v]);
   const Vec3 centre = 0.5 * (lo + hi);
   std::vector<std::pair<double, double>> dist_len;
   for (const auto& t : m.tets) {
@@ -116,20 +117,24 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(Determinism, TwoRunsGiveIdenticalFiles) {
   const std::string dir = testing::temp_dir("determinism");
   const std::string stl = dir + "/capsule.stl";
-  ASSERT_EQ(run_command(testing::prismesh_bin() + " shape capsule spacing=0.08 --output " + stl).exit_code, 0);
+  ASSERT_EQ(run_command(testing::prismesh_bin() + " shape capsule spacing=0.08 --output " + stl)
+                .exit_code,
+            0);
   for (const char* run : {"a", "b"}) {
-    testing::Run r = run_command(testing::prismesh_bin() + " run " + testing::source_dir() +
-                                 "/pipelines/default.yaml --input " + stl + " --set write.output=[" +
-                                 dir + "/" + run + ".lb8.ugrid," + dir + "/" + run + ".msh," + dir +
-                                 "/" + run + ".vtu]");
+    testing::Run r =
+        run_command(testing::prismesh_bin() + " run " + testing::source_dir() +
+                    "/pipelines/default.yaml --input " + stl + " --set write.output=[" + dir + "/" +
+                    run + ".lb8.ugrid," + dir + "/" + run + ".msh," + dir + "/" + run + ".vtu]");
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
   for (const char* ext : {".lb8.ugrid", ".mapbc", ".msh", ".vtu"}) {
-    const std::string a = testing::read_file(dir + "/a" + ext), b = testing::read_file(dir + "/b" + ext);
+    const std::string a = testing::read_file(dir + "/a" + ext),
+                      b = testing::read_file(dir + "/b" + ext);
     EXPECT_FALSE(a.empty()) << ext;
     EXPECT_TRUE(a == b) << ext << " differs between runs";
   }
-  testing::Run c = run_command(testing::prismesh_bin() + " check " + dir + "/a.msh --surface " + stl);
+  testing::Run c =
+      run_command(testing::prismesh_bin() + " check " + dir + "/a.msh --surface " + stl);
   EXPECT_EQ(c.exit_code, 0) << c.out;
 }
 

@@ -25,10 +25,14 @@ int expected_groups(NodeClass c, int convex) {
     case NodeClass::convex_convex_ridge:
     case NodeClass::dual_convex_corner:
     case NodeClass::non_lipschitz:
-    case NodeClass::mostly_concave_corner: return 2;
-    case NodeClass::pure_convex_corner: return convex;
-    case NodeClass::complex_corner: return 2;  // two convex ridges share the fan
-    default: return 1;  // single normal; a cusp may split to 2 when one is not visible
+    case NodeClass::mostly_concave_corner:
+      return 2;
+    case NodeClass::pure_convex_corner:
+      return convex;
+    case NodeClass::complex_corner:
+      return 2;  // two convex ridges share the fan
+    default:
+      return 1;  // single normal; a cusp may split to 2 when one is not visible
   }
 }
 
@@ -46,8 +50,10 @@ TEST_P(CubeTemplates, ExactElementCounts) {
   ASSERT_EQ(chains->size(), 1u) << "one fan size along all 12 ridge chains";
   const int seg = std::stoi(chains->members()[0].first);
   EXPECT_EQ(chains->members()[0].second.number(), 12);
-  if (ridge == "single_hex") EXPECT_EQ(seg, 1);
-  else EXPECT_EQ(seg, 2);  // 90 degrees x H 0.3 / edge ~0.29
+  if (ridge == "single_hex")
+    EXPECT_EQ(seg, 1);
+  else
+    EXPECT_EQ(seg, 2);  // 90 degrees x H 0.3 / edge ~0.29
   const int N = 3, ridge_edges = 48, corners = 8;
   auto c = census(ctx.mesh);
   const int P = static_cast<int>(CellType::prism), X = static_cast<int>(CellType::hex),
@@ -63,13 +69,17 @@ TEST_P(CubeTemplates, ExactElementCounts) {
   EXPECT_EQ(c[CellKind::outer_split][Y], ridge_edges * seg * 5);
   EXPECT_EQ(c[CellKind::outer_split][T], ridge_edges * seg * 2);
   // Normals: 1 group on faces, 2 on ridges, 3 at corners; fan curves seg - 1 per ridge node.
-  auto set = OpenMesh::getProperty<OpenMesh::VertexHandle, NormalSet>(ctx.surface, prop::normal_set);
-  auto cls = OpenMesh::getProperty<OpenMesh::VertexHandle, NodeClass>(ctx.surface, prop::node_class);
+  auto set =
+      OpenMesh::getProperty<OpenMesh::VertexHandle, NormalSet>(ctx.surface, prop::normal_set);
+  auto cls =
+      OpenMesh::getProperty<OpenMesh::VertexHandle, NodeClass>(ctx.surface, prop::node_class);
   std::vector<int> curves_at(ctx.surface.n_vertices(), 0);
   for (int b : ctx.curves.base) curves_at[b]++;
   for (auto v : ctx.surface.vertices()) {
     const int groups = static_cast<int>(set[v].curves.size());
-    if (cls[v] == NodeClass::normal) EXPECT_EQ(curves_at[v.idx()], 1);
+    if (cls[v] == NodeClass::normal) {
+      EXPECT_EQ(curves_at[v.idx()], 1);
+    }
     if (cls[v] == NodeClass::convex_convex_ridge) {
       EXPECT_EQ(groups, 2);
       EXPECT_EQ(curves_at[v.idx()], 2 + (seg - 1));
@@ -113,8 +123,10 @@ TEST(PlateauFixtures, EveryHandledClassGivesAValidConformalLayerMesh) {
       continue;
     }
     EXPECT_EQ(testing::layer_mesh_problem(ctx), "") << name(f.cls);
-    auto set = OpenMesh::getProperty<OpenMesh::VertexHandle, NormalSet>(ctx.surface, prop::normal_set);
-    auto cls = OpenMesh::getProperty<OpenMesh::VertexHandle, NodeClass>(ctx.surface, prop::node_class);
+    auto set =
+        OpenMesh::getProperty<OpenMesh::VertexHandle, NormalSet>(ctx.surface, prop::normal_set);
+    auto cls =
+        OpenMesh::getProperty<OpenMesh::VertexHandle, NodeClass>(ctx.surface, prop::node_class);
     auto kind = OpenMesh::getProperty<OpenMesh::EdgeHandle, EdgeKind>(ctx.surface, prop::edge_kind);
     for (auto v : ctx.surface.vertices()) {
       seen.insert(cls[v]);
@@ -129,24 +141,29 @@ TEST(PlateauFixtures, EveryHandledClassGivesAValidConformalLayerMesh) {
     }
   }
   // The fixtures exercise every class (the cube adds the pure convex corner).
-  for (NodeClass c : {NodeClass::complex_corner, NodeClass::normal, NodeClass::convex_cusp, NodeClass::concave_cusp,
-                      NodeClass::convex_convex_ridge, NodeClass::convex_concave_ridge,
-                      NodeClass::concave_concave_ridge, NodeClass::pure_concave_corner,
-                      NodeClass::mostly_concave_corner, NodeClass::dual_convex_corner,
-                      NodeClass::non_lipschitz})
+  for (NodeClass c :
+       {NodeClass::complex_corner, NodeClass::normal, NodeClass::convex_cusp,
+        NodeClass::concave_cusp, NodeClass::convex_convex_ridge, NodeClass::convex_concave_ridge,
+        NodeClass::concave_concave_ridge, NodeClass::pure_concave_corner,
+        NodeClass::mostly_concave_corner, NodeClass::dual_convex_corner, NodeClass::non_lipschitz})
     EXPECT_TRUE(seen.count(c)) << name(c);
 }
 
 TEST(TemplateChoice, UnknownTemplateOrClassFailsAtLoad) {
   auto err = [](const std::string& t) {
     try {
-      Pipeline::parse("stages:\n  - read_surface: {input: x.stl}\n  - classify\n  - normals: {templates: " + t + "}\n", "p.yaml");
+      Pipeline::parse(
+          "stages:\n  - read_surface: {input: x.stl}\n  - classify\n  - normals: {templates: " + t +
+              "}\n",
+          "p.yaml");
     } catch (const Error& e) {
       return std::string(e.what());
     }
     return std::string();
   };
-  EXPECT_NE(err("{convex_convex_ridge: spline}").find("no blend template 'spline' for convex_convex_ridge (valid: fan, single_hex, refuse)"),
+  EXPECT_NE(err("{convex_convex_ridge: spline}")
+                .find("no blend template 'spline' for convex_convex_ridge (valid: fan, single_hex, "
+                      "refuse)"),
             std::string::npos);
   EXPECT_NE(err("{ridge: fan}").find("unknown node class 'ridge'"), std::string::npos);
 }

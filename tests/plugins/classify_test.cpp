@@ -1,9 +1,8 @@
 // prismesh tests — edge and node classification on in-code fixtures, one per class of Table 1
 // plus the non-Lipschitz saddle.
-#include "plugins/classify/classify_surface.h"
-
 #include <gtest/gtest.h>
 
+#include "plugins/classify/classify_surface.h"
 #include "tests/fixtures/fan_fixture.h"
 
 namespace prismesh {

@@ -3,10 +3,10 @@
 #include <gtest/gtest.h>
 
 #include "core/errors.h"
+#include "core/geometry/node_normal.h"
 #include "core/shapes/shapes.h"
 #include "core/stage.h"
 #include "plugins/classify/classify_surface.h"
-#include "core/geometry/node_normal.h"
 #include "tests/fixtures/fan_fixture.h"
 
 namespace prismesh {
@@ -47,7 +47,8 @@ TEST(NormalsStage, RefusedClassesFailClearly) {
     stage->run(ctx);
     FAIL() << "complex corner accepted";
   } catch (const GeometryError& e) {
-    EXPECT_NE(std::string(e.what()).find("no blend template for complex_corner (5 nodes); first: node 0 at (0, 0, 0)"),
+    EXPECT_NE(std::string(e.what()).find(
+                  "no blend template for complex_corner (5 nodes); first: node 0 at (0, 0, 0)"),
               std::string::npos)
         << e.what();
   }
@@ -65,7 +66,8 @@ TEST(NormalsStage, OneVisibleNormalPerSmoothNode) {
     FAIL() << e.what();
   }
   EXPECT_EQ(ctx.curves.size(), static_cast<int>(ctx.surface.n_vertices()));
-  auto set = OpenMesh::getProperty<OpenMesh::VertexHandle, NormalSet>(ctx.surface, prop::normal_set);
+  auto set =
+      OpenMesh::getProperty<OpenMesh::VertexHandle, NormalSet>(ctx.surface, prop::normal_set);
   for (auto v : ctx.surface.vertices()) {
     ASSERT_EQ(set[v].directions.size(), 1u);
     for (auto f : ctx.surface.vf_range(v))

@@ -13,10 +13,12 @@ namespace {
 void add_box(TetgenInput& in, const Vec3& lo, const Vec3& hi, double h) {
   const int base = static_cast<int>(in.points.size());
   for (int k = 0; k < 8; ++k) {
-    in.points.emplace_back(k & 1 ? hi.x() : lo.x(), k & 2 ? hi.y() : lo.y(), k & 4 ? hi.z() : lo.z());
+    in.points.emplace_back(k & 1 ? hi.x() : lo.x(), k & 2 ? hi.y() : lo.y(),
+                           k & 4 ? hi.z() : lo.z());
     in.target.push_back(h);
   }
-  const int q[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  const int q[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                       {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
   for (const auto& f : q) {
     in.triangles.push_back({base + f[0], base + f[1], base + f[2]});
     in.triangles.push_back({base + f[0], base + f[2], base + f[3]});

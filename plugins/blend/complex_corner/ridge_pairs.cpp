@@ -15,7 +15,8 @@ namespace {
 
 class RidgePairs : public CentroidCap {
  public:
-  NodeGroups groups(const SurfaceMesh& m, const NodeStar& s, const NormalOptions& o) const override {
+  NodeGroups groups(const SurfaceMesh& m, const NodeStar& s,
+                    const NormalOptions& o) const override {
     const std::vector<bool> convex = convex_ridges(m, s);
     std::vector<size_t> ridges;
     for (size_t k = 0; k < s.size(); ++k)
@@ -36,8 +37,10 @@ class RidgePairs : public CentroidCap {
         // The blend across edge k has volume only if (n_k x n_k+1) . edge > 0 (Sec. 4).
         double open = 1e300;
         for (size_t k : {ridges[a], ridges[b]}) {
-          const Vec3 u = g.direction[g.face_group[k]], w = g.direction[g.face_group[(k + 1) % s.size()]];
-          open = std::min(open, u.cross(w).dot((point(m, m.to_vertex_handle(s.after[k])) - x).normalized()));
+          const Vec3 u = g.direction[g.face_group[k]],
+                     w = g.direction[g.face_group[(k + 1) % s.size()]];
+          open = std::min(
+              open, u.cross(w).dot((point(m, m.to_vertex_handle(s.after[k])) - x).normalized()));
         }
         if (open > best_open) best_open = open, best = g;
       }

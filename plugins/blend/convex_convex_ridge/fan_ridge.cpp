@@ -11,7 +11,8 @@ namespace {
 
 class FanRidge : public BlendTemplate {
  public:
-  NodeGroups groups(const SurfaceMesh& m, const NodeStar& s, const NormalOptions& o) const override {
+  NodeGroups groups(const SurfaceMesh& m, const NodeStar& s,
+                    const NormalOptions& o) const override {
     return split_groups(m, s, convex_ridges(m, s), o);
   }
   int fan_segments(double turn, double H, double edge_length) const override {
@@ -23,6 +24,7 @@ class FanRidge : public BlendTemplate {
 }  // namespace
 
 PRISMESH_TEMPLATE(FanRidge, NodeClass::convex_convex_ridge, "fan",
-                  "two groups, a fan across the ridge sized to the outer layer; prism + hexes", true);
+                  "two groups, a fan across the ridge sized to the outer layer; prism + hexes",
+                  true);
 
 }  // namespace prismesh

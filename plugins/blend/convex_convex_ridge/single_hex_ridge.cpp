@@ -9,7 +9,8 @@ namespace {
 
 class SingleHexRidge : public BlendTemplate {
  public:
-  NodeGroups groups(const SurfaceMesh& m, const NodeStar& s, const NormalOptions& o) const override {
+  NodeGroups groups(const SurfaceMesh& m, const NodeStar& s,
+                    const NormalOptions& o) const override {
     return split_groups(m, s, convex_ridges(m, s), o);
   }
   int fan_segments(double, double, double) const override { return 1; }

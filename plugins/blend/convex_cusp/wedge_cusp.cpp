@@ -16,7 +16,8 @@ class WedgeCusp : public SingleCurveTemplate {
   explicit WedgeCusp(bool smoothed = false, bool always_split = false)
       : smoothed_(smoothed), always_split_(always_split) {}
   bool smoothed() const override { return smoothed_; }
-  NodeGroups groups(const SurfaceMesh& m, const NodeStar& s, const NormalOptions& o) const override {
+  NodeGroups groups(const SurfaceMesh& m, const NodeStar& s,
+                    const NormalOptions& o) const override {
     if (!always_split_) {
       try {
         return one_group(m, s, o);
@@ -25,9 +26,9 @@ class WedgeCusp : public SingleCurveTemplate {
       }
     }
     auto kind = OpenMesh::getProperty<OpenMesh::EdgeHandle, EdgeKind>(const_cast<SurfaceMesh&>(m),
-                                                                       prop::edge_kind);
+                                                                      prop::edge_kind);
     auto turn = OpenMesh::getProperty<OpenMesh::EdgeHandle, double>(const_cast<SurfaceMesh&>(m),
-                                                                     prop::edge_turn);
+                                                                    prop::edge_turn);
     std::vector<bool> d = convex_ridges(m, s);
     // Of the non-concave edges, the paper takes the most convex. Among near-equal ones (a flat
     // region has many), the one whose two groups open a gap at both dividing edges is needed:
@@ -50,16 +51,18 @@ class WedgeCusp : public SingleCurveTemplate {
       double open = 1e300;
       for (size_t i = 0; i < s.size(); ++i) {
         if (!dk[i]) continue;
-        const Vec3 a = g.direction[g.face_group[i]], b = g.direction[g.face_group[(i + 1) % s.size()]];
+        const Vec3 a = g.direction[g.face_group[i]],
+                   b = g.direction[g.face_group[(i + 1) % s.size()]];
         const Vec3 dir = (point(m, m.to_vertex_handle(s.after[i])) - x).normalized();
         open = std::min(open, a.cross(b).dot(dir));
       }
       // Openings within 0.05 count as equal; then the larger convex turn wins.
-      const bool better = open > best_open + 0.05 ||
-                          (open > best_open - 0.05 && turn[e] > best_turn);
+      const bool better =
+          open > best_open + 0.05 || (open > best_open - 0.05 && turn[e] > best_turn);
       if (best < 0 || better) best = static_cast<int>(k), best_open = open, best_turn = turn[e];
     }
-    if (best < 0) throw GeometryError("no second dividing edge at node " + std::to_string(s.v.idx()));
+    if (best < 0)
+      throw GeometryError("no second dividing edge at node " + std::to_string(s.v.idx()));
     d[best] = true;
     return split_groups(m, s, d, o);
   }
@@ -82,14 +85,14 @@ class SplitWedgeCusp : public WedgeCusp {
 
 }  // namespace
 
-PRISMESH_TEMPLATE(WedgeCusp, NodeClass::convex_cusp, "wedge",
-                  "one normal if visible (else two groups); the cusp wedge as 2 tets per fan segment",
-                  true);
-PRISMESH_TEMPLATE(SmoothedWedgeCusp, NodeClass::convex_concave_ridge, "wedge",
-                  "one smoothed normal if visible (else two groups); cusp wedge on the convex ridge",
-                  true);
-PRISMESH_TEMPLATE(SplitWedgeCusp, NodeClass::mostly_concave_corner, "wedge",
-                  "two groups at the convex ridge and the most convex edge; cusp wedge (Sec. II-D-2)",
-                  true);
+PRISMESH_TEMPLATE(
+    WedgeCusp, NodeClass::convex_cusp, "wedge",
+    "one normal if visible (else two groups); the cusp wedge as 2 tets per fan segment", true);
+PRISMESH_TEMPLATE(
+    SmoothedWedgeCusp, NodeClass::convex_concave_ridge, "wedge",
+    "one smoothed normal if visible (else two groups); cusp wedge on the convex ridge", true);
+PRISMESH_TEMPLATE(
+    SplitWedgeCusp, NodeClass::mostly_concave_corner, "wedge",
+    "two groups at the convex ridge and the most convex edge; cusp wedge (Sec. II-D-2)", true);
 
 }  // namespace prismesh

@@ -9,7 +9,8 @@ namespace {
 
 class SharedFan : public SingleCurveTemplate {
  public:
-  NodeGroups groups(const SurfaceMesh& m, const NodeStar& s, const NormalOptions& o) const override {
+  NodeGroups groups(const SurfaceMesh& m, const NodeStar& s,
+                    const NormalOptions& o) const override {
     return split_groups(m, s, convex_ridges(m, s), o);
   }
 };
@@ -17,7 +18,8 @@ class SharedFan : public SingleCurveTemplate {
 }  // namespace
 
 PRISMESH_TEMPLATE(SharedFan, NodeClass::dual_convex_corner, "shared_fan",
-                  "two groups at the two convex ridges, which share the node's fan (Fig. 12)", true);
+                  "two groups at the two convex ridges, which share the node's fan (Fig. 12)",
+                  true);
 PRISMESH_TEMPLATE(SharedFan, NodeClass::non_lipschitz, "shared_fan",
                   "saddle: two groups at the convex ridges sharing one fan (Fig. 13)", true);
 

@@ -2,9 +2,9 @@
 // fans of the incident ridges bound a spherical polygon around the corner, covered by a fan of
 // triangles from one curve at its centroid direction (the paper's fallback of Sec. II-D-1).
 // Under each cap triangle: a tet in layer 1, prisms above.
-#include <sstream>
-
 #include "plugins/blend/pure_convex_corner/centroid_cap.h"
+
+#include <sstream>
 
 #include "core/errors.h"
 #include "plugins/blend/edge_stacks.h"
@@ -35,38 +35,39 @@ std::vector<int> corner_polygon(SurfaceMesh& m, VH v) {
 
 }  // namespace
 
-NodeGroups CentroidCap::groups(const SurfaceMesh& m, const NodeStar& s, const NormalOptions& o) const {
-    return split_groups(m, s, convex_ridges(m, s), o);
-  }
+NodeGroups CentroidCap::groups(const SurfaceMesh& m, const NodeStar& s,
+                               const NormalOptions& o) const {
+  return split_groups(m, s, convex_ridges(m, s), o);
+}
 void CentroidCap::cavity_curves(Context& ctx, VH v) const {
-    std::vector<int> poly = corner_polygon(ctx.surface, v);
-    if (poly.size() < 3)
-      throw GeometryError("corner cap at node " + std::to_string(v.idx()) + " has " +
-                          std::to_string(poly.size()) + " directions");
-    Vec3 c = Vec3::Zero();
-    for (int k : poly) c += ctx.curves.direction[k];
-    const int centre = ctx.curves.add(v.idx(), c.normalized(), 0);
-    Cap cap;
-    for (size_t k = 0; k < poly.size(); ++k)
-      cap.triangles.push_back({centre, poly[k], poly[(k + 1) % poly.size()]});
-    OpenMesh::getOrMakeProperty<OpenMesh::VertexHandle, Cap>(ctx.surface, prop::cap)[v] = cap;
-  }
+  std::vector<int> poly = corner_polygon(ctx.surface, v);
+  if (poly.size() < 3)
+    throw GeometryError("corner cap at node " + std::to_string(v.idx()) + " has " +
+                        std::to_string(poly.size()) + " directions");
+  Vec3 c = Vec3::Zero();
+  for (int k : poly) c += ctx.curves.direction[k];
+  const int centre = ctx.curves.add(v.idx(), c.normalized(), 0);
+  Cap cap;
+  for (size_t k = 0; k < poly.size(); ++k)
+    cap.triangles.push_back({centre, poly[k], poly[(k + 1) % poly.size()]});
+  OpenMesh::getOrMakeProperty<OpenMesh::VertexHandle, Cap>(ctx.surface, prop::cap)[v] = cap;
+}
 void CentroidCap::node_elements(BlendBuilder& b, VH v) const {
-    auto caps = OpenMesh::getProperty<OpenMesh::VertexHandle, Cap>(b.m, prop::cap);
-    const auto cls8 = static_cast<std::int8_t>(b.node_class(v));
-    // The polygon runs in star order, clockwise seen from the fluid, so the cap triangle
-    // (centre, d_k, d_k+1) faces the node: tet (centre, d_k, d_k+1, node) and prisms with their
-    // bottom reversed are the positive orders.
-    for (const auto& t : caps[v].triangles) {
-      int tet[4] = {b.vertex(t[0], 1), b.vertex(t[1], 1), b.vertex(t[2], 1), b.vertex(t[0], 0)};
-      b.add(CellType::tet, tet, {1, CellKind::corner_blend, cls8});
-      for (int i = 2; i <= b.layers(); ++i) {
-        int pri[6] = {b.vertex(t[0], i - 1), b.vertex(t[2], i - 1), b.vertex(t[1], i - 1),
-                      b.vertex(t[0], i),     b.vertex(t[2], i),     b.vertex(t[1], i)};
-        b.add(CellType::prism, pri, {static_cast<std::int16_t>(i), CellKind::corner_blend, cls8});
-      }
+  auto caps = OpenMesh::getProperty<OpenMesh::VertexHandle, Cap>(b.m, prop::cap);
+  const auto cls8 = static_cast<std::int8_t>(b.node_class(v));
+  // The polygon runs in star order, clockwise seen from the fluid, so the cap triangle
+  // (centre, d_k, d_k+1) faces the node: tet (centre, d_k, d_k+1, node) and prisms with their
+  // bottom reversed are the positive orders.
+  for (const auto& t : caps[v].triangles) {
+    int tet[4] = {b.vertex(t[0], 1), b.vertex(t[1], 1), b.vertex(t[2], 1), b.vertex(t[0], 0)};
+    b.add(CellType::tet, tet, {1, CellKind::corner_blend, cls8});
+    for (int i = 2; i <= b.layers(); ++i) {
+      int pri[6] = {b.vertex(t[0], i - 1), b.vertex(t[2], i - 1), b.vertex(t[1], i - 1),
+                    b.vertex(t[0], i),     b.vertex(t[2], i),     b.vertex(t[1], i)};
+      b.add(CellType::prism, pri, {static_cast<std::int16_t>(i), CellKind::corner_blend, cls8});
     }
   }
+}
 
 void CentroidCap::edge_elements(BlendBuilder& b, EH e) const { cusp_stack(b, e); }
 

@@ -8,7 +8,8 @@ namespace {
 
 class SingleNormal : public SingleCurveTemplate {
  public:
-  NodeGroups groups(const SurfaceMesh& m, const NodeStar& s, const NormalOptions& o) const override {
+  NodeGroups groups(const SurfaceMesh& m, const NodeStar& s,
+                    const NormalOptions& o) const override {
     return one_group(m, s, o);
   }
 };
