@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "core/errors.h"
+#include "core/union_find.h"
 
 namespace prismesh {
 namespace {
@@ -15,16 +16,6 @@ Vec3 slerp(const Vec3& a, const Vec3& b, double t) {
   if (w < 1e-9) return a;
   return ((std::sin((1 - t) * w) * a + std::sin(t * w) * b) / std::sin(w)).normalized();
 }
-
-struct UnionFind {
-  std::vector<int> p;
-  explicit UnionFind(int n) : p(n) { std::iota(p.begin(), p.end(), 0); }
-  int find(int x) {
-    while (p[x] != x) x = p[x] = p[p[x]];
-    return x;
-  }
-  void join(int a, int b) { p[find(a)] = find(b); }
-};
 
 }  // namespace
 

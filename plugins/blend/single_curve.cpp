@@ -18,4 +18,9 @@ NodeGroups split_groups(const SurfaceMesh& m, const NodeStar& s, const std::vect
   return g;
 }
 
+NodeGroups ConvexGroupsTemplate::groups(const SurfaceMesh& m, const NodeStar& s,
+                                        const NormalOptions& o) const {
+  return split_groups(m, s, convex_ridges(m, s), o);
+}
+
 }  // namespace prismesh

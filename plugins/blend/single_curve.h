@@ -11,6 +11,13 @@ class SingleCurveTemplate : public BlendTemplate {
   void edge_elements(BlendBuilder& b, EH e) const override { cusp_stack(b, e); }
 };
 
+// Templates whose node's faces split into groups at its convex ridges (ridges, dual convex and
+// saddle nodes, pure convex corners).
+class ConvexGroupsTemplate : public SingleCurveTemplate {
+ public:
+  NodeGroups groups(const SurfaceMesh& m, const NodeStar& s, const NormalOptions& o) const override;
+};
+
 // All faces in one group with one direction.
 NodeGroups one_group(const SurfaceMesh& m, const NodeStar& s, const NormalOptions& o);
 // Groups split at the given star edges, one direction each.

@@ -21,38 +21,25 @@ class Collisions : public Stage {
   explicit Collisions(Params& p) {
     gap_ = p.number("gap", 1.0, "clearance kept beyond each curve, in outer-layer thicknesses",
                     Range::non_negative());
-    factor_ = p.number("factor", 0.7, "height scale applied to colliding curves per round",
-                       Range{0, 1, true, true});
-    grade_ = p.number("grade", 0.25, "largest scale increase from a node to its neighbour",
-                      Range{0, 1, true, false});
-    min_scale_ = p.number("min_scale", 0.02, "smallest height scale before giving up",
-                          Range{0, 1, true, true});
-    rounds_ = p.integer("rounds", 40, "most reduction rounds", Range{1, 1000});
+    r_ = Reduction::read(p, "colliding curves", 40);
   }
   std::vector<std::string> needs() const override { return {"envelope"}; }
   std::vector<std::string> provides() const override { return {"collisions"}; }
 
   void run(Context& ctx) override {
-    std::vector<double> s = node_scales(ctx);
-    int round = 0;
     long hits_first = -1;
-    for (;; ++round) {
+    auto find = [&] {
       long hits = 0;
       std::vector<int> bad = colliding_nodes(ctx, &hits);
       if (hits_first < 0) hits_first = hits;
-      if (bad.empty()) break;
-      const std::string at = "near node " + std::to_string(bad.front()) + " at " +
-                             to_string(point(ctx.surface, ctx.surface.vertex_handle(bad.front())));
-      if (round == rounds_)
-        throw GeometryError(at + ": layers still collide after " + std::to_string(rounds_) +
-                            " reductions");
-      for (int v : bad)
-        if ((s[v] *= factor_) < min_scale_)
-          throw GeometryError(at + ": layers collide even at " + std::to_string(min_scale_) +
-                              " of the layer height (gap narrower than the wall spacing allows)");
-      apply_scales(ctx, s, grade_);
-      rebuild_layers(ctx);
-    }
+      return bad;
+    };
+    auto where = [&](const std::vector<int>& bad) {
+      return "near node " + std::to_string(bad.front()) + " at " +
+             to_string(point(ctx.surface, ctx.surface.vertex_handle(bad.front())));
+    };
+    const int round = reduce_until_clean(ctx, r_, find, where, "layers still collide");
+    const std::vector<double> s = node_scales(ctx);
     double smin = 1;
     long scaled = 0;
     for (double x : s) smin = std::min(smin, x), scaled += x < 1;
@@ -145,8 +132,8 @@ class Collisions : public Stage {
     return out;
   }
 
-  double gap_, factor_, grade_, min_scale_;
-  int rounds_;
+  double gap_;
+  Reduction r_;
 };
 
 }  // namespace

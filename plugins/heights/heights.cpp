@@ -17,39 +17,15 @@ namespace {
 
 class Heights : public Stage {
  public:
-  explicit Heights(Params& p) {
-    factor_ =
-        p.number("factor", 0.7, "height scale applied to the nodes of an invalid cell per round",
-                 Range{0, 1, true, true});
-    grade_ = p.number("grade", 0.25, "largest scale increase from a node to its neighbour",
-                      Range{0, 1, true, false});
-    min_scale_ = p.number("min_scale", 0.02, "smallest height scale before giving up",
-                          Range{0, 1, true, true});
-    rounds_ = p.integer("rounds", 60, "most reduction rounds", Range{1, 1000});
-  }
+  explicit Heights(Params& p) : r_(Reduction::read(p, "the nodes of an invalid cell", 60)) {}
   std::vector<std::string> needs() const override { return {"envelope"}; }
   std::vector<std::string> provides() const override { return {"heights"}; }
 
   void run(Context& ctx) override {
-    std::vector<double> s = node_scales(ctx);
-    int round = 0;
-    long reduced_total = 0;
-    for (;; ++round) {
-      std::vector<int> bad = invalid_nodes(ctx);
-      if (bad.empty()) break;
-      if (round == rounds_)
-        throw GeometryError(where(ctx, bad) + ": layer cells still invalid after " +
-                            std::to_string(rounds_) + " height reductions");
-      for (int v : bad) {
-        s[v] *= factor_;
-        if (s[v] < min_scale_)
-          throw GeometryError(where(ctx, bad) + ": layer cells stay invalid even at " +
-                              std::to_string(min_scale_) + " of the layer height");
-      }
-      reduced_total += static_cast<long>(bad.size());
-      apply_scales(ctx, s, grade_);
-      rebuild_layers(ctx);
-    }
+    const int round = reduce_until_clean(
+        ctx, r_, [&] { return invalid_nodes(ctx); },
+        [&](const auto& bad) { return where(ctx, bad); }, "layer cells stay invalid");
+    const std::vector<double> s = node_scales(ctx);
     double smin = 1;
     long scaled = 0;
     for (double x : s) smin = std::min(smin, x), scaled += x < 1;
@@ -103,8 +79,7 @@ class Heights : public Stage {
     return o.str();
   }
 
-  double factor_, grade_, min_scale_;
-  int rounds_;
+  Reduction r_;
 };
 
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include <deque>
 
+#include "core/errors.h"
 #include "plugins/blends/emit_blends.h"
 #include "plugins/layers/layer_mesh.h"
 #include "plugins/outer_split/split_outer.h"
@@ -39,6 +40,38 @@ void apply_scales(Context& ctx, std::vector<double>& s, double grade) {
   }
   GrowthCurves& C = ctx.curves;
   for (int j = 0; j < C.size(); ++j) C.scale[j] = s[C.base[j]];
+}
+
+Reduction Reduction::read(Params& p, const std::string& what, int rounds) {
+  Reduction r;
+  r.factor = p.number("factor", r.factor, "height scale applied to " + what + " per round",
+                      Range{0, 1, true, true});
+  r.grade = p.number("grade", r.grade, "largest scale increase from a node to its neighbour",
+                     Range{0, 1, true, false});
+  r.min_scale = p.number("min_scale", r.min_scale, "smallest height scale before giving up",
+                         Range{0, 1, true, true});
+  r.rounds = p.integer("rounds", rounds, "most reduction rounds", Range{1, 1000});
+  return r;
+}
+
+int reduce_until_clean(Context& ctx, const Reduction& r,
+                       const std::function<std::vector<int>()>& find_bad,
+                       const std::function<std::string(const std::vector<int>&)>& where,
+                       const std::string& problem) {
+  std::vector<double> s = node_scales(ctx);
+  for (int round = 0;; ++round) {
+    const std::vector<int> bad = find_bad();
+    if (bad.empty()) return round;
+    if (round == r.rounds)
+      throw GeometryError(where(bad) + ": " + problem + " after " + std::to_string(r.rounds) +
+                          " height reductions");
+    for (int v : bad)
+      if ((s[v] *= r.factor) < r.min_scale)
+        throw GeometryError(where(bad) + ": " + problem + " even at " +
+                            std::to_string(r.min_scale) + " of the layer height");
+    apply_scales(ctx, s, r.grade);
+    rebuild_layers(ctx);
+  }
 }
 
 std::vector<int> point_bases(const Context& ctx) {

@@ -1,9 +1,12 @@
 // prismesh — rebuilding the layer mesh after curve heights changed (shared by the collisions and
 // heights stages), and grading of per-node height scales.
 #pragma once
+#include <functional>
+#include <string>
 #include <vector>
 
 #include "core/context.h"
+#include "core/params.h"
 
 namespace prismesh {
 
@@ -14,6 +17,21 @@ std::vector<double> node_scales(const Context& ctx);
 // Limits scale growth to `grade` per neighbour step (breadth-first from the reduced nodes) and
 // gives every curve its node's scale.
 void apply_scales(Context& ctx, std::vector<double>& s, double grade);
+// Local height reduction (ALGORITHM.md Sec. 6, 9): the parameters shared by the stages that use it.
+struct Reduction {
+  double factor = 0.7, grade = 0.25, min_scale = 0.02;
+  int rounds = 40;
+  // Reads factor, grade, min_scale, rounds; `what` says which nodes are scaled.
+  static Reduction read(Params& p, const std::string& what, int rounds);
+};
+// Repeats: bad = find_bad(); if empty, stop; else scale those nodes by r.factor, grade, rebuild.
+// Returns the number of rounds. Throws GeometryError "<where(bad)>: <problem> ..." when the
+// rounds run out or a node falls below r.min_scale.
+int reduce_until_clean(Context& ctx, const Reduction& r,
+                       const std::function<std::vector<int>()>& find_bad,
+                       const std::function<std::string(const std::vector<int>&)>& where,
+                       const std::string& problem);
+
 // The wall node under each layer point (-1 for Steiner points).
 std::vector<int> point_bases(const Context& ctx);
 

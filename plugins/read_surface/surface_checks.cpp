@@ -7,20 +7,11 @@
 #include <unordered_map>
 
 #include "core/errors.h"
+#include "core/union_find.h"
 #include "core/geometry/intersect.h"
 
 namespace prismesh {
 namespace {
-
-struct UnionFind {
-  std::vector<int> p;
-  explicit UnionFind(int n) : p(n) { std::iota(p.begin(), p.end(), 0); }
-  int find(int x) {
-    while (p[x] != x) x = p[x] = p[p[x]];
-    return x;
-  }
-  void join(int a, int b) { p[find(a)] = find(b); }
-};
 
 // Welds points closer than tol (hash grid of cell tol, first occurrence wins: deterministic).
 std::vector<int> weld(const std::vector<Vec3>& pts, double tol, std::vector<Vec3>& out) {

@@ -50,10 +50,11 @@ TEST_P(CubeTemplates, ExactElementCounts) {
   ASSERT_EQ(chains->size(), 1u) << "one fan size along all 12 ridge chains";
   const int seg = std::stoi(chains->members()[0].first);
   EXPECT_EQ(chains->members()[0].second.number(), 12);
-  if (ridge == "single_hex")
+  if (ridge == "single_hex") {
     EXPECT_EQ(seg, 1);
-  else
+  } else {
     EXPECT_EQ(seg, 2);  // 90 degrees x H 0.3 / edge ~0.29
+  }
   const int N = 3, ridge_edges = 48, corners = 8;
   auto c = census(ctx.mesh);
   const int P = static_cast<int>(CellType::prism), X = static_cast<int>(CellType::hex),

@@ -9,12 +9,8 @@
 namespace prismesh {
 namespace {
 
-class FanRidge : public BlendTemplate {
+class FanRidge : public ConvexGroupsTemplate {
  public:
-  NodeGroups groups(const SurfaceMesh& m, const NodeStar& s,
-                    const NormalOptions& o) const override {
-    return split_groups(m, s, convex_ridges(m, s), o);
-  }
   int fan_segments(double turn, double H, double edge_length) const override {
     return std::clamp(static_cast<int>(std::ceil(turn * H / edge_length - 1e-9)), 1, 64);
   }

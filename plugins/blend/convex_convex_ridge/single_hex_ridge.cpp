@@ -7,12 +7,8 @@
 namespace prismesh {
 namespace {
 
-class SingleHexRidge : public BlendTemplate {
+class SingleHexRidge : public ConvexGroupsTemplate {
  public:
-  NodeGroups groups(const SurfaceMesh& m, const NodeStar& s,
-                    const NormalOptions& o) const override {
-    return split_groups(m, s, convex_ridges(m, s), o);
-  }
   int fan_segments(double, double, double) const override { return 1; }
   void edge_elements(BlendBuilder& b, EH e) const override { edge_stack(b, e); }
 };

@@ -7,12 +7,8 @@
 namespace prismesh {
 namespace {
 
-class SharedFan : public SingleCurveTemplate {
+class SharedFan : public ConvexGroupsTemplate {
  public:
-  NodeGroups groups(const SurfaceMesh& m, const NodeStar& s,
-                    const NormalOptions& o) const override {
-    return split_groups(m, s, convex_ridges(m, s), o);
-  }
 };
 
 }  // namespace

@@ -35,10 +35,6 @@ std::vector<int> corner_polygon(SurfaceMesh& m, VH v) {
 
 }  // namespace
 
-NodeGroups CentroidCap::groups(const SurfaceMesh& m, const NodeStar& s,
-                               const NormalOptions& o) const {
-  return split_groups(m, s, convex_ridges(m, s), o);
-}
 void CentroidCap::cavity_curves(Context& ctx, VH v) const {
   std::vector<int> poly = corner_polygon(ctx.surface, v);
   if (poly.size() < 3)
@@ -68,8 +64,6 @@ void CentroidCap::node_elements(BlendBuilder& b, VH v) const {
     }
   }
 }
-
-void CentroidCap::edge_elements(BlendBuilder& b, EH e) const { cusp_stack(b, e); }
 
 PRISMESH_TEMPLATE(CentroidCap, NodeClass::pure_convex_corner, "centroid_cap",
                   "groups at the ridges; cap over the fans from one centroid curve; tet + prisms",

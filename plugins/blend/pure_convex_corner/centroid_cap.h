@@ -3,17 +3,14 @@
 // triangles from one curve at its centroid direction (the paper's fallback); under each cap
 // triangle a tet in layer 1 and prisms above.
 #pragma once
-#include "core/blend_template.h"
+#include "plugins/blend/single_curve.h"
 
 namespace prismesh {
 
-class CentroidCap : public BlendTemplate {
+class CentroidCap : public ConvexGroupsTemplate {
  public:
-  NodeGroups groups(const SurfaceMesh& m, const NodeStar& s, const NormalOptions& o) const override;
   void cavity_curves(Context& ctx, VH v) const override;
   void node_elements(BlendBuilder& b, VH v) const override;
-  // An edge whose curves at this node are one (a second dividing edge of a neighbour).
-  void edge_elements(BlendBuilder& b, EH e) const override;
 };
 
 }  // namespace prismesh
