@@ -43,11 +43,16 @@ gtest_discover_tests(e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 if(EXISTS "${PRISMESH_SHARED_DIR}/tools/openfoam/env.sh")
   set(catalog "${PRISMESH_SHARED_DIR}/geometry/catalog")
-  foreach(body "sphere|shape:sphere radius=0.5 spacing=0.05"
-               "hemisphere_cylinder|${catalog}/09_hemisphere_cylinder.stl"
-               "payload_sharp_rim|${catalog}/10a_payload_sharp_rim.stl"
-               "double_cone|${catalog}/10b_double_cone.stl"
-               "flat_cylinder|shape:cylinder radius=0.5 length=2 spacing=0.05")
+  set(bodies "sphere|shape:sphere radius=0.5 spacing=0.05"
+             "flat_cylinder|shape:cylinder radius=0.5 length=2 spacing=0.05")
+  # 11_naca0012_wing is left out: checkMesh passes its hard checks but warns (aspect ratio
+  # ~1600 in 4 cells at the trailing-edge tip corners, skewness), so it does not say "Mesh OK.".
+  foreach(name 01_unit_box 02_box_wedge 03_cube_missing_octant 04_two_box 05_box_through_hole
+               06_two_cubes_saddle 07_two_spheres 08_sphere 09_hemisphere_cylinder
+               10a_payload_sharp_rim 10b_double_cone 12a_thin_plate_rounded 12b_thin_plate_sharp)
+    list(APPEND bodies "${name}|${catalog}/${name}.stl")
+  endforeach()
+  foreach(body ${bodies})
     string(REPLACE "|" ";" parts "${body}")
     list(GET parts 0 name)
     list(GET parts 1 input)
