@@ -35,7 +35,8 @@ std::string shape_help() {
          "  torus      R=1 r=0.3 spacing=0.05\n"
          "  capsule    radius=0.5 length=2 (cylinder part) spacing=0.05\n"
          "  cylinder   radius=0.5 length=2 spacing=0.05   (flat ends: sharp convex rims)\n"
-         "  hemisphere_cylinder radius=0.5 length=10 spacing=0.05 (nose at x=0, flat base)\n"
+         "  hemisphere_cylinder radius=0.5 length=10 spacing=0.05 nose=spacing growth=0\n"
+         "             (nose at x=0, flat base; spacing min(spacing, nose + growth x))\n"
          "  two_spheres radius=0.5 gap=0.03 spacing=0.05   (two shells, gap between them on x)\n"
          "  tube radius=0.5 hole=0.1 length=1 spacing=0.05   (sharp-edged tube, hole radius)\n";
 }
@@ -44,7 +45,7 @@ Triangulation make_shape(const std::string& name, const std::map<std::string, do
   const double h = get(p, "spacing", 0.05);
   if (!(h > 0)) throw InputError("spacing", "must be positive");
   for (const auto& [k, v] : p)
-    if (!(v > 0)) throw InputError(k, "must be positive");
+    if (!(v > 0) && k != "growth") throw InputError(k, "must be positive");
   Spacing uniform = [h](double, double) { return h; };
   if (name == "sphere") {
     double R = get(p, "radius", 0.5);
@@ -70,8 +71,12 @@ Triangulation make_shape(const std::string& name, const std::map<std::string, do
   }
   if (name == "hemisphere_cylinder") {
     double R = get(p, "radius", 0.5), L = get(p, "length", 10.0);
+    // Points packed toward the nose (paper Sec. III, Fig. 18): spacing grows from `nose` at
+    // x = 0 by `growth` per unit length up to `spacing`.
+    const double nose = get(p, "nose", h), growth = get(p, "growth", 0.0);
+    Spacing packed = [=](double x, double) { return std::min(h, nose + growth * x); };
     return revolve({arc(R, 0, R, R, kPi, kPi / 2), line(R, R, R + L, R), line(R + L, R, R + L, 0)},
-                   uniform, false);
+                   packed, false);
   }
   if (name == "two_spheres") {
     const double R = get(p, "radius", 0.5), gap = get(p, "gap", 0.03);

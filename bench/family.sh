@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# Bench (not in the test suite): the paper's hemisphere-cylinder convergence family (Sec. III,
+# Tables 2-3). Mesh i scales the surface spacing and first height by 2^(-i/3) and the layer
+# count by 2^(i/3), total height fixed; diameter 1, cylinder 10, farfield 50 chords. Prints our
+# counts and seconds beside the paper's, peak memory, per-stage times and TetGen's own time.
+# usage: bench/family.sh [members="0 1 2"]
+set -euo pipefail
+top=$(cd "$(dirname "$0")/.." && pwd)
+bin=$top/build/bin/prismesh
+members=${1:-"0 1 2"}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+for i in $members; do
+  s=$(python3 -c "print(2 ** (-$i / 3))")
+  n=$(python3 -c "print(round(45 * 2 ** ($i / 3)))")
+  "$bin" shape hemisphere_cylinder radius=0.5 length=10 \
+    spacing="$(python3 -c "print(0.155 * $s)")" nose="$(python3 -c "print(0.0098 * $s)")" \
+    growth="$(python3 -c "print(0.0204 * $s)")" --output "$work/hc$i.stl" 2>/dev/null
+  /usr/bin/time -v "$bin" run "$top/pipelines/default.yaml" --input "$work/hc$i.stl" \
+    --output "$work/hc$i.lb8.ugrid" --report "$work/hc$i.json" \
+    --set read_surface.chord=1 --set farfield.D=50 --set layers.N="$n" --set layers.H=0.05 \
+    --set layers.h1="$(python3 -c "print(2e-5 * $s)")" >/dev/null 2>"$work/hc$i.log"
+  grep "Maximum resident" "$work/hc$i.log" | awk '{print $6}' > "$work/hc$i.rss"
+done
+python3 - "$work" "$members" <<'PY'
+import json, sys
+work, members = sys.argv[1], sys.argv[2].split()
+paper = {0: (15236, 789889, 1781579, 1371892, 35776, 4160, 1664, 368087, 15.42),
+         1: (23300, 1556819, 3621231, 2657298, 72930, 6630, 2652, 881721, 22.86),
+         2: (37665, 3150819, 7472505, 5350146, 138000, 10000, 4000, 1970359, 41.77)}
+cols = "surface_vertices vertices elements prisms hexes pyramids layer_tets inviscid_tets seconds".split()
+print(f"{'mesh':6s}" + "".join(f"{c:>15s}" for c in cols) + f"{'peak_MB':>10s}{'B/elem':>8s}")
+for m in members:
+    r = json.load(open(f"{work}/hc{m}.json"))
+    c = r["counts"]
+    rss = int(open(f"{work}/hc{m}.rss").read()) / 1024
+    ours = (r["surface"]["vertices"], c["vertices"], c["elements"], c["prisms"], c["hexes"],
+            c["pyramids"], c["layer_tets"], c["inviscid_tets"], r["timings_s"]["total"])
+    print(f"{m + ' ours':6s}" + "".join(f"{v:15.2f}" if isinstance(v, float) else f"{v:15d}" for v in ours)
+          + f"{rss:10.0f}{rss * 1048576 / c['elements']:8.0f}")
+    print(f"{m + ' pap':6s}" + "".join(f"{v:15.2f}" if isinstance(v, float) else f"{v:15d}" for v in paper[int(m)]))
+    t = r["timings_s"]
+    layer = t["total"] - t["tetgen_fill"]
+    print(f"       per stage: " + " ".join(f"{k} {v:.2f}" for k, v in t.items() if k != "total"))
+    print(f"       TetGen alone (tetgen_fill) {t['tetgen_fill']:.2f} s; whole run / TetGen "
+          f"{t['total'] / t['tetgen_fill']:.2f}; non-TetGen stages {(c['elements'] - c['inviscid_tets']) / layer / 1e6:.2f} M layer elements/s")
+PY
