@@ -39,47 +39,32 @@ std::array<int, 4> key(const std::array<int, 4>& c) {
 
 FaceIndex::FaceIndex(const VolumeMesh& m, bool listed) {
   const long np = static_cast<long>(m.points.size());
-  start_.assign(np + 2, 0);
-  long total = 0;
+  std::vector<long> start(np + 2, 0);
   for_each_face(m, listed, [&](const std::array<int, 4>& c, long) {
     const int s = smallest(c);
-    if (s >= 0 && s < np) ++start_[s + 1];
-    ++total;
+    if (s >= 0 && s < np) ++start[s + 1];
   });
-  for (long i = 0; i < np; ++i) start_[i + 1] += start_[i];
-  recs_.resize(start_[np]);
-  std::vector<long> pos(start_.begin(), start_.end() - 1);
+  for (long i = 0; i < np; ++i) start[i + 1] += start[i];
+  recs_.resize(start[np]);
+  std::vector<long> pos(start.begin(), start.end() - 1);
   for_each_face(m, listed, [&](const std::array<int, 4>& c, long owner) {
     const int s = smallest(c);
     if (s >= 0 && s < np) recs_[pos[s]++] = {c, owner};
   });
-  (void)total;
+  // Within each bucket: same vertex set together; cells (owner >= 0) first, in index order.
+  auto less = [](const FaceRec& x, const FaceRec& y) {
+    const auto kx = key(x.cycle), ky = key(y.cycle);
+    if (kx != ky) return kx < ky;
+    if ((x.owner >= 0) != (y.owner >= 0)) return x.owner >= 0;
+    return x.owner >= 0 ? x.owner < y.owner : x.owner > y.owner;
+  };
+  for (long b = 0; b < np; ++b)
+    if (start[b + 1] - start[b] > 1)
+      std::sort(recs_.begin() + start[b], recs_.begin() + start[b + 1], less);
 }
 
-void FaceIndex::for_each_group(const std::function<void(const FaceRec*, int)>& fn) const {
-  std::vector<std::pair<std::array<int, 4>, long>> keyed;
-  std::vector<FaceRec> group;
-  for (size_t b = 0; b + 1 < start_.size(); ++b) {
-    const long lo = start_[b], hi = start_[b + 1];
-    if (lo == hi) continue;
-    keyed.clear();
-    for (long i = lo; i < hi; ++i) keyed.push_back({key(recs_[i].cycle), i});
-    // Same vertex set together; within it cells (owner >= 0) first, in index order.
-    std::sort(keyed.begin(), keyed.end(), [&](const auto& x, const auto& y) {
-      if (x.first != y.first) return x.first < y.first;
-      const long ox = recs_[x.second].owner, oy = recs_[y.second].owner;
-      if ((ox >= 0) != (oy >= 0)) return ox >= 0;
-      return ox >= 0 ? ox < oy : ox > oy;
-    });
-    for (size_t i = 0; i < keyed.size();) {
-      size_t j = i;
-      group.clear();
-      while (j < keyed.size() && keyed[j].first == keyed[i].first)
-        group.push_back(recs_[keyed[j++].second]);
-      fn(group.data(), static_cast<int>(group.size()));
-      i = j;
-    }
-  }
+bool FaceIndex::same_set(const FaceRec& a, const FaceRec& b) {
+  return key(a.cycle) == key(b.cycle);
 }
 
 std::pair<CellType, size_t> cell_of(const VolumeMesh& m, long g) {

@@ -3,7 +3,6 @@
 // the validator and by the outer split to find shared and exposed faces.
 #pragma once
 #include <array>
-#include <functional>
 #include <vector>
 
 #include "core/volume_mesh.h"
@@ -23,11 +22,19 @@ class FaceIndex {
   FaceIndex(const VolumeMesh& m, bool listed);
   // Calls fn(first, count) for each group of faces with the same vertex set, cells before
   // listed faces and cells in index order, groups in a deterministic order.
-  void for_each_group(const std::function<void(const FaceRec*, int)>& fn) const;
+  template <class Fn>
+  void for_each_group(Fn fn) const {
+    for (size_t i = 0; i < recs_.size();) {
+      size_t j = i + 1;
+      while (j < recs_.size() && same_set(recs_[i], recs_[j])) ++j;
+      fn(recs_.data() + i, static_cast<int>(j - i));
+      i = j;
+    }
+  }
 
  private:
+  static bool same_set(const FaceRec& a, const FaceRec& b);
   std::vector<FaceRec> recs_;
-  std::vector<long> start_;
 };
 
 // The cell type and index within its array of a global cell index.

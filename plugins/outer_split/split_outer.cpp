@@ -65,6 +65,8 @@ SplitCounts split_outer(Context& ctx) {
   std::array<std::vector<char>, cell_type_count> removed;
   for (int t = 0; t < cell_type_count; ++t) removed[t].assign(M.count(static_cast<CellType>(t)), 0);
   std::vector<std::pair<CellType, std::vector<int>>> pieces;
+  std::vector<std::array<int, 3>> new_envelope;
+  long capped = 0;
   Vec3 best_s = Vec3::Zero();
   // The exposed quads among a cell's faces.
   auto exposed_quads_of = [&](CellType ct, const int* v) {
@@ -134,16 +136,27 @@ SplitCounts split_outer(Context& ctx) {
         if (b.valid(CellType::pyramid, pyr)) {
           pieces.push_back({CellType::pyramid, std::vector<int>(pyr, pyr + 5)});
           piece_info.push_back(info);
+          for (int k = 0; k < 4; ++k) new_envelope.push_back({q[k], q[(k + 1) % 4], s});
           break;
         }
       }
-      if (!pieces.empty() && pieces.back().second.back() == s) continue;  // cell kept
+      if (!pieces.empty() && pieces.back().second.back() == s) {
+        ++capped;  // cell kept; its quad is covered by 4 triangles, not 2
+        continue;
+      }
     }
     M.points[s] = best_s;
     for (const Piece& p : best_pieces) {
       pieces.push_back(
           {p.type, std::vector<int>(p.nodes.begin(), p.nodes.begin() + cell_nodes(p.type))});
       piece_info.push_back(info);
+      // A tet on half an exposed quad: its base, the other way round, faces the fill.
+      if (p.type != CellType::tet) continue;
+      for (const auto& q : outer_quads)
+        if (std::count(q.begin(), q.end(), p.nodes[0]) &&
+            std::count(q.begin(), q.end(), p.nodes[1]) &&
+            std::count(q.begin(), q.end(), p.nodes[2]))
+          new_envelope.push_back({p.nodes[0], p.nodes[2], p.nodes[1]});
     }
     removed[t][c] = 1;
   }
@@ -162,22 +175,19 @@ SplitCounts split_outer(Context& ctx) {
   for (size_t i = 0; i < pieces.size(); ++i)
     b.add(pieces[i].first, pieces[i].second.data(), piece_info[i]);
 
-  // The envelope: exposed faces that are not wall faces.
+  // The envelope: the exposed triangles that are not wall faces, and those of the splits.
   std::vector<std::array<int, 4>> wall;
   for (const auto& t : M.tris) wall.push_back(key_of({t[0], t[1], t[2], -1}, 3));
   std::sort(wall.begin(), wall.end());
   ctx.envelope.clear();
-  long quads_left = 0;
-  for (const FaceRec& f : exposed_faces(M)) {
-    if (f.size() == 4) {
-      ++quads_left;
-      continue;
-    }
-    if (std::binary_search(wall.begin(), wall.end(), key_of(f.cycle, 3))) continue;
+  for (const FaceRec& f : exposed) {
+    if (f.size() == 4 || std::binary_search(wall.begin(), wall.end(), key_of(f.cycle, 3))) continue;
     ctx.envelope.push_back({f.cycle[0], f.cycle[1], f.cycle[2]});
   }
-  if (quads_left)
-    throw GeometryError(std::to_string(quads_left) + " exposed quads remain after the split");
+  if (new_envelope.size() != 2 * exposed_quads.size() + 2 * capped)
+    throw GeometryError("the outer split left " + std::to_string(exposed_quads.size()) +
+                        " exposed quads incompletely covered");
+  ctx.envelope.insert(ctx.envelope.end(), new_envelope.begin(), new_envelope.end());
   counts.cells_split = static_cast<long>(split.size());
   counts.envelope = static_cast<long>(ctx.envelope.size());
   return counts;
