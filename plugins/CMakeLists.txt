@@ -10,7 +10,8 @@ add_library(prismesh_plugins OBJECT
   blend/single_normal/single_normal.cpp
   blend/convex_convex_ridge/fan_ridge.cpp blend/convex_convex_ridge/single_hex_ridge.cpp
   blend/convex_cusp/wedge_cusp.cpp
-  blend/pure_convex_corner/centroid_cap.cpp blend/dual_convex_corner/shared_fan.cpp
+  blend/pure_convex_corner/centroid_cap.cpp blend/pure_convex_corner/sphere_cap.cpp
+  blend/dual_convex_corner/shared_fan.cpp
   blend/complex_corner/ridge_pairs.cpp
   blends/blends.cpp blends/emit_blends.cpp
   outer_split/outer_split.cpp outer_split/split_outer.cpp

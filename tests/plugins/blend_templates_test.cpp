@@ -170,3 +170,32 @@ TEST(TemplateChoice, UnknownTemplateOrClassFailsAtLoad) {
 }
 
 }  // namespace prismesh
+
+namespace prismesh {
+
+// Wide fans (H large against the edge): the sphere cap lays rings of points inside the polygon
+// instead of one centroid fan; both caps are valid and conformal and emit a tet per triangle.
+TEST(CornerCaps, SphereCapRingsVersusCentroidFan) {
+  long tets[2] = {0, 0};
+  int k = 0;
+  for (const char* cap : {"centroid_cap", "sphere_cap"}) {
+    Context ctx = testing::run_layers(testing::cube(4), std::string("cube_cap_") + cap,
+                                      "{h1: 0.1, N: 3, H: 0.9}",
+                                      std::string("{pure_convex_corner: ") + cap + "}");
+    ASSERT_EQ(testing::layer_mesh_problem(ctx), "") << cap;
+    const Json* chains = ctx.report.find("layers")->find("fans")->find("chains_by_segments");
+    const int seg = std::stoi(chains->members()[0].first);
+    EXPECT_GE(seg, 4);
+    auto caps = OpenMesh::getProperty<OpenMesh::VertexHandle, Cap>(ctx.surface, prop::cap);
+    long triangles = 0;
+    for (auto v : ctx.surface.vertices()) triangles += static_cast<long>(caps[v].triangles.size());
+    for (const auto& i : ctx.mesh.info[static_cast<int>(CellType::tet)])
+      tets[k] += i.kind == CellKind::corner_blend;
+    EXPECT_EQ(tets[k], triangles) << cap;
+    if (k == 0) EXPECT_EQ(triangles, 8 * 3 * seg);
+    ++k;
+  }
+  EXPECT_GT(tets[1], tets[0]) << "the sphere cap has inner rings";
+}
+
+}  // namespace prismesh

@@ -12,9 +12,6 @@
 
 namespace prismesh {
 
-namespace {
-
-// The polygon of curves around a corner: the fans of its dividing edges in cyclic order.
 std::vector<int> corner_polygon(SurfaceMesh& m, VH v) {
   auto fan = OpenMesh::getProperty<OpenMesh::EdgeHandle, EdgeFan>(m, prop::edge_fan);
   NodeStar s = node_star(m, v);
@@ -32,8 +29,6 @@ std::vector<int> corner_polygon(SurfaceMesh& m, VH v) {
   if (poly.size() > 1 && poly.front() == poly.back()) poly.pop_back();
   return poly;
 }
-
-}  // namespace
 
 void CentroidCap::cavity_curves(Context& ctx, VH v) const {
   std::vector<int> poly = corner_polygon(ctx.surface, v);
@@ -67,6 +62,6 @@ void CentroidCap::node_elements(BlendBuilder& b, VH v) const {
 
 PRISMESH_TEMPLATE(CentroidCap, NodeClass::pure_convex_corner, "centroid_cap",
                   "groups at the ridges; cap over the fans from one centroid curve; tet + prisms",
-                  true);
+                  false);
 
 }  // namespace prismesh

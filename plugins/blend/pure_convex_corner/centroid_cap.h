@@ -13,4 +13,8 @@ class CentroidCap : public ConvexGroupsTemplate {
   void node_elements(BlendBuilder& b, VH v) const override;
 };
 
+// The polygon of curves around a corner: the fans of its dividing edges in star order (clockwise
+// seen from the fluid).
+std::vector<int> corner_polygon(SurfaceMesh& m, VH v);
+
 }  // namespace prismesh
