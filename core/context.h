@@ -44,7 +44,6 @@ struct Context {
   Json report = Json::object();
   std::ostream* log = &std::cerr;
   std::set<std::string> has;  // named data present
-  int threads = 1;
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
 
   std::ostream& out() { return *log; }

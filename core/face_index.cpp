@@ -28,14 +28,13 @@ int smallest(const std::array<int, 4>& c) {
   return c[3] < 0 ? std::min({c[0], c[1], c[2]}) : std::min({c[0], c[1], c[2], c[3]});
 }
 
-std::array<int, 4> key(const std::array<int, 4>& c) {
+}  // namespace
+
+std::array<int, 4> face_key(const std::array<int, 4>& c) {
   std::array<int, 4> k = c;
-  const int n = c[3] < 0 ? 3 : 4;
-  std::sort(k.begin(), k.begin() + n);
+  std::sort(k.begin(), k.begin() + (c[3] < 0 ? 3 : 4));
   return k;
 }
-
-}  // namespace
 
 FaceIndex::FaceIndex(const VolumeMesh& m, bool listed) {
   const long np = static_cast<long>(m.points.size());
@@ -53,7 +52,7 @@ FaceIndex::FaceIndex(const VolumeMesh& m, bool listed) {
   });
   // Within each bucket: same vertex set together; cells (owner >= 0) first, in index order.
   auto less = [](const FaceRec& x, const FaceRec& y) {
-    const auto kx = key(x.cycle), ky = key(y.cycle);
+    const auto kx = face_key(x.cycle), ky = face_key(y.cycle);
     if (kx != ky) return kx < ky;
     if ((x.owner >= 0) != (y.owner >= 0)) return x.owner >= 0;
     return x.owner >= 0 ? x.owner < y.owner : x.owner > y.owner;
@@ -64,7 +63,7 @@ FaceIndex::FaceIndex(const VolumeMesh& m, bool listed) {
 }
 
 bool FaceIndex::same_set(const FaceRec& a, const FaceRec& b) {
-  return key(a.cycle) == key(b.cycle);
+  return face_key(a.cycle) == face_key(b.cycle);
 }
 
 std::pair<CellType, size_t> cell_of(const VolumeMesh& m, long g) {

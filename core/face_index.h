@@ -37,6 +37,9 @@ class FaceIndex {
   std::vector<FaceRec> recs_;
 };
 
+// The vertex set of a face as a key: sorted ids, -1 last for a triangle.
+std::array<int, 4> face_key(const std::array<int, 4>& cycle);
+
 // The cell type and index within its array of a global cell index.
 std::pair<CellType, size_t> cell_of(const VolumeMesh& m, long global);
 // True when b is a's cycle read backwards (the two sides of one shared face).

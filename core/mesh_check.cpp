@@ -11,20 +11,9 @@
 namespace prismesh {
 namespace {
 
-std::array<int, 4> sorted_key(const std::array<int, 4>& c, int n) {
-  std::array<int, 4> k = c;
-  std::sort(k.begin(), k.begin() + n);
-  if (n == 3) k = {-1, k[0], k[1], k[2]};
-  return k;
-}
-
 std::string cell_name(const VolumeMesh& m, long g) {
-  for (int t = 0; t < cell_type_count; ++t) {
-    long c = static_cast<long>(m.count(static_cast<CellType>(t)));
-    if (g < c) return std::string(name(static_cast<CellType>(t))) + " " + std::to_string(g);
-    g -= c;
-  }
-  return "cell ?";
+  const auto [t, i] = cell_of(m, g);
+  return std::string(name(t)) + " " + std::to_string(i);
 }
 
 std::string face_name(const std::array<int, 4>& c) {
@@ -111,7 +100,7 @@ CheckResult check_mesh(const VolumeMesh& m, const CheckOptions& opt) {
       if (a.size() == 4)
         exposed_quads.push_back(a.cycle);
       else
-        exposed_tri_keys.push_back(sorted_key(a.cycle, 3));
+        exposed_tri_keys.push_back(face_key(a.cycle));
       const FaceRec& b = f[1];
       if (!opposite(a.cycle, b.cycle))
         r.fail("boundary " + face_name(b.cycle) + " is not wound into the domain");
@@ -122,7 +111,7 @@ CheckResult check_mesh(const VolumeMesh& m, const CheckOptions& opt) {
       if (a.size() == 4)
         exposed_quads.push_back(a.cycle);
       else
-        exposed_tri_keys.push_back(sorted_key(a.cycle, 3));
+        exposed_tri_keys.push_back(face_key(a.cycle));
     } else if (cells == 0) {
       r.fail("listed boundary " + face_name(a.cycle) + " belongs to no cell" +
              (listed > 1 ? " and is listed twice" : ""));
@@ -136,8 +125,8 @@ CheckResult check_mesh(const VolumeMesh& m, const CheckOptions& opt) {
   std::sort(exposed_tri_keys.begin(), exposed_tri_keys.end());
   for (const auto& q : exposed_quads) {
     for (int s = 0; s < 2; ++s) {
-      auto t1 = sorted_key({q[s], q[s + 1], q[(s + 2) % 4], -1}, 3);
-      auto t2 = sorted_key({q[s], q[(s + 2) % 4], q[(s + 3) % 4], -1}, 3);
+      auto t1 = face_key({q[s], q[s + 1], q[(s + 2) % 4], -1});
+      auto t2 = face_key({q[s], q[(s + 2) % 4], q[(s + 3) % 4], -1});
       if (std::binary_search(exposed_tri_keys.begin(), exposed_tri_keys.end(), t1) &&
           std::binary_search(exposed_tri_keys.begin(), exposed_tri_keys.end(), t2))
         r.fail("quad " + face_name(q) + " faces two triangles (non-conformal interface)");

@@ -22,6 +22,13 @@ inline bool finite(const Vec3& p) {
   return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z());
 }
 
+// Spherical interpolation between unit vectors a (t = 0) and b (t = 1).
+inline Vec3 slerp(const Vec3& a, const Vec3& b, double t) {
+  const double w = std::acos(std::max(-1.0, std::min(1.0, a.dot(b))));
+  if (w < 1e-12) return a;
+  return ((std::sin((1 - t) * w) * a + std::sin(t * w) * b) / std::sin(w)).normalized();
+}
+
 inline std::string to_string(const Vec3& p) {
   std::ostringstream s;
   s.precision(6);

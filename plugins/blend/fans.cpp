@@ -8,16 +8,7 @@
 #include "core/union_find.h"
 
 namespace prismesh {
-namespace {
-
-Vec3 slerp(const Vec3& a, const Vec3& b, double t) {
-  const double c = std::clamp(a.dot(b), -1.0, 1.0);
-  const double w = std::acos(c);
-  if (w < 1e-9) return a;
-  return ((std::sin((1 - t) * w) * a + std::sin(t * w) * b) / std::sin(w)).normalized();
-}
-
-}  // namespace
+namespace {}  // namespace
 
 FanSummary build_fans(Context& ctx, const BlendTemplate& ridge, double H) {
   SurfaceMesh& m = ctx.surface;

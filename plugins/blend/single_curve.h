@@ -18,6 +18,12 @@ class ConvexGroupsTemplate : public SingleCurveTemplate {
   NodeGroups groups(const SurfaceMesh& m, const NodeStar& s, const NormalOptions& o) const override;
 };
 
+// How wide the blends at a node's dividing edges open: the smallest (n_k x n_k+1) . e_k over the
+// dividing star edges k, e_k the unit edge direction from the node. A blend across edge k from
+// face k to face k+1 has volume only if this is positive (ALGORITHM.md Sec. 4).
+double opening(const SurfaceMesh& m, const NodeStar& s, const NodeGroups& g,
+               const std::vector<bool>& dividing);
+
 // All faces in one group with one direction.
 NodeGroups one_group(const SurfaceMesh& m, const NodeStar& s, const NormalOptions& o);
 // Groups split at the given star edges, one direction each.

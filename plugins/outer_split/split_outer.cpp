@@ -10,12 +10,6 @@
 namespace prismesh {
 namespace {
 
-std::array<int, 4> key_of(std::array<int, 4> c, int n) {
-  std::sort(c.begin(), c.begin() + n);
-  if (n == 3) c = {-1, c[0], c[1], c[2]};
-  return c;
-}
-
 // Faces used by exactly one cell, in a deterministic order.
 std::vector<FaceRec> exposed_faces(const VolumeMesh& M) {
   std::vector<FaceRec> out;
@@ -58,7 +52,7 @@ SplitCounts split_outer(Context& ctx) {
   split.erase(std::unique(split.begin(), split.end()), split.end());
   std::vector<std::array<int, 4>> exposed_quads;
   for (const FaceRec& f : exposed)
-    if (f.size() == 4) exposed_quads.push_back(key_of(f.cycle, 4));
+    if (f.size() == 4) exposed_quads.push_back(face_key(f.cycle));
   std::sort(exposed_quads.begin(), exposed_quads.end());
 
   BlendBuilder b(ctx);
@@ -74,7 +68,7 @@ SplitCounts split_outer(Context& ctx) {
     for (const auto& f : faces(ct)) {
       if (f[3] < 0) continue;
       std::array<int, 4> q = {v[f[0]], v[f[1]], v[f[2]], v[f[3]]};
-      if (std::binary_search(exposed_quads.begin(), exposed_quads.end(), key_of(q, 4)))
+      if (std::binary_search(exposed_quads.begin(), exposed_quads.end(), face_key(q)))
         out.push_back(q);
     }
     return out;
@@ -103,8 +97,7 @@ SplitCounts split_outer(Context& ctx) {
     double best = -1e300;
     for (int longer = 0; longer < 2; ++longer) {
       auto exposed_quad = [&](const std::array<int, 4>& q) {
-        if (!std::binary_search(exposed_quads.begin(), exposed_quads.end(), key_of(q, 4)))
-          return -1;
+        if (!std::binary_search(exposed_quads.begin(), exposed_quads.end(), face_key(q))) return -1;
         const bool d02 =
             (M.points[q[0]] - M.points[q[2]]).norm() <= (M.points[q[1]] - M.points[q[3]]).norm();
         return d02 != (longer == 1) ? q[0] : q[1];
@@ -177,11 +170,11 @@ SplitCounts split_outer(Context& ctx) {
 
   // The envelope: the exposed triangles that are not wall faces, and those of the splits.
   std::vector<std::array<int, 4>> wall;
-  for (const auto& t : M.tris) wall.push_back(key_of({t[0], t[1], t[2], -1}, 3));
+  for (const auto& t : M.tris) wall.push_back(face_key({t[0], t[1], t[2], -1}));
   std::sort(wall.begin(), wall.end());
   ctx.envelope.clear();
   for (const FaceRec& f : exposed) {
-    if (f.size() == 4 || std::binary_search(wall.begin(), wall.end(), key_of(f.cycle, 3))) continue;
+    if (f.size() == 4 || std::binary_search(wall.begin(), wall.end(), face_key(f.cycle))) continue;
     ctx.envelope.push_back({f.cycle[0], f.cycle[1], f.cycle[2]});
   }
   if (new_envelope.size() != 2 * exposed_quads.size() + 2 * capped)

@@ -52,8 +52,8 @@ class ReadSurface : public Stage {
     for (size_t t = 0; t < s.tris.size(); ++t) {
       auto f = m.add_face(vh[s.tris[t][0]], vh[s.tris[t][1]], vh[s.tris[t][2]]);
       if (!f.is_valid())
-        throw InputError(raw.where(s.source_tri[t]), "triangle could not be added (non-manifold)");
-      patch[f] = raw.patch[s.source_tri[t]];
+        throw InputError(raw.where(t), "triangle could not be added (non-manifold)");
+      patch[f] = raw.patch[t];
       shell[f] = s.shell[t];
     }
     ctx.input_path = path;

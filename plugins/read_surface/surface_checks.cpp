@@ -7,8 +7,8 @@
 #include <unordered_map>
 
 #include "core/errors.h"
-#include "core/union_find.h"
 #include "core/geometry/intersect.h"
+#include "core/union_find.h"
 
 namespace prismesh {
 namespace {
@@ -228,8 +228,6 @@ CheckedSurface check_surface(const RawSurface& raw, const SurfaceCheckOptions& o
                              std::to_string(b + 1) + " (nested shells are not a flow domain)");
     }
   S.tris = std::move(tris);
-  S.source_tri.resize(nt);
-  std::iota(S.source_tri.begin(), S.source_tri.end(), 0);
   return S;
 }
 

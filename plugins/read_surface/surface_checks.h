@@ -14,7 +14,6 @@ namespace prismesh {
 struct CheckedSurface {
   std::vector<Vec3> points;              // welded, only used points
   std::vector<std::array<int, 3>> tris;  // outward-wound
-  std::vector<int> source_tri;           // index of each triangle in the raw file
   std::vector<int> shell;                // per triangle
   int shell_count = 0;
   std::vector<int> flipped_shells;

@@ -5,6 +5,8 @@
 
 #include <random>
 
+#include "core/geometry/adt.h"
+
 namespace prismesh {
 
 TEST(Intersect, SegmentThroughTriangle) {
@@ -42,8 +44,6 @@ TEST(Intersect, BroadPhaseMatchesBruteForce) {
 }
 
 }  // namespace prismesh
-
-#include "core/geometry/adt.h"
 
 namespace prismesh {
 

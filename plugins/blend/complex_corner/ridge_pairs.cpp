@@ -21,7 +21,6 @@ class RidgePairs : public CentroidCap {
     std::vector<size_t> ridges;
     for (size_t k = 0; k < s.size(); ++k)
       if (convex[k]) ridges.push_back(k);
-    const Vec3 x = point(m, s.v);
     NodeGroups best;
     double best_open = 0;
     for (size_t a = 0; a < ridges.size(); ++a)
@@ -34,14 +33,7 @@ class RidgePairs : public CentroidCap {
         } catch (const GeometryError&) {
           continue;  // a group is not visible
         }
-        // The blend across edge k has volume only if (n_k x n_k+1) . edge > 0 (Sec. 4).
-        double open = 1e300;
-        for (size_t k : {ridges[a], ridges[b]}) {
-          const Vec3 u = g.direction[g.face_group[k]],
-                     w = g.direction[g.face_group[(k + 1) % s.size()]];
-          open = std::min(
-              open, u.cross(w).dot((point(m, m.to_vertex_handle(s.after[k])) - x).normalized()));
-        }
+        const double open = opening(m, s, g, d);
         if (open > best_open) best_open = open, best = g;
       }
     if (!best.direction.empty()) return best;

@@ -31,12 +31,9 @@ class WedgeCusp : public SingleCurveTemplate {
                                                                     prop::edge_turn);
     std::vector<bool> d = convex_ridges(m, s);
     // Of the non-concave edges, the paper takes the most convex. Among near-equal ones (a flat
-    // region has many), the one whose two groups open a gap at both dividing edges is needed:
-    // across edge k from face k to face k+1 the blend has volume only if
-    // (n_k x n_k+1) . (edge direction) > 0 (ALGORITHM.md Sec. 4, the ridge blend's orientation).
+    // region has many), the one whose two groups open a gap at both dividing edges is needed.
     int best = -1;
     double best_open = -1e300, best_turn = -1e300;
-    const Vec3 x = point(m, s.v);
     for (size_t k = 0; k < s.size(); ++k) {
       EH e = m.edge_handle(s.after[k]);
       if (d[k] || kind[e] == EdgeKind::concave_ridge) continue;
@@ -48,14 +45,7 @@ class WedgeCusp : public SingleCurveTemplate {
       } catch (const GeometryError&) {
         continue;
       }
-      double open = 1e300;
-      for (size_t i = 0; i < s.size(); ++i) {
-        if (!dk[i]) continue;
-        const Vec3 a = g.direction[g.face_group[i]],
-                   b = g.direction[g.face_group[(i + 1) % s.size()]];
-        const Vec3 dir = (point(m, m.to_vertex_handle(s.after[i])) - x).normalized();
-        open = std::min(open, a.cross(b).dot(dir));
-      }
+      const double open = opening(m, s, g, dk);
       // Openings within 0.05 count as equal; then the larger convex turn wins.
       const bool better =
           open > best_open + 0.05 || (open > best_open - 0.05 && turn[e] > best_turn);

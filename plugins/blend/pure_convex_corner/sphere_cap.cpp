@@ -13,12 +13,6 @@
 namespace prismesh {
 namespace {
 
-Vec3 slerp(const Vec3& a, const Vec3& b, double t) {
-  const double w = std::acos(std::clamp(a.dot(b), -1.0, 1.0));
-  if (w < 1e-12) return a;
-  return ((std::sin((1 - t) * w) * a + std::sin(t * w) * b) / std::sin(w)).normalized();
-}
-
 class SphereCap : public CentroidCap {
  public:
   void cavity_curves(Context& ctx, VH v) const override {
