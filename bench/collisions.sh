@@ -20,7 +20,6 @@ stages:
   - blends
   - outer_split
   - collisions
-  - heights
   - report
 YAML
 printf '%10s %12s %14s %12s %12s\n' spacing layer_cells collisions_s s_per_Mcell rounds

@@ -15,8 +15,7 @@ stages:
       H: auto                             # 0.01 chord
   - blends: {}
   - outer_split: {}
-  - collisions: {}                     # fronts that meet: local height reduction, a gap kept
-  - heights: {}                        # local height reduction where a layer cell is invalid
+  - collisions: {}                        # folds smoothed; fronts that meet reduced, a gap kept
   - farfield:
       D: 20                               # chords from the wall's bounding box
       L: auto                             # D chord / 8

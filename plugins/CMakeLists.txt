@@ -4,7 +4,7 @@ add_library(prismesh_plugins OBJECT
   read_surface/read_surface.cpp read_surface/surface_checks.cpp
   classify/classify.cpp classify/classify_surface.cpp
   normals/normals.cpp
-  smooth_normals/smooth_normals.cpp
+  smooth_normals/smooth_normals.cpp smooth_normals/laplacian.cpp
   layers/layers.cpp layers/growth_params.cpp layers/layer_mesh.cpp
   blend/builder.cpp blend/edge_stacks.cpp blend/fans.cpp blend/single_curve.cpp
   blend/single_normal/single_normal.cpp
@@ -16,7 +16,7 @@ add_library(prismesh_plugins OBJECT
   blends/blends.cpp blends/emit_blends.cpp
   outer_split/outer_split.cpp outer_split/split_outer.cpp
   heights/heights.cpp heights/rebuild.cpp
-  collisions/collisions.cpp
+  collisions/collisions.cpp collisions/crossings.cpp
   farfield/farfield.cpp
   tetgen_fill/tetgen_fill.cpp tetgen_fill/tetgen_call.cpp tetgen_fill/tetgen_terminate.cpp
   write/write.cpp

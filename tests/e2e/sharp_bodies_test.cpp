@@ -52,7 +52,7 @@ TEST_P(SharpBody, FullHeightLayersWithUsableBlends) {
   YAML::Node rep = mesh(stl, dir + "/" + b.name + ".lb8.ugrid");
   ASSERT_TRUE(rep.IsMap());
   EXPECT_EQ(rep["layers"]["coverage"].as<double>(), 1.0);
-  EXPECT_EQ(rep["heights"]["nodes_scaled"].as<long>(), 0);
+  EXPECT_EQ(rep["collisions"]["nodes_reduced"].as<long>(), 0);
   EXPECT_GT(rep["classification"]["convex_ridges"].as<long>(), 0);
   EXPECT_GT(rep["cells_by_kind"]["ridge_blend"]["hex"].as<long>(), 0);
   EXPECT_GT(rep["layers"]["fans"]["blended_edges"].as<long>(), 0);

@@ -1,0 +1,191 @@
+// prismesh — curve/element crossings, envelope folds and invalid cells of the layer mesh.
+#include "plugins/collisions/crossings.h"
+
+#include <algorithm>
+#include <cstdint>
+
+#include "core/geometry/adt.h"
+#include "core/geometry/intersect.h"
+#include "plugins/heights/rebuild.h"
+
+namespace prismesh {
+namespace {
+
+constexpr int type_shift = 30;  // cell reference: type in the top bits, index below
+
+Box empty_box() { return {Vec3::Constant(1e300), Vec3::Constant(-1e300)}; }
+
+void extend(Box& b, const Vec3& p) { b.lo = b.lo.cwiseMin(p), b.hi = b.hi.cwiseMax(p); }
+
+// The layer cells grouped by their smallest wall node (CSR), with each group's extent.
+struct CellGroups {
+  std::vector<int> start;
+  std::vector<std::uint32_t> cells;
+  std::vector<Box> box;
+
+  CellGroups(const VolumeMesh& M, const std::vector<int>& base, int nodes)
+      : start(nodes + 1, 0), box(nodes, empty_box()) {
+    auto group = [&](CellType t, const int* v) {
+      int g = nodes;
+      for (int k = 0; k < cell_nodes(t); ++k)
+        if (base[v[k]] >= 0) g = std::min(g, base[v[k]]);
+      return g;
+    };
+    for (int t = 0; t < cell_type_count; ++t) {
+      const CellType ct = static_cast<CellType>(t);
+      for (size_t c = 0; c < M.count(ct); ++c) {
+        const int* v = M.cell(ct, c);
+        const int g = group(ct, v);
+        ++start[g + 1];
+        for (int k = 0; k < cell_nodes(ct); ++k) extend(box[g], M.points[v[k]]);
+      }
+    }
+    for (int g = 0; g < nodes; ++g) start[g + 1] += start[g];
+    cells.resize(start[nodes]);
+    std::vector<int> at(start.begin(), start.end() - 1);
+    for (int t = 0; t < cell_type_count; ++t) {
+      const CellType ct = static_cast<CellType>(t);
+      for (size_t c = 0; c < M.count(ct); ++c)
+        cells[at[group(ct, M.cell(ct, c))]++] =
+            static_cast<std::uint32_t>(t) << type_shift | static_cast<std::uint32_t>(c);
+    }
+  }
+};
+
+CellType type_of(std::uint32_t ref) { return static_cast<CellType>(ref >> type_shift); }
+size_t index_of(std::uint32_t ref) { return ref & ((1u << type_shift) - 1); }
+
+bool segment_crosses_cell(const Vec3& p, const Vec3& q, const std::vector<Vec3>& P, CellType t,
+                          const int* v) {
+  for (const auto& f : faces(t)) {
+    const Vec3 &a = P[v[f[0]]], &b = P[v[f[1]]], &c = P[v[f[2]]];
+    if (f[3] < 0) {
+      if (segment_crosses_triangle(p, q, a, b, c)) return true;
+      continue;
+    }
+    // A quad need not be planar: both of its splits count.
+    const Vec3& d = P[v[f[3]]];
+    if (segment_crosses_triangle(p, q, a, b, c) || segment_crosses_triangle(p, q, a, c, d) ||
+        segment_crosses_triangle(p, q, a, b, d) || segment_crosses_triangle(p, q, b, c, d))
+      return true;
+  }
+  return false;
+}
+
+std::vector<int> bases_of(const std::vector<int>& base, const int* v, int n) {
+  std::vector<int> out;
+  for (int k = 0; k < n; ++k)
+    if (base[v[k]] >= 0) out.push_back(base[v[k]]);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+void find_crossings(const Context& ctx, const std::vector<int>& base, double gap,
+                    std::vector<Fault>& out) {
+  const SurfaceMesh& m = ctx.surface;
+  const VolumeMesh& M = ctx.mesh;
+  const GrowthCurves& C = ctx.curves;
+  const int nodes = static_cast<int>(m.n_vertices());
+  const CellGroups groups(M, base, nodes);
+  Box all = empty_box();
+  for (int g = 0; g < nodes; ++g)
+    if (groups.start[g + 1] > groups.start[g]) extend(all, groups.box[g].lo), extend(all, groups.box[g].hi);
+  AlternatingDigitalTree adt(all);
+  for (int g = 0; g < nodes; ++g)
+    if (groups.start[g + 1] > groups.start[g]) adt.insert(groups.box[g], g);
+  const double outer = ctx.law.height(ctx.law.n) - ctx.law.height(ctx.law.n - 1);
+  std::vector<char> near(nodes, 0);
+  std::vector<int> cand, ring, hit;
+  for (int j = 0; j < C.size(); ++j) {
+    const Vec3 p0 = M.points[C.base[j]];
+    const Vec3 p1 = p0 + C.direction[j] * (C.scale[j] * (ctx.law.total() + gap * outer));
+    const Box seg{p0.cwiseMin(p1), p0.cwiseMax(p1)};
+    // The node's own two rings touch its curve by construction.
+    ring = {C.base[j]};
+    near[C.base[j]] = 1;
+    for (int r = 0; r < 2; ++r)
+      for (size_t i = 0, n = ring.size(); i < n; ++i)
+        for (auto u : m.vv_range(m.vertex_handle(ring[i])))
+          if (!near[u.idx()]) near[u.idx()] = 1, ring.push_back(u.idx());
+    cand.clear();
+    adt.query(seg, cand);
+    std::sort(cand.begin(), cand.end());
+    hit.clear();
+    for (int g : cand)
+      for (int k = groups.start[g]; k < groups.start[g + 1]; ++k) {
+        const CellType t = type_of(groups.cells[k]);
+        const int* v = M.cell(t, index_of(groups.cells[k]));
+        const int n = cell_nodes(t);
+        Box b = empty_box();
+        bool local = false;
+        for (int i = 0; i < n; ++i) {
+          extend(b, M.points[v[i]]);
+          local |= base[v[i]] >= 0 && near[base[v[i]]];
+        }
+        if (local || !b.overlaps(seg) || !segment_crosses_cell(p0, p1, M.points, t, v)) continue;
+        for (int i = 0; i < n; ++i)
+          if (base[v[i]] >= 0) hit.push_back(base[v[i]]);
+      }
+    for (int u : ring) near[u] = 0;
+    if (hit.empty()) continue;
+    std::sort(hit.begin(), hit.end());
+    hit.erase(std::unique(hit.begin(), hit.end()), hit.end());
+    out.push_back({{C.base[j]}, hit});
+  }
+}
+
+// Envelope triangles that cross each other without any curve crossing them (folds between
+// curves): TetGen needs a clean envelope.
+void find_folds(const Context& ctx, const std::vector<int>& base, std::vector<Fault>& out) {
+  const VolumeMesh& M = ctx.mesh;
+  const auto& E = ctx.envelope;
+  std::vector<Box> boxes(E.size());
+  Box all = empty_box();
+  for (size_t t = 0; t < E.size(); ++t) {
+    boxes[t] = Box::of(M.points[E[t][0]], M.points[E[t][1]], M.points[E[t][2]]);
+    extend(all, boxes[t].lo), extend(all, boxes[t].hi);
+  }
+  AlternatingDigitalTree adt(all);
+  for (size_t t = 0; t < E.size(); ++t) adt.insert(boxes[t], static_cast<int>(t));
+  std::vector<int> cand;
+  for (size_t t = 0; t < E.size(); ++t) {
+    const auto& A = E[t];
+    cand.clear();
+    adt.query(boxes[t], cand);
+    std::sort(cand.begin(), cand.end());
+    for (int u : cand) {
+      if (u <= static_cast<int>(t)) continue;
+      const auto& B = E[u];
+      int shared = 0;
+      for (int a : A)
+        for (int b : B) shared += a == b;
+      if (shared) continue;
+      const std::array<Vec3, 3> PA = {M.points[A[0]], M.points[A[1]], M.points[A[2]]};
+      const std::array<Vec3, 3> PB = {M.points[B[0]], M.points[B[1]], M.points[B[2]]};
+      if (triangles_intersect(PA, PB))
+        out.push_back({bases_of(base, A.data(), 3), bases_of(base, B.data(), 3)});
+    }
+  }
+}
+
+}  // namespace
+
+Faults find_faults(const Context& ctx, double gap) {
+  const std::vector<int> base = point_bases(ctx);
+  Faults f;
+  find_crossings(ctx, base, gap, f.crossings);
+  find_folds(ctx, base, f.folds);
+  const VolumeMesh& M = ctx.mesh;
+  for (int t = 0; t < cell_type_count; ++t) {
+    const CellType ct = static_cast<CellType>(t);
+    for (size_t c = 0; c < M.count(ct); ++c) {
+      const int* v = M.cell(ct, c);
+      if (!(min_corner_det(M.points, ct, v) > 0))
+        f.invalid.push_back({bases_of(base, v, cell_nodes(ct)), {}});
+    }
+  }
+  return f;
+}
+
+}  // namespace prismesh
