@@ -36,19 +36,25 @@ std::array<int, 4> face_key(const std::array<int, 4>& c) {
   return k;
 }
 
-FaceIndex::FaceIndex(const VolumeMesh& m, bool listed) {
+FaceIndex::FaceIndex(const VolumeMesh& m, bool listed, const std::vector<char>* only) {
   const long np = static_cast<long>(m.points.size());
+  auto kept = [&](const std::array<int, 4>& c) {
+    if (!only) return true;
+    for (int k = 0; k < (c[3] < 0 ? 3 : 4); ++k)
+      if (c[k] < 0 || c[k] >= np || !(*only)[c[k]]) return false;
+    return true;
+  };
   std::vector<long> start(np + 2, 0);
   for_each_face(m, listed, [&](const std::array<int, 4>& c, long) {
     const int s = smallest(c);
-    if (s >= 0 && s < np) ++start[s + 1];
+    if (s >= 0 && s < np && kept(c)) ++start[s + 1];
   });
   for (long i = 0; i < np; ++i) start[i + 1] += start[i];
   recs_.resize(start[np]);
   std::vector<long> pos(start.begin(), start.end() - 1);
   for_each_face(m, listed, [&](const std::array<int, 4>& c, long owner) {
     const int s = smallest(c);
-    if (s >= 0 && s < np) recs_[pos[s]++] = {c, owner};
+    if (s >= 0 && s < np && kept(c)) recs_[pos[s]++] = {c, owner};
   });
   // Within each bucket: same vertex set together; cells (owner >= 0) first, in index order.
   auto less = [](const FaceRec& x, const FaceRec& y) {

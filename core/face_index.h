@@ -18,8 +18,10 @@ struct FaceRec {
 
 class FaceIndex {
  public:
-  // Faces of every cell, and of the listed boundary faces when `listed` is true.
-  FaceIndex(const VolumeMesh& m, bool listed);
+  // Faces of every cell, and of the listed boundary faces when `listed` is true; with `only`,
+  // just the faces whose every vertex v has (*only)[v] set (a face is kept or dropped for all
+  // its cells alike, so the groups of kept faces are complete).
+  FaceIndex(const VolumeMesh& m, bool listed, const std::vector<char>* only = nullptr);
   // Calls fn(first, count) for each group of faces with the same vertex set, cells before
   // listed faces and cells in index order, groups in a deterministic order.
   template <class Fn>

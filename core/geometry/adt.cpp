@@ -57,7 +57,8 @@ void AlternatingDigitalTree::query(const Box& q, std::vector<int>& out) const {
     int node, level;
     std::array<double, 6> lo, hi;
   };
-  std::vector<Item> stack;
+  thread_local std::vector<Item> stack;  // reused: queries come by the million
+  stack.clear();
   Item root{0, 0, {}, {}};
   root.hi.fill(1.0);
   // Points outside [0,1] (clamped on insertion) belong to the boundary regions.

@@ -10,17 +10,34 @@ namespace {
 
 int sign(double v, double eps) { return v > eps ? 1 : (v < -eps ? -1 : 0); }
 
-}  // namespace
-
-bool segment_crosses_triangle(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b,
-                              const Vec3& c) {
+// Signs of the segment against the plane (o) and against the three edges (s), with a relative
+// dead band; false if pq does not cross the plane strictly.
+bool edge_signs(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b, const Vec3& c,
+                int s[3]) {
   const double L = std::max({(q - p).norm(), (b - a).norm(), (c - a).norm(), (c - b).norm()});
   const double eps = 1e-12 * L * L * L;
   int o1 = sign(orient3d(a, b, c, p), eps), o2 = sign(orient3d(a, b, c, q), eps);
   if (o1 == 0 || o2 == 0 || o1 == o2) return false;
-  int s1 = sign(orient3d(p, q, a, b), eps), s2 = sign(orient3d(p, q, b, c), eps),
-      s3 = sign(orient3d(p, q, c, a), eps);
-  return s1 != 0 && s1 == s2 && s2 == s3;
+  s[0] = sign(orient3d(p, q, a, b), eps), s[1] = sign(orient3d(p, q, b, c), eps),
+  s[2] = sign(orient3d(p, q, c, a), eps);
+  return true;
+}
+
+}  // namespace
+
+bool segment_crosses_triangle(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b,
+                              const Vec3& c) {
+  int s[3];
+  return edge_signs(p, q, a, b, c, s) && s[0] != 0 && s[0] == s[1] && s[1] == s[2];
+}
+
+bool segment_meets_triangle(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b,
+                            const Vec3& c) {
+  int s[3];
+  if (!edge_signs(p, q, a, b, c, s)) return false;
+  const bool none_neg = s[0] >= 0 && s[1] >= 0 && s[2] >= 0;
+  const bool none_pos = s[0] <= 0 && s[1] <= 0 && s[2] <= 0;
+  return (none_neg || none_pos) && (s[0] || s[1] || s[2]);
 }
 
 bool triangles_intersect(const std::array<Vec3, 3>& A, const std::array<Vec3, 3>& B, int sa,

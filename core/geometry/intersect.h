@@ -13,6 +13,12 @@ namespace prismesh {
 bool segment_crosses_triangle(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b,
                               const Vec3& c);
 
+// Segment pq crosses the plane of abc strictly and meets the closed triangle (its interior,
+// an edge or a corner): for tests that must not miss symmetric configurations, such as two
+// collinear curves meeting at a vertex.
+bool segment_meets_triangle(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b,
+                            const Vec3& c);
+
 // Triangles A and B (non-coplanar) intersect, where `shared` vertices (indices into A and B that
 // coincide) are excluded: with one shared vertex only the opposite edges are tested.
 bool triangles_intersect(const std::array<Vec3, 3>& A, const std::array<Vec3, 3>& B,

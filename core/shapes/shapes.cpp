@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/errors.h"
+#include "core/shapes/box_hole.h"
 
 namespace prismesh {
 namespace {
@@ -38,7 +39,9 @@ std::string shape_help() {
          "  hemisphere_cylinder radius=0.5 length=10 spacing=0.05 nose=spacing growth=0\n"
          "             (nose at x=0, flat base; spacing min(spacing, nose + growth x))\n"
          "  two_spheres radius=0.5 gap=0.03 spacing=0.05   (two shells, gap between them on x)\n"
-         "  tube radius=0.5 hole=0.1 length=1 spacing=0.05   (sharp-edged tube, hole radius)\n";
+         "  tube radius=0.5 hole=0.1 length=1 spacing=0.05   (sharp-edged tube, hole radius)\n"
+         "  box_hole size=1 hole=0.2 spacing=0.05   (cube with a square hole along z, hole "
+         "width)\n";
 }
 
 Triangulation make_shape(const std::string& name, const std::map<std::string, double>& p) {
@@ -93,6 +96,7 @@ Triangulation make_shape(const std::string& name, const std::map<std::string, do
     return revolve({line(0, r, 0, R), line(0, R, L, R), line(L, R, L, r), line(L, r, 0, r)},
                    uniform, true);
   }
+  if (name == "box_hole") return box_with_hole(get(p, "size", 1.0), get(p, "hole", 0.2), h);
   throw InputError(name, "unknown shape\n" + shape_help());
 }
 

@@ -31,12 +31,12 @@ class Collisions : public Stage {
                        "smoothing rounds a node of a folding front gets before its height is "
                        "reduced instead (0: reduce only)",
                        Range{0, 100});
-    contiguous_rings_ = p.integer("contiguous_rings", 4,
-                                  "a fault is contiguous if its sides are within this many rings",
-                                  Range{0, 100});
+    contiguous_rings_ =
+        p.integer("contiguous_rings", 4,
+                  "a fault is contiguous if its sides are within this many rings", Range{0, 100});
     rings_ = p.integer("rings", 1, "neighbour rings smoothed around a fold", Range{0, 20});
-    iterations_ = p.integer("iterations", 10, "Laplacian iterations per smoothing round",
-                            Range{1, 1000});
+    iterations_ =
+        p.integer("iterations", 10, "Laplacian iterations per smoothing round", Range{1, 1000});
     margin_ = p.number("visibility", 0.1, "smallest dot product kept with every face",
                        Range{0, 1, true, true});
   }
@@ -56,10 +56,11 @@ class Collisions : public Stage {
       const Faults f = find_faults(ctx, gap_);
       if (round == 0)
         first[0] = static_cast<long>(f.crossings.size()),
-        first[1] = static_cast<long>(f.folds.size()), first[2] = static_cast<long>(f.invalid.size());
+        first[1] = static_cast<long>(f.folds.size()),
+        first[2] = static_cast<long>(f.invalid.size());
       if (f.empty()) break;
-      if (round == r_.rounds) throw GeometryError(where(ctx, f) + " after " +
-                                                  std::to_string(r_.rounds) + " rounds");
+      if (round == r_.rounds)
+        throw GeometryError(where(ctx, f) + " after " + std::to_string(r_.rounds) + " rounds");
       std::vector<char> smooth(nodes, 0), reduce(nodes, 0);
       for (const auto* list : {&f.crossings, &f.folds, &f.invalid})
         for (const Fault& x : *list) {
@@ -67,9 +68,17 @@ class Collisions : public Stage {
           bool movable = true;
           for (const auto* side : {&x.a, &x.b})
             for (int v : *side) movable &= single[v] && tries[v] < tries_;
-          const bool smoothed = movable && contiguous(ctx, x);
-          for (const auto* side : {&x.a, &x.b})
-            for (int v : *side) (smoothed ? smooth : reduce)[v] = 1;
+          if (movable && contiguous(ctx, x)) {
+            for (const auto* side : {&x.a, &x.b})
+              for (int v : *side) smooth[v] = 1;
+            continue;
+          }
+          // A crossing curve is shortened itself; the other front's curves are shortened
+          // where they cross in turn, so a curve already short is not cut again by its
+          // neighbours' crossings.
+          for (int v : x.a) reduce[v] = 1;
+          if (list != &f.crossings)
+            for (int v : x.b) reduce[v] = 1;
         }
       std::vector<VH> seeds;
       bool reduced = false;
@@ -79,8 +88,8 @@ class Collisions : public Stage {
           throw GeometryError(where(ctx, f) + " even at " + std::to_string(r_.min_scale) +
                               " of the layer height");
       }
-      if (!seeds.empty()) moves += smooth_directions(ctx, with_rings(m, single, seeds, rings_),
-                                                     iterations_, margin_);
+      if (!seeds.empty())
+        moves += smooth_directions(ctx, with_rings(m, single, seeds, rings_), iterations_, margin_);
       if (reduced) apply_scales(ctx, s, r_.grade);
       rebuild_layers(ctx);
     }
@@ -119,8 +128,8 @@ class Collisions : public Stage {
     const int v = l.front().a.front();
     std::ostringstream o;
     o << "near node " << v << " at " << to_string(point(ctx.surface, ctx.surface.vertex_handle(v)))
-      << ": layers still collide (" << f.crossings.size() << " crossing curves, "
-      << f.folds.size() << " envelope folds, " << f.invalid.size() << " invalid cells)";
+      << ": layers still collide (" << f.crossings.size() << " crossing curves, " << f.folds.size()
+      << " envelope folds, " << f.invalid.size() << " invalid cells)";
     return o.str();
   }
 

@@ -60,13 +60,14 @@ bool segment_crosses_cell(const Vec3& p, const Vec3& q, const std::vector<Vec3>&
   for (const auto& f : faces(t)) {
     const Vec3 &a = P[v[f[0]]], &b = P[v[f[1]]], &c = P[v[f[2]]];
     if (f[3] < 0) {
-      if (segment_crosses_triangle(p, q, a, b, c)) return true;
+      if (segment_meets_triangle(p, q, a, b, c)) return true;
       continue;
     }
-    // A quad need not be planar: both of its splits count.
+    // A quad need not be planar: both of its splits count. Touching counts as crossing, so
+    // symmetric fronts (curves through each other's vertices) are not missed.
     const Vec3& d = P[v[f[3]]];
-    if (segment_crosses_triangle(p, q, a, b, c) || segment_crosses_triangle(p, q, a, c, d) ||
-        segment_crosses_triangle(p, q, a, b, d) || segment_crosses_triangle(p, q, b, c, d))
+    if (segment_meets_triangle(p, q, a, b, c) || segment_meets_triangle(p, q, a, c, d) ||
+        segment_meets_triangle(p, q, a, b, d) || segment_meets_triangle(p, q, b, c, d))
       return true;
   }
   return false;
@@ -90,7 +91,8 @@ void find_crossings(const Context& ctx, const std::vector<int>& base, double gap
   const CellGroups groups(M, base, nodes);
   Box all = empty_box();
   for (int g = 0; g < nodes; ++g)
-    if (groups.start[g + 1] > groups.start[g]) extend(all, groups.box[g].lo), extend(all, groups.box[g].hi);
+    if (groups.start[g + 1] > groups.start[g])
+      extend(all, groups.box[g].lo), extend(all, groups.box[g].hi);
   AlternatingDigitalTree adt(all);
   for (int g = 0; g < nodes; ++g)
     if (groups.start[g + 1] > groups.start[g]) adt.insert(groups.box[g], g);

@@ -10,10 +10,16 @@
 namespace prismesh {
 namespace {
 
-// Faces used by exactly one cell, in a deterministic order.
-std::vector<FaceRec> exposed_faces(const VolumeMesh& M) {
+// The envelope faces: those used by exactly one cell among the faces made only of outer
+// points (the last point of each curve), in a deterministic order. The layer region's boundary
+// is the wall plus such faces, so only they are indexed, not every face of every layer cell.
+std::vector<FaceRec> exposed_faces(const Context& ctx) {
+  const VolumeMesh& M = ctx.mesh;
+  const GrowthCurves& C = ctx.curves;
+  std::vector<char> outer(M.points.size(), 0);
+  for (int j = 0; j < C.size(); ++j) outer[C.vertex(j, C.points[j])] = 1;
   std::vector<FaceRec> out;
-  FaceIndex(M, false).for_each_group([&](const FaceRec* f, int n) {
+  FaceIndex(M, false, &outer).for_each_group([&](const FaceRec* f, int n) {
     if (n == 1)
       out.push_back(f[0]);
     else if (n > 2)
@@ -40,7 +46,7 @@ SplitCounts split_outer(Context& ctx) {
       ctx.holes.push_back(c / 6);
     }
   }
-  auto exposed = exposed_faces(M);
+  auto exposed = exposed_faces(ctx);
   // Cells with an exposed quad.
   std::vector<std::pair<int, int>> split;  // (type, cell)
   for (const FaceRec& f : exposed)
@@ -168,15 +174,10 @@ SplitCounts split_outer(Context& ctx) {
   for (size_t i = 0; i < pieces.size(); ++i)
     b.add(pieces[i].first, pieces[i].second.data(), piece_info[i]);
 
-  // The envelope: the exposed triangles that are not wall faces, and those of the splits.
-  std::vector<std::array<int, 4>> wall;
-  for (const auto& t : M.tris) wall.push_back(face_key({t[0], t[1], t[2], -1}));
-  std::sort(wall.begin(), wall.end());
+  // The envelope: the exposed triangles and those of the splits.
   ctx.envelope.clear();
-  for (const FaceRec& f : exposed) {
-    if (f.size() == 4 || std::binary_search(wall.begin(), wall.end(), face_key(f.cycle))) continue;
-    ctx.envelope.push_back({f.cycle[0], f.cycle[1], f.cycle[2]});
-  }
+  for (const FaceRec& f : exposed)
+    if (f.size() == 3) ctx.envelope.push_back({f.cycle[0], f.cycle[1], f.cycle[2]});
   if (new_envelope.size() != 2 * exposed_quads.size() + 2 * capped)
     throw GeometryError("the outer split left " + std::to_string(exposed_quads.size()) +
                         " exposed quads incompletely covered");

@@ -32,8 +32,7 @@ std::vector<VH> with_rings(const SurfaceMesh& m, const std::vector<char>& single
   return region;
 }
 
-long smooth_directions(Context& ctx, const std::vector<VH>& region, int iterations,
-                       double margin) {
+long smooth_directions(Context& ctx, const std::vector<VH>& region, int iterations, double margin) {
   SurfaceMesh& m = ctx.surface;
   auto set = OpenMesh::getProperty<OpenMesh::VertexHandle, NormalSet>(m, prop::normal_set);
   long moved = 0;

@@ -21,7 +21,6 @@ std::vector<VH> with_rings(const SurfaceMesh& m, const std::vector<char>& single
 // Jacobi iterations d_v <- normalise(d_v + sum of single-curve neighbour directions) over the
 // region; a new direction is taken only if its visibility (smallest dot product with the node's
 // face normals) exceeds max(margin, min(0.5, current visibility)). Returns the number of moves.
-long smooth_directions(Context& ctx, const std::vector<VH>& region, int iterations,
-                       double margin);
+long smooth_directions(Context& ctx, const std::vector<VH>& region, int iterations, double margin);
 
 }  // namespace prismesh

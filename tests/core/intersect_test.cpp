@@ -17,6 +17,16 @@ TEST(Intersect, SegmentThroughTriangle) {
   EXPECT_FALSE(segment_crosses_triangle({0.2, 0.2, 0.5}, {0.2, 0.2, 1}, a, b, c));
 }
 
+TEST(Intersect, SegmentMeetsClosedTriangle) {
+  Vec3 a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
+  EXPECT_TRUE(segment_meets_triangle({0.2, 0.2, -1}, {0.2, 0.2, 1}, a, b, c));
+  EXPECT_TRUE(segment_meets_triangle({0, 0, -1}, {0, 0, 1}, a, b, c));      // through a corner
+  EXPECT_TRUE(segment_meets_triangle({0.5, 0, -1}, {0.5, 0, 1}, a, b, c));  // through an edge
+  EXPECT_FALSE(segment_crosses_triangle({0, 0, -1}, {0, 0, 1}, a, b, c));
+  EXPECT_FALSE(segment_meets_triangle({0.6, 0.6, -1}, {0.6, 0.6, 1}, a, b, c));
+  EXPECT_FALSE(segment_meets_triangle({0, 0, 0}, {0, 0, 1}, a, b, c));  // ends on the plane
+}
+
 TEST(Intersect, Triangles) {
   std::array<Vec3, 3> A = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
   std::array<Vec3, 3> B = {Vec3(0.2, 0.2, -1), Vec3(0.3, 0.2, 1), Vec3(0.2, 0.3, 1)};

@@ -1,13 +1,15 @@
 // prismesh tests — end to end where boundary layers meet (collision issue acceptance): two
 // spheres from far apart to 0.5% of the diameter, the catalog's two spheres and thin rounded
-// plate, a tube whose hole is narrower than twice the layer height. Valid, N layers on every
-// curve, and the two fronts stay apart: the bound is half an outer layer of the most reduced
+// plate, a tube and a box whose holes are narrower than twice the layer height. Valid, N layers on
+// every curve, and the two fronts stay apart: the bound is half an outer layer of the most reduced
 // curve (the stage stops each curve one outer layer before the other front).
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <numeric>
 
 #include "core/io/mesh_file.h"
 #include "tests/e2e/cli.h"
@@ -43,6 +45,40 @@ std::string shape(const std::string& dir, const std::string& name, const std::st
   return stl;
 }
 
+// Smallest distance between layer points of different fronts (connected sets of prisms), found
+// with a hash grid of cell `reach`; returns `reach` if no two fronts come closer.
+double front_distance(const VolumeMesh& m, double reach) {
+  std::vector<int> up(m.points.size());
+  std::iota(up.begin(), up.end(), 0);
+  auto root = [&](int v) {
+    while (up[v] != v) v = up[v] = up[up[v]];
+    return v;
+  };
+  std::vector<char> layer(m.points.size(), 0);
+  for (const auto& p : m.prisms)
+    for (int k = 0; k < 6; ++k) layer[p[k]] = 1, up[root(p[k])] = root(p[0]);
+  std::map<std::array<long, 3>, std::vector<int>> grid;
+  auto cell = [&](const Vec3& x) {
+    return std::array<long, 3>{static_cast<long>(std::floor(x.x() / reach)),
+                               static_cast<long>(std::floor(x.y() / reach)),
+                               static_cast<long>(std::floor(x.z() / reach))};
+  };
+  for (size_t v = 0; v < m.points.size(); ++v)
+    if (layer[v]) grid[cell(m.points[v])].push_back(static_cast<int>(v));
+  double best = reach;
+  for (const auto& [c, pts] : grid)
+    for (long i = -1; i <= 1; ++i)
+      for (long j = -1; j <= 1; ++j)
+        for (long k = -1; k <= 1; ++k) {
+          auto it = grid.find({c[0] + i, c[1] + j, c[2] + k});
+          if (it == grid.end()) continue;
+          for (int a : pts)
+            for (int b : it->second)
+              if (root(a) != root(b)) best = std::min(best, (m.points[a] - m.points[b]).norm());
+        }
+  return best;
+}
+
 class TwoSpheres : public ::testing::TestWithParam<double> {};
 
 TEST_P(TwoSpheres, FrontsKeepAGap) {
@@ -57,17 +93,7 @@ TEST_P(TwoSpheres, FrontsKeepAGap) {
   const double h1 = rep["layers"]["h1"].as<double>(), r = rep["layers"]["r"].as<double>();
   const int N = rep["layers"]["N"].as<int>();
   const double outer = h1 * std::pow(r, N - 1) * rep["collisions"]["min_height_ratio"].as<double>();
-  // Every layer point of each sphere, split by the mid-plane between them.
-  double a = -1e300, b = 1e300;
-  for (const auto& p : m.prisms)
-    for (int k = 0; k < 6; ++k) {
-      const double x = m.points[p[k]].x();
-      if (x < 0.5 + gap / 2)
-        a = std::max(a, x);
-      else
-        b = std::min(b, x);
-    }
-  EXPECT_GT(b - a, 0.5 * outer) << "fronts " << a << " and " << b;
+  EXPECT_GE(front_distance(m, outer), 0.5 * outer);
   if (gap > 2 * rep["layers"]["H"].as<double>() + outer) {
     EXPECT_EQ(rep["collisions"]["nodes_reduced"].as<long>(), 0);
     EXPECT_EQ(rep["layers"]["coverage"].as<double>(), 1.0);
@@ -85,7 +111,13 @@ TEST(Collisions, CatalogTwoSpheresAndThinPlate) {
     const std::string stl = testing::shared_dir() + "/geometry/catalog/" + name + ".stl";
     YAML::Node rep = mesh(stl, dir + "/" + name + ".lb8.ugrid");
     ASSERT_TRUE(rep.IsMap()) << name;
-    EXPECT_GT(rep["collisions"]["min_height_ratio"].as<double>(), 0.0) << name;
+    const double ratio = rep["collisions"]["min_height_ratio"].as<double>();
+    EXPECT_GT(ratio, 0.0) << name;
+    // Separate fronts stay at least half an outer layer of the most reduced curve apart.
+    const double h1 = rep["layers"]["h1"].as<double>(), r = rep["layers"]["r"].as<double>();
+    const double outer = h1 * std::pow(r, rep["layers"]["N"].as<int>() - 1) * ratio;
+    EXPECT_GE(front_distance(read_mesh(dir + "/" + name + ".lb8.ugrid"), outer), 0.5 * outer)
+        << name;
   }
 }
 
@@ -96,6 +128,18 @@ TEST(Collisions, TubeWithAHoleNarrowerThanTwoLayerHeights) {
   ASSERT_TRUE(rep.IsMap());
   EXPECT_LT(2 * 0.004, 2 * rep["layers"]["H"].as<double>());
   EXPECT_GT(rep["collisions"]["nodes_reduced"].as<long>(), 0);
+}
+
+// A cube with a square hole 1.5% of its size wide: the facing hole walls, the hole's sharp rims
+// and concave corners all at once, with layers of 1% each side.
+TEST(Collisions, BoxWithAHoleNarrowerThanTwoLayerHeights) {
+  const std::string dir = testing::temp_dir("box_hole");
+  const std::string stl = shape(dir, "box_hole", "box_hole size=1 hole=0.015 spacing=0.05");
+  YAML::Node rep = mesh(stl, dir + "/box_hole.lb8.ugrid");
+  ASSERT_TRUE(rep.IsMap());
+  EXPECT_LT(0.015, 2 * rep["layers"]["H"].as<double>());
+  EXPECT_GT(rep["collisions"]["nodes_reduced"].as<long>(), 0);
+  EXPECT_LT(rep["layers"]["coverage"].as<double>(), 1.0);
 }
 
 }  // namespace

@@ -21,8 +21,8 @@ Context folded(const std::string& name, int* v_out) {
       testing::run_layers(testing::from_triangulation(t.points, t.tris), name, "{N: 8, H: 0.2}");
   EXPECT_EQ(testing::layer_mesh_problem(ctx), "");
   const int v = static_cast<int>(t.points.size() / 2);
-  auto set = OpenMesh::getProperty<OpenMesh::VertexHandle, NormalSet>(ctx.surface,
-                                                                      prop::normal_set);
+  auto set =
+      OpenMesh::getProperty<OpenMesh::VertexHandle, NormalSet>(ctx.surface, prop::normal_set);
   const VH h = ctx.surface.vertex_handle(v);
   EXPECT_EQ(set[h].curves.size(), 1u);
   const int c = set[h].curves[0];
@@ -56,8 +56,8 @@ TEST(CollisionsFold, SmoothingUnfoldsAFrontWithFullHeight) {
   EXPECT_EQ(r.find("min_height_ratio")->number(), 1.0);
   EXPECT_EQ(testing::layer_mesh_problem(ctx), "");
   // The tilted direction came back toward the wall normal.
-  auto set = OpenMesh::getProperty<OpenMesh::VertexHandle, NormalSet>(ctx.surface,
-                                                                      prop::normal_set);
+  auto set =
+      OpenMesh::getProperty<OpenMesh::VertexHandle, NormalSet>(ctx.surface, prop::normal_set);
   const VH h = ctx.surface.vertex_handle(v);
   const Vec3 wall = point(ctx.surface, h).normalized();  // the sphere is centred at 0
   EXPECT_GT(ctx.curves.direction[set[h].curves[0]].dot(wall), std::cos(20 * M_PI / 180));
