@@ -45,11 +45,10 @@ if(EXISTS "${PRISMESH_SHARED_DIR}/tools/openfoam/env.sh")
   set(catalog "${PRISMESH_SHARED_DIR}/geometry/catalog")
   set(bodies "sphere|shape:sphere radius=0.5 spacing=0.05"
              "flat_cylinder|shape:cylinder radius=0.5 length=2 spacing=0.05")
-  # 11_naca0012_wing is left out: checkMesh passes its hard checks but warns (aspect ratio
-  # ~1600 in 4 cells at the trailing-edge tip corners, skewness), so it does not say "Mesh OK.".
   foreach(name 01_unit_box 02_box_wedge 03_cube_missing_octant 04_two_box 05_box_through_hole
                06_two_cubes_saddle 07_two_spheres 08_sphere 09_hemisphere_cylinder
-               10a_payload_sharp_rim 10b_double_cone 12a_thin_plate_rounded 12b_thin_plate_sharp)
+               10a_payload_sharp_rim 10b_double_cone 11_naca0012_wing 12a_thin_plate_rounded
+               12b_thin_plate_sharp)
     list(APPEND bodies "${name}|${catalog}/${name}.stl")
   endforeach()
   foreach(body ${bodies})

@@ -10,7 +10,8 @@
 namespace prismesh {
 namespace {}  // namespace
 
-FanSummary build_fans(Context& ctx, const BlendTemplate& ridge, double H) {
+FanSummary build_fans(Context& ctx, const BlendTemplate& ridge, double H, double h1,
+                      double max_aspect) {
   SurfaceMesh& m = ctx.surface;
   auto corner = OpenMesh::getProperty<OpenMesh::HalfedgeHandle, int>(m, prop::corner_curve);
   auto set = OpenMesh::getProperty<OpenMesh::VertexHandle, NormalSet>(m, prop::normal_set);
@@ -48,12 +49,14 @@ FanSummary build_fans(Context& ctx, const BlendTemplate& ridge, double H) {
     }
   }
   // Fan size per chain: the largest the ridge template asks for at any dividing end.
-  std::map<int, int> segments;
+  std::map<int, int> segments, cap;
   for (auto e : m.edges()) {
     if (!blended[e.idx()]) continue;
     const int root = uf.find(e.idx());
     int& seg = segments[root];
     seg = std::max(seg, 1);
+    auto [limit, fresh] = cap.try_emplace(root, 1 << 20);
+    const double edge_length = m.calc_edge_length(e);
     for (int end = 0; end < 2; ++end) {
       const auto& x = ends[e.idx()][end];
       if (x[0] == x[1]) continue;
@@ -65,7 +68,13 @@ FanSummary build_fans(Context& ctx, const BlendTemplate& ridge, double H) {
       const double turn =
           std::acos(std::clamp(C.direction[x[0]].dot(C.direction[x[1]]), -1.0, 1.0));
       seg = std::max(seg, ridge.fan_segments(turn, H, len / n));
+      const double most = std::floor(turn * max_aspect * h1 / edge_length);
+      limit->second = std::min(limit->second, static_cast<int>(std::min(most, 1e6)));
     }
+  }
+  for (auto& [root, seg] : segments) {
+    const int most = std::max(1, cap[root]);
+    if (seg > most) seg = most, ++s.capped_chains;
   }
   s.chains = static_cast<int>(segments.size());
   for (const auto& [root, seg] : segments) s.chains_by_segments[seg]++;

@@ -14,9 +14,15 @@ struct FanSummary {
   int chains = 0;
   int fan_curves = 0;
   std::map<int, int> chains_by_segments;  // segments -> number of chains
+  int capped_chains = 0;                  // chains given fewer segments than asked, for aspect
 };
 
-// Fills prop::edge_fan for every edge and adds the fan curves to ctx.curves.
-FanSummary build_fans(Context& ctx, const BlendTemplate& ridge, double total_height);
+// Fills prop::edge_fan for every edge and adds the fan curves to ctx.curves. A chain's fan
+// size is the largest its ridge template asks for, capped so the first-layer blend cells (edge
+// length L along the ridge, h1 high, fan angle theta wide) keep L / (h1 theta) <= max_aspect:
+// thinner cells are slivers solvers reject. OpenFOAM's aspect ratio (projected areas) of such a
+// cell is at most about 2 L / (h1 theta), and its checkMesh fails above 1000.
+FanSummary build_fans(Context& ctx, const BlendTemplate& ridge, double total_height,
+                      double first_height, double max_aspect);
 
 }  // namespace prismesh

@@ -21,6 +21,12 @@
 namespace prismesh {
 namespace {
 
+std::string format_g(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+
 class Collisions : public Stage {
  public:
   explicit Collisions(Params& p) {
@@ -85,7 +91,7 @@ class Collisions : public Stage {
       for (int v = 0; v < nodes; ++v) {
         if (smooth[v]) seeds.push_back(m.vertex_handle(v)), ++tries[v];
         if (reduce[v] && (reduced = true, s[v] *= r_.factor) < r_.min_scale)
-          throw GeometryError(where(ctx, f) + " even at " + std::to_string(r_.min_scale) +
+          throw GeometryError(where(ctx, f) + " even at " + format_g(r_.min_scale) +
                               " of the layer height");
       }
       if (!seeds.empty())

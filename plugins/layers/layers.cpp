@@ -21,6 +21,10 @@ class Layers : public Stage {
         p.number_or_auto("r", "growth ratio; auto = 1.2 (or solved)", Range{0, 100, true, false});
     q_.n = p.integer_or_auto("N", "number of layers; auto = from H", Range{1, 10000});
     q_.H = p.number_or_auto("H", "total layer height; auto = 0.01 chord", Range::positive());
+    fan_aspect_ = p.number("fan_aspect", 500,
+                           "largest edge length / (h1 x fan angle) of a first-layer blend cell; "
+                           "caps fan sizes",
+                           Range{1, 1e9});
   }
   std::vector<std::string> needs() const override { return {"normals"}; }
   std::vector<std::string> provides() const override { return {"layers"}; }
@@ -40,7 +44,7 @@ class Layers : public Stage {
     GrowthCurves& C = ctx.curves;
     const BlendTemplate* ridge = ctx.templates.of(NodeClass::convex_convex_ridge);
     if (!ridge) throw GeometryError("no blend template for convex_convex_ridge decides fan sizes");
-    FanSummary fans = build_fans(ctx, *ridge, law.total());
+    FanSummary fans = build_fans(ctx, *ridge, law.total(), law.height(1), fan_aspect_);
     auto set = OpenMesh::getProperty<OpenMesh::VertexHandle, NormalSet>(m, prop::normal_set);
     auto cls = OpenMesh::getProperty<OpenMesh::VertexHandle, NodeClass>(m, prop::node_class);
     for (auto v : m.vertices())
@@ -57,6 +61,7 @@ class Layers : public Stage {
     Json& fj = r["fans"];
     fj["blended_edges"] = Json(fans.blended_edges);
     fj["chains"] = Json(fans.chains);
+    fj["chains_capped_for_aspect"] = Json(fans.capped_chains);
     fj["fan_curves"] = Json(fans.fan_curves);
     Json& seg = fj["chains_by_segments"];
     seg = Json::object();
@@ -69,6 +74,7 @@ class Layers : public Stage {
 
  private:
   GrowthRequest q_;
+  double fan_aspect_;
 };
 
 }  // namespace

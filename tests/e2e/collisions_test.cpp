@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <numeric>
 
@@ -128,6 +129,21 @@ TEST(Collisions, TubeWithAHoleNarrowerThanTwoLayerHeights) {
   ASSERT_TRUE(rep.IsMap());
   EXPECT_LT(2 * 0.004, 2 * rep["layers"]["H"].as<double>());
   EXPECT_GT(rep["collisions"]["nodes_reduced"].as<long>(), 0);
+}
+
+// Spheres 1e-4 apart need less than the smallest height scale: a clear error naming the place,
+// and no mesh.
+TEST(Collisions, FailsNamingTheRegionWhenHeightRunsOut) {
+  const std::string dir = testing::temp_dir("too_close");
+  const std::string stl = shape(dir, "s", "two_spheres radius=0.5 gap=0.0001 spacing=0.04");
+  const std::string out = dir + "/m.lb8.ugrid";
+  testing::Run r = run_command(testing::prismesh_bin() + " run " + testing::source_dir() +
+                               "/pipelines/default.yaml --input " + stl + " --output " + out);
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("error: collisions: near node "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("layers still collide"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("even at 0.02 of the layer height"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::ifstream(out).good());
 }
 
 // A cube with a square hole 1.5% of its size wide: the facing hole walls, the hole's sharp rims

@@ -94,6 +94,24 @@ TEST_P(CubeTemplates, ExactElementCounts) {
 
 INSTANTIATE_TEST_SUITE_P(Ridges, CubeTemplates, ::testing::Values("fan", "single_hex"));
 
+// Fans are capped where the first-layer blend cells would be slivers: cube edges 0.25 long and
+// h1 = 5e-4 allow one segment across 90 degrees at L / (h1 theta) <= 500 (the default), while the
+// outer layer alone asks for two.
+TEST(FanAspect, CapsTheFanWhereFirstLayerBlendsWouldBeSlivers) {
+  for (const char* aspect : {"500", "1e6"}) {
+    Context ctx =
+        testing::run_layers(testing::cube(4), std::string("cube_aspect_") + aspect,
+                            std::string("{h1: 0.0005, N: 5, H: 0.3, fan_aspect: ") + aspect + "}");
+    ASSERT_EQ(testing::layer_mesh_problem(ctx), "") << aspect;
+    const Json* fans = ctx.report.find("layers")->find("fans");
+    const Json* chains = fans->find("chains_by_segments");
+    ASSERT_EQ(chains->size(), 1u) << "one fan size on all 12 ridge chains";
+    const bool capped = std::string(aspect) == "500";
+    EXPECT_EQ(chains->members()[0].first, capped ? "1" : "2") << aspect;
+    EXPECT_EQ(fans->find("chains_capped_for_aspect")->number(), capped ? 12 : 0) << aspect;
+  }
+}
+
 // Each node-class fixture made a closed body: the layer mesh over it is valid and conformal, and
 // the centre node has the groups its class's template gives.
 TEST(PlateauFixtures, EveryHandledClassGivesAValidConformalLayerMesh) {
@@ -192,7 +210,9 @@ TEST(CornerCaps, SphereCapRingsVersusCentroidFan) {
     for (const auto& i : ctx.mesh.info[static_cast<int>(CellType::tet)])
       tets[k] += i.kind == CellKind::corner_blend;
     EXPECT_EQ(tets[k], triangles) << cap;
-    if (k == 0) EXPECT_EQ(triangles, 8 * 3 * seg);
+    if (k == 0) {
+      EXPECT_EQ(triangles, 8 * 3 * seg);
+    }
     ++k;
   }
   EXPECT_GT(tets[1], tets[0]) << "the sphere cap has inner rings";
