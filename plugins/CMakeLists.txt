@@ -4,7 +4,7 @@ add_library(prismesh_plugins OBJECT
   read_surface/read_surface.cpp read_surface/surface_checks.cpp
   classify/classify.cpp classify/classify_surface.cpp
   normals/normals.cpp
-  smooth_normals/smooth_normals.cpp smooth_normals/laplacian.cpp
+  smooth_normals/smooth_normals.cpp smooth_normals/laplacian.cpp smooth_normals/saddle_blends.cpp
   layers/layers.cpp layers/growth_params.cpp layers/layer_mesh.cpp
   blend/builder.cpp blend/edge_stacks.cpp blend/fans.cpp blend/single_curve.cpp
   blend/single_normal/single_normal.cpp

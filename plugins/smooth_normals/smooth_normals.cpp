@@ -4,6 +4,7 @@
 // paper Sec. II-B, Fig. 7).
 #include "core/stage.h"
 #include "plugins/smooth_normals/laplacian.h"
+#include "plugins/smooth_normals/saddle_blends.h"
 
 namespace prismesh {
 namespace {
@@ -14,6 +15,10 @@ class SmoothNormals : public Stage {
     rings_ = p.integer("rings", 2, "neighbour rings around the concave nodes that are smoothed",
                        Range{0, 20});
     iterations_ = p.integer("iterations", 10, "Laplacian iterations", Range{0, 1000});
+    saddle_rings_ = p.integer("saddle_rings", 3,
+                              "ridge nodes from a non-Lipschitz node whose blend normals are "
+                              "smoothed (0: none)",
+                              Range{0, 100});
     margin_ = p.number("visibility", 0.1, "smallest dot product kept with every face",
                        Range{0, 1, true, true});
   }
@@ -29,14 +34,18 @@ class SmoothNormals : public Stage {
       if (single[v.idx()] && ctx.templates.of(cls[v])->smoothed()) seeds.push_back(v);
     const std::vector<VH> region = with_rings(m, single, seeds, rings_);
     const long moved = smooth_directions(ctx, region, iterations_, margin_);
+    const SaddleSmoothing saddle = smooth_saddle_blends(ctx, saddle_rings_, iterations_, margin_);
     ctx.report["smoothing"]["nodes"] = Json(static_cast<long>(region.size()));
     ctx.report["smoothing"]["moves"] = Json(moved);
+    ctx.report["smoothing"]["saddle_blend_curves"] = Json(saddle.curves);
+    ctx.report["smoothing"]["saddle_blend_moves"] = Json(saddle.moves);
     ctx.out() << "      " << region.size() << " nodes in concave regions smoothed (" << moved
+              << " moves); " << saddle.curves << " blend normals near saddles (" << saddle.moves
               << " moves)\n";
   }
 
  private:
-  int rings_, iterations_;
+  int rings_, iterations_, saddle_rings_;
   double margin_;
 };
 

@@ -39,7 +39,9 @@ TEST_P(Catalog, DefaultPipelineIsValid) {
   YAML::Node rep = mesh_and_check(testing::shared_dir() + "/geometry/catalog/" + name + ".stl",
                                   dir + "/m.lb8.ugrid", true);
   ASSERT_TRUE(rep.IsMap());
-  EXPECT_GT(rep["layers"]["coverage"].as<double>(), 0.9);
+  // No collision here: every curve keeps its full height.
+  EXPECT_EQ(rep["layers"]["coverage"].as<double>(), 1.0);
+  EXPECT_EQ(rep["collisions"]["nodes_reduced"].as<long>(), 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Corners, Catalog,
@@ -49,6 +51,22 @@ INSTANTIATE_TEST_SUITE_P(Corners, Catalog,
                                            "09_hemisphere_cylinder", "10a_payload_sharp_rim",
                                            "10b_double_cone", "11_naca0012_wing",
                                            "12b_thin_plate_sharp"));
+
+// The box-wedge's two non-Lipschitz nodes: smoothing the blend normals along their ridges (paper
+// Fig. 13) keeps the full height; without it the twisted first-layer blends cost height there.
+TEST(Saddle, BlendNormalSmoothingKeepsFullHeight) {
+  const std::string dir = testing::temp_dir("saddle");
+  const std::string stl = testing::shared_dir() + "/geometry/catalog/02_box_wedge.stl";
+  YAML::Node on = mesh_and_check(stl, dir + "/on.lb8.ugrid", true);
+  YAML::Node off =
+      mesh_and_check(stl, dir + "/off.lb8.ugrid", true, "--set smooth_normals.saddle_rings=0");
+  ASSERT_TRUE(on.IsMap() && off.IsMap());
+  EXPECT_EQ(on["classification"]["node_classes"]["non_lipschitz"].as<long>(), 2);
+  EXPECT_GT(on["smoothing"]["saddle_blend_moves"].as<long>(), 0);
+  EXPECT_EQ(on["collisions"]["nodes_reduced"].as<long>(), 0);
+  EXPECT_EQ(off["smoothing"]["saddle_blend_moves"].as<long>(), 0);
+  EXPECT_GT(off["collisions"]["nodes_reduced"].as<long>(), 0);
+}
 
 TEST(RidgeAngle, TwentyThirtySixtyDegreesAllValid) {
   const std::string dir = testing::temp_dir("ridge_angle");
