@@ -22,6 +22,12 @@ const char* name(CellKind k) {
   return n[static_cast<int>(k)];
 }
 
+void VolumeMesh::clear() {
+  points.clear(), tets.clear(), pyramids.clear(), prisms.clear(), hexes.clear();
+  for (auto& i : info) i.clear();
+  tris.clear(), tri_tags.clear(), quads.clear(), quad_tags.clear(), tags.clear();
+}
+
 size_t VolumeMesh::count(CellType t) const {
   switch (t) {
     case CellType::tet:

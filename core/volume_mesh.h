@@ -56,6 +56,8 @@ struct VolumeMesh {
   std::vector<int> quad_tags;
   std::vector<BoundaryTag> tags;  // ascending id
 
+  // Empties the mesh but keeps the arrays' storage (the layer mesh is rebuilt in rounds).
+  void clear();
   size_t cell_count() const { return tets.size() + pyramids.size() + prisms.size() + hexes.size(); }
   size_t count(CellType t) const;
   // Nodes of cell i of type t (pointer to the first of cell_nodes(t) ints).

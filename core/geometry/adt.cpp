@@ -22,6 +22,7 @@ std::array<double, 6> AlternatingDigitalTree::normalise(const Box& b) const {
 void AlternatingDigitalTree::insert(const Box& b, int id) {
   Node n;
   n.x = normalise(b);
+  n.sub = n.x;
   n.id = id;
   if (nodes_.empty()) {
     nodes_.push_back(n);
@@ -31,6 +32,9 @@ void AlternatingDigitalTree::insert(const Box& b, int id) {
   hi.fill(1.0);
   int cur = 0;
   for (int level = 0;; ++level) {
+    std::array<double, 6>& sub = nodes_[cur].sub;
+    for (int k = 0; k < 3; ++k)
+      sub[k] = std::min(sub[k], n.x[k]), sub[k + 3] = std::max(sub[k + 3], n.x[k + 3]);
     const int d = level % 6;
     const double mid = 0.5 * (lo[d] + hi[d]);
     const int side = std::clamp(n.x[d], 0.0, 1.0) < mid ? 0 : 1;
@@ -67,6 +71,9 @@ void AlternatingDigitalTree::query(const Box& q, std::vector<int>& out) const {
     Item it = stack.back();
     stack.pop_back();
     const Node& n = nodes_[it.node];
+    bool near = true;
+    for (int k = 0; k < 3 && near; ++k) near = n.sub[k] <= x[k + 3] && n.sub[k + 3] >= x[k];
+    if (!near) continue;
     bool hit = true;
     for (int d = 0; d < 6 && hit; ++d) hit = n.x[d] >= want_lo[d] && n.x[d] <= want_hi[d];
     if (hit) out.push_back(n.id);

@@ -1,7 +1,8 @@
 // prismesh — alternating digital tree (Bonet & Peraire; paper Sec. II-E, Fig. 15): axis-aligned
 // boxes stored as 6-D points (lo, hi); level k of the tree halves its region along coordinate
 // k mod 6. A box query is the 6-D region lo' <= q.hi, hi' >= q.lo, visited in O(log n + hits)
-// for well-spread data.
+// for well-spread data. Each node also keeps the extent of its subtree's boxes, so subtrees far
+// from the query are skipped whole (the 6-D regions alone prune one side per level only).
 #pragma once
 #include <array>
 #include <vector>
@@ -21,7 +22,8 @@ class AlternatingDigitalTree {
 
  private:
   struct Node {
-    std::array<double, 6> x;  // normalised lo, hi
+    std::array<double, 6> x;    // normalised lo, hi
+    std::array<double, 6> sub;  // the extent (lo, hi) of all boxes in this subtree
     int id;
     int child[2] = {-1, -1};
   };

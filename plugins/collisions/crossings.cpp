@@ -114,7 +114,8 @@ void find_crossings(const Context& ctx, const std::vector<int>& base, double gap
     adt.query(seg, cand);
     std::sort(cand.begin(), cand.end());
     hit.clear();
-    for (int g : cand)
+    for (int g : cand) {
+      if (near[g]) continue;  // every cell of the group has g among its wall nodes
       for (int k = groups.start[g]; k < groups.start[g + 1]; ++k) {
         const CellType t = type_of(groups.cells[k]);
         const int* v = M.cell(t, index_of(groups.cells[k]));
@@ -129,6 +130,7 @@ void find_crossings(const Context& ctx, const std::vector<int>& base, double gap
         for (int i = 0; i < n; ++i)
           if (base[v[i]] >= 0) hit.push_back(base[v[i]]);
       }
+    }
     for (int u : ring) near[u] = 0;
     if (hit.empty()) continue;
     std::sort(hit.begin(), hit.end());

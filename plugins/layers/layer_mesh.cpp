@@ -10,7 +10,7 @@ void place_points(Context& ctx) {
   for (int j = 0; j < C.size(); ++j) C.points[j] = law.n;
   const long nv = C.assign_vertex_ids(static_cast<long>(m.n_vertices()));
   VolumeMesh& M = ctx.mesh;
-  M = VolumeMesh();
+  M.clear();
   M.points.resize(nv);
   ctx.layer_points = nv;
   for (auto v : m.vertices()) M.points[v.idx()] = point(m, v);
