@@ -1,6 +1,8 @@
 // prismesh — shared group helpers of the templates.
 #include "plugins/blend/single_curve.h"
 
+#include "core/errors.h"
+
 namespace prismesh {
 
 NodeGroups one_group(const SurfaceMesh& m, const NodeStar& s, const NormalOptions& o) {
@@ -34,7 +36,18 @@ double opening(const SurfaceMesh& m, const NodeStar& s, const NodeGroups& g,
 
 NodeGroups ConvexGroupsTemplate::groups(const SurfaceMesh& m, const NodeStar& s,
                                         const NormalOptions& o) const {
-  return split_groups(m, s, convex_ridges(m, s), o);
+  const std::vector<bool> dividing = convex_ridges(m, s);
+  NodeGroups g = split_groups(m, s, dividing, o);
+  // Groups whose directions barely differ (concave creases between the convex ridges can make
+  // them nearly parallel) leave their blends no room to open: a sliver fan that no height
+  // reduction mends. Where one direction sees every face, it replaces them, and the ridges
+  // end at this node as at a cusp.
+  constexpr double min_opening = 0.1;  // about sin 6 degrees
+  if (g.direction.size() > 1 && opening(m, s, g, dividing) < min_opening) try {
+      return one_group(m, s, o);
+    } catch (const GeometryError&) {
+    }
+  return g;
 }
 
 }  // namespace prismesh

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "core/errors.h"
+#include "core/geometry/node_normal.h"
 #include "core/pipeline.h"
 #include "tests/fixtures/fan_fixture.h"
 #include "tests/fixtures/layer_run.h"
@@ -119,21 +120,6 @@ TEST(PlateauFixtures, EveryHandledClassGivesAValidConformalLayerMesh) {
   for (const auto& f : testing::class_fixtures()) {
     SurfaceMesh m = testing::plateau(f.z);
     const std::string nm = std::string("plateau_") + name(f.cls);
-    // A body the templates cannot mesh must fail with a clear error, never a bad mesh: the
-    // pure-concave pattern, whose centre becomes a dual convex corner with eight concave creases
-    // between two nearly parallel groups, so the outer blend cells along its ridges are too
-    // twisted to split or cap.
-    const std::map<NodeClass, std::string> known = {
-        {NodeClass::pure_concave_corner, "heights: near node 0 at (0, 0, 0)"}};
-    if (known.count(f.cls)) {
-      try {
-        testing::run_layers(m, nm, "{h1: 0.001, N: 4, H: 0.02}");
-        ADD_FAILURE() << nm << " now meshes: move it out of the known failures";
-      } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find(known.at(f.cls)), std::string::npos) << e.what();
-      }
-      continue;
-    }
     Context ctx;
     try {
       ctx = testing::run_layers(m, nm, "{h1: 0.001, N: 4, H: 0.02}");
@@ -153,10 +139,17 @@ TEST(PlateauFixtures, EveryHandledClassGivesAValidConformalLayerMesh) {
       for (auto e : ctx.surface.ve_range(v)) cx += kind[e] == EdgeKind::convex_ridge;
       const int groups = static_cast<int>(set[v].curves.size());
       const int want = expected_groups(cls[v], cx);
-      if (cls[v] == NodeClass::convex_cusp || cls[v] == NodeClass::convex_concave_ridge)
-        EXPECT_TRUE(groups == 1 || groups == 2) << name(cls[v]);
-      else
+      // Two groups whose directions barely differ become one where it sees every face.
+      const bool may_merge = cls[v] == NodeClass::convex_cusp ||
+                             cls[v] == NodeClass::convex_concave_ridge || want == 2;
+      if (may_merge && groups == 1) {
+        std::vector<Vec3> fn;
+        for (auto f : ctx.surface.vf_range(v))
+          fn.push_back(face_normal(ctx.surface, f).normalized());
+        EXPECT_GE(visibility(set[v].directions[0], fn), 0.1) << name(cls[v]) << " in " << nm;
+      } else {
         EXPECT_EQ(groups, want) << name(cls[v]) << " in " << nm;
+      }
     }
   }
   // The fixtures exercise every class (the cube adds the pure convex corner).
