@@ -1,8 +1,10 @@
 // prismesh — all faces of a volume mesh grouped by vertex set, in linear time: faces are
-// bucketed by their smallest vertex (a counting sort), then each small bucket is sorted. Used by
-// the validator and by the outer split to find shared and exposed faces.
+// bucketed by their smallest vertex (a counting sort of 8-byte references), and each small
+// bucket is expanded and sorted only when it is visited. Used by the validator and by the outer
+// split to find shared and exposed faces.
 #pragma once
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include "core/volume_mesh.h"
@@ -26,17 +28,43 @@ class FaceIndex {
   // listed faces and cells in index order, groups in a deterministic order.
   template <class Fn>
   void for_each_group(Fn fn) const {
-    for (size_t i = 0; i < recs_.size();) {
-      size_t j = i + 1;
-      while (j < recs_.size() && same_set(recs_[i], recs_[j])) ++j;
-      fn(recs_.data() + i, static_cast<int>(j - i));
-      i = j;
+    for_each_group(fn, 0, buckets());
+  }
+  // The same for the groups of buckets [b0, b1) only (a bucket holds the faces whose smallest
+  // vertex is its index); calls on disjoint ranges may run on different threads.
+  template <class Fn>
+  void for_each_group(Fn fn, size_t b0, size_t b1) const {
+    Scratch s;
+    for (size_t b = b0; b < b1; ++b) {
+      if (start_[b + 1] == start_[b]) continue;
+      expand(b, s);
+      for (size_t i = 0; i < s.recs.size();) {
+        size_t j = i + 1;
+        while (j < s.recs.size() && s.keys[j] == s.keys[i]) ++j;
+        fn(s.recs.data() + i, static_cast<int>(j - i));
+        i = j;
+      }
     }
   }
+  size_t buckets() const { return start_.size() - 1; }
 
  private:
-  static bool same_set(const FaceRec& a, const FaceRec& b);
-  std::vector<FaceRec> recs_;
+  struct Ref {
+    std::int32_t id;    // global cell index, or -(i + 1) for listed face i
+    std::int32_t face;  // local face of the cell
+  };
+  struct Scratch {
+    std::vector<FaceRec> raw, recs;
+    std::vector<std::array<int, 4>> raw_keys, keys;
+    std::vector<int> order;
+  };
+  // The faces of bucket b into s.recs, sorted by key (s.keys), cells first in index order.
+  void expand(size_t b, Scratch& s) const;
+  FaceRec rec(const Ref& r) const;
+  const VolumeMesh& m_;
+  std::array<long, cell_type_count + 1> first_;  // global index of each type's first cell
+  std::vector<long> start_;
+  std::vector<Ref> refs_;
 };
 
 // The vertex set of a face as a key: sorted ids, -1 last for a triangle.

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/face_index.h"
+#include "core/parallel.h"
 
 namespace prismesh {
 namespace {
@@ -43,27 +44,45 @@ CheckResult check_mesh(const VolumeMesh& m, const CheckOptions& opt) {
   }
   const Vec3 ref = p.empty() ? Vec3::Zero() : Vec3(0.5 * (lo + hi));
 
-  // 1. Corner Jacobians; cell volumes by the divergence theorem.
-  long g = 0;
-  double cell_sum = 0;
-  for (int t = 0; t < cell_type_count; ++t) {
-    CellType ct = static_cast<CellType>(t);
-    const int nn = cell_nodes(ct);
-    for (size_t i = 0; i < m.count(ct); ++i, ++g) {
-      const int* v = m.cell(ct, i);
-      bool bad_index = false;
-      for (int k = 0; k < nn; ++k) bad_index |= v[k] < 0 || v[k] >= np;
-      if (bad_index) {
-        r.fail(cell_name(m, g) + " has a vertex index out of range");
-        continue;
+  // 1. Corner Jacobians; cell volumes by the divergence theorem. In fixed chunks of the global
+  // cell order (threads), combined in order: the same sums and messages for any thread count.
+  constexpr long chunk = 1 << 16;
+  const long total = static_cast<long>(m.cell_count());
+  struct Part {
+    double min_sj = 1, volume = 0;
+    std::vector<std::string> failures;
+  };
+  std::vector<Part> parts(static_cast<size_t>((total + chunk - 1) / chunk));
+  parallel_for(parts.size(), [&](size_t c) {
+    Part& part = parts[c];
+    long g = static_cast<long>(c) * chunk;
+    const long end = std::min(total, g + chunk);
+    while (g < end) {
+      auto [ct, i] = cell_of(m, g);
+      const int nn = cell_nodes(ct);
+      for (; i < m.count(ct) && g < end; ++i, ++g) {
+        const int* v = m.cell(ct, i);
+        bool bad_index = false;
+        for (int k = 0; k < nn; ++k) bad_index |= v[k] < 0 || v[k] >= np;
+        if (bad_index) {
+          if (part.failures.size() < 20)
+            part.failures.push_back(cell_name(m, g) + " has a vertex index out of range");
+          continue;
+        }
+        const double sj = min_scaled_jacobian(p, ct, v);
+        part.min_sj = std::min(part.min_sj, sj);
+        if (!(min_corner_det(p, ct, v) > 0) && part.failures.size() < 20)
+          part.failures.push_back(cell_name(m, g) + " has a non-positive corner volume (scaled " +
+                                  "Jacobian " + std::to_string(sj) + ")");
+        part.volume += cell_volume(p, ct, v, ref);
       }
-      double sj = min_scaled_jacobian(p, ct, v);
-      r.min_scaled_jacobian = std::min(r.min_scaled_jacobian, sj);
-      if (!(min_corner_det(p, ct, v) > 0))
-        r.fail(cell_name(m, g) + " has a non-positive corner volume (scaled Jacobian " +
-               std::to_string(sj) + ")");
-      cell_sum += cell_volume(p, ct, v, ref);
     }
+  });
+  double cell_sum = 0;
+  for (const Part& part : parts) {
+    r.min_scaled_jacobian = std::min(r.min_scaled_jacobian, part.min_sj);
+    cell_sum += part.volume;
+    for (const auto& f : part.failures) r.fail(f);
   }
   r.cell_volume = cell_sum;
   if (!r.ok) return r;
@@ -82,45 +101,68 @@ CheckResult check_mesh(const VolumeMesh& m, const CheckOptions& opt) {
         r.fail("listed boundary quad has a vertex index out of range");
         return r;
       }
-  std::vector<std::array<int, 4>> exposed_quads;
-  std::vector<std::array<int, 4>> exposed_tri_keys;
-  double boundary_sum = 0;
+  // Face groups in fixed chunks of buckets (threads), combined in order like the cells.
   FaceIndex index(m, true);
-  index.for_each_group([&](const FaceRec* f, int count) {
-    int cells = 0, listed = 0;
-    for (int k = 0; k < count; ++k) (f[k].owner >= 0 ? cells : listed)++;
-    const FaceRec& a = f[0];
-    if (cells == 2 && listed == 0) {
-      ++r.interior_faces;
-      if (!opposite(f[0].cycle, f[1].cycle))
-        r.fail(face_name(a.cycle) + " shared by " + cell_name(m, f[0].owner) + " and " +
-               cell_name(m, f[1].owner) + " is not wound oppositely (overlap or twist)");
-    } else if (cells == 1 && listed == 1) {
-      ++r.exposed_faces;
-      if (a.size() == 4)
-        exposed_quads.push_back(a.cycle);
-      else
-        exposed_tri_keys.push_back(face_key(a.cycle));
-      const FaceRec& b = f[1];
-      if (!opposite(a.cycle, b.cycle))
-        r.fail("boundary " + face_name(b.cycle) + " is not wound into the domain");
-      boundary_sum -= face_volume(p, b.cycle.data(), b.size(), ref);
-    } else if (cells == 1 && listed == 0) {
-      r.fail("exposed " + face_name(a.cycle) + " of " + cell_name(m, a.owner) +
-             " is not a listed boundary face (boundary not closed)");
-      if (a.size() == 4)
-        exposed_quads.push_back(a.cycle);
-      else
-        exposed_tri_keys.push_back(face_key(a.cycle));
-    } else if (cells == 0) {
-      r.fail("listed boundary " + face_name(a.cycle) + " belongs to no cell" +
-             (listed > 1 ? " and is listed twice" : ""));
-    } else if (cells == 2) {
-      r.fail("listed boundary " + face_name(a.cycle) + " is an interior face");
-    } else {
-      r.fail(face_name(a.cycle) + " is used by " + std::to_string(cells) + " cells");
+  struct Faces {
+    std::vector<std::array<int, 4>> exposed_quads, exposed_tri_keys;
+    double boundary = 0;
+    size_t interior = 0, exposed = 0;
+    std::vector<std::string> failures;
+    void fail(const std::string& s) {
+      if (failures.size() < 20) failures.push_back(s);
     }
+  };
+  std::vector<Faces> face_parts((index.buckets() + chunk - 1) / chunk);
+  parallel_for(face_parts.size(), [&](size_t c) {
+    Faces& P = face_parts[c];
+    const size_t b0 = c * chunk, b1 = std::min(index.buckets(), b0 + chunk);
+    index.for_each_group(
+        [&](const FaceRec* f, int count) {
+          int cells = 0, listed = 0;
+          for (int k = 0; k < count; ++k) (f[k].owner >= 0 ? cells : listed)++;
+          const FaceRec& a = f[0];
+          if (cells == 2 && listed == 0) {
+            ++P.interior;
+            if (!opposite(f[0].cycle, f[1].cycle))
+              P.fail(face_name(a.cycle) + " shared by " + cell_name(m, f[0].owner) + " and " +
+                     cell_name(m, f[1].owner) + " is not wound oppositely (overlap or twist)");
+          } else if (cells == 1 && listed == 1) {
+            ++P.exposed;
+            if (a.size() == 4)
+              P.exposed_quads.push_back(a.cycle);
+            else
+              P.exposed_tri_keys.push_back(face_key(a.cycle));
+            const FaceRec& b = f[1];
+            if (!opposite(a.cycle, b.cycle))
+              P.fail("boundary " + face_name(b.cycle) + " is not wound into the domain");
+            P.boundary -= face_volume(p, b.cycle.data(), b.size(), ref);
+          } else if (cells == 1 && listed == 0) {
+            P.fail("exposed " + face_name(a.cycle) + " of " + cell_name(m, a.owner) +
+                   " is not a listed boundary face (boundary not closed)");
+            if (a.size() == 4)
+              P.exposed_quads.push_back(a.cycle);
+            else
+              P.exposed_tri_keys.push_back(face_key(a.cycle));
+          } else if (cells == 0) {
+            P.fail("listed boundary " + face_name(a.cycle) + " belongs to no cell" +
+                   (listed > 1 ? " and is listed twice" : ""));
+          } else if (cells == 2) {
+            P.fail("listed boundary " + face_name(a.cycle) + " is an interior face");
+          } else {
+            P.fail(face_name(a.cycle) + " is used by " + std::to_string(cells) + " cells");
+          }
+        },
+        b0, b1);
   });
+  std::vector<std::array<int, 4>> exposed_quads, exposed_tri_keys;
+  double boundary_sum = 0;
+  for (const Faces& P : face_parts) {
+    r.interior_faces += P.interior, r.exposed_faces += P.exposed, boundary_sum += P.boundary;
+    exposed_quads.insert(exposed_quads.end(), P.exposed_quads.begin(), P.exposed_quads.end());
+    exposed_tri_keys.insert(exposed_tri_keys.end(), P.exposed_tri_keys.begin(),
+                            P.exposed_tri_keys.end());
+    for (const auto& f : P.failures) r.fail(f);
+  }
   // An exposed quad against two exposed triangles is the non-conformal interface of Fig. 3.
   std::sort(exposed_tri_keys.begin(), exposed_tri_keys.end());
   for (const auto& q : exposed_quads) {

@@ -6,6 +6,7 @@
 
 #include "core/geometry/adt.h"
 #include "core/geometry/intersect.h"
+#include "core/parallel.h"
 #include "plugins/heights/rebuild.h"
 
 namespace prismesh {
@@ -97,46 +98,53 @@ void find_crossings(const Context& ctx, const std::vector<int>& base, double gap
   for (int g = 0; g < nodes; ++g)
     if (groups.start[g + 1] > groups.start[g]) adt.insert(groups.box[g], g);
   const double outer = ctx.law.height(ctx.law.n) - ctx.law.height(ctx.law.n - 1);
-  std::vector<char> near(nodes, 0);
-  std::vector<int> cand, ring, hit;
-  for (int j = 0; j < C.size(); ++j) {
-    const Vec3 p0 = M.points[C.base[j]];
-    const Vec3 p1 = p0 + C.direction[j] * (C.scale[j] * (ctx.law.total() + gap * outer));
-    const Box seg{p0.cwiseMin(p1), p0.cwiseMax(p1)};
-    // The node's own two rings touch its curve by construction.
-    ring = {C.base[j]};
-    near[C.base[j]] = 1;
-    for (int r = 0; r < 2; ++r)
-      for (size_t i = 0, n = ring.size(); i < n; ++i)
-        for (auto u : m.vv_range(m.vertex_handle(ring[i])))
-          if (!near[u.idx()]) near[u.idx()] = 1, ring.push_back(u.idx());
-    cand.clear();
-    adt.query(seg, cand);
-    std::sort(cand.begin(), cand.end());
-    hit.clear();
-    for (int g : cand) {
-      if (near[g]) continue;  // every cell of the group has g among its wall nodes
-      for (int k = groups.start[g]; k < groups.start[g + 1]; ++k) {
-        const CellType t = type_of(groups.cells[k]);
-        const int* v = M.cell(t, index_of(groups.cells[k]));
-        const int n = cell_nodes(t);
-        Box b = empty_box();
-        bool local = false;
-        for (int i = 0; i < n; ++i) {
-          extend(b, M.points[v[i]]);
-          local |= base[v[i]] >= 0 && near[base[v[i]]];
+  // Threads over fixed ranges of curves; their faults are joined in curve order.
+  constexpr int chunk = 2048;
+  std::vector<std::vector<Fault>> parts((C.size() + chunk - 1) / chunk);
+  parallel_for(parts.size(), [&](size_t part) {
+    std::vector<char> near(nodes, 0);
+    std::vector<int> cand, ring, hit;
+    const int end = std::min<int>(C.size(), static_cast<int>(part + 1) * chunk);
+    for (int j = static_cast<int>(part) * chunk; j < end; ++j) {
+      const Vec3 p0 = M.points[C.base[j]];
+      const Vec3 p1 = p0 + C.direction[j] * (C.scale[j] * (ctx.law.total() + gap * outer));
+      const Box seg{p0.cwiseMin(p1), p0.cwiseMax(p1)};
+      // The node's own two rings touch its curve by construction.
+      ring = {C.base[j]};
+      near[C.base[j]] = 1;
+      for (int r = 0; r < 2; ++r)
+        for (size_t i = 0, n = ring.size(); i < n; ++i)
+          for (auto u : m.vv_range(m.vertex_handle(ring[i])))
+            if (!near[u.idx()]) near[u.idx()] = 1, ring.push_back(u.idx());
+      cand.clear();
+      adt.query(seg, cand);
+      std::sort(cand.begin(), cand.end());
+      hit.clear();
+      for (int g : cand) {
+        if (near[g]) continue;  // every cell of the group has g among its wall nodes
+        for (int k = groups.start[g]; k < groups.start[g + 1]; ++k) {
+          const CellType t = type_of(groups.cells[k]);
+          const int* v = M.cell(t, index_of(groups.cells[k]));
+          const int n = cell_nodes(t);
+          Box b = empty_box();
+          bool local = false;
+          for (int i = 0; i < n; ++i) {
+            extend(b, M.points[v[i]]);
+            local |= base[v[i]] >= 0 && near[base[v[i]]];
+          }
+          if (local || !b.overlaps(seg) || !segment_crosses_cell(p0, p1, M.points, t, v)) continue;
+          for (int i = 0; i < n; ++i)
+            if (base[v[i]] >= 0) hit.push_back(base[v[i]]);
         }
-        if (local || !b.overlaps(seg) || !segment_crosses_cell(p0, p1, M.points, t, v)) continue;
-        for (int i = 0; i < n; ++i)
-          if (base[v[i]] >= 0) hit.push_back(base[v[i]]);
       }
+      for (int u : ring) near[u] = 0;
+      if (hit.empty()) continue;
+      std::sort(hit.begin(), hit.end());
+      hit.erase(std::unique(hit.begin(), hit.end()), hit.end());
+      parts[part].push_back({{C.base[j]}, hit});
     }
-    for (int u : ring) near[u] = 0;
-    if (hit.empty()) continue;
-    std::sort(hit.begin(), hit.end());
-    hit.erase(std::unique(hit.begin(), hit.end()), hit.end());
-    out.push_back({{C.base[j]}, hit});
-  }
+  });
+  for (auto& p : parts) out.insert(out.end(), p.begin(), p.end());
 }
 
 // Envelope triangles that cross each other without any curve crossing them (folds between
@@ -183,11 +191,16 @@ Faults find_faults(const Context& ctx, double gap) {
   const VolumeMesh& M = ctx.mesh;
   for (int t = 0; t < cell_type_count; ++t) {
     const CellType ct = static_cast<CellType>(t);
-    for (size_t c = 0; c < M.count(ct); ++c) {
-      const int* v = M.cell(ct, c);
-      if (!(min_corner_det(M.points, ct, v) > 0))
-        f.invalid.push_back({bases_of(base, v, cell_nodes(ct)), {}});
-    }
+    constexpr size_t chunk = 1 << 16;
+    std::vector<std::vector<Fault>> parts((M.count(ct) + chunk - 1) / chunk);
+    parallel_for(parts.size(), [&](size_t part) {
+      for (size_t c = part * chunk; c < std::min(M.count(ct), (part + 1) * chunk); ++c) {
+        const int* v = M.cell(ct, c);
+        if (!(min_corner_det(M.points, ct, v) > 0))
+          parts[part].push_back({bases_of(base, v, cell_nodes(ct)), {}});
+      }
+    });
+    for (auto& p : parts) f.invalid.insert(f.invalid.end(), p.begin(), p.end());
   }
   return f;
 }

@@ -1,6 +1,10 @@
 // prismesh — layer points and wall prisms.
 #include "plugins/layers/layer_mesh.h"
 
+#include <algorithm>
+
+#include "core/parallel.h"
+
 namespace prismesh {
 
 void place_points(Context& ctx) {
@@ -16,11 +20,17 @@ void place_points(Context& ctx) {
   for (auto v : m.vertices()) M.points[v.idx()] = point(m, v);
   std::vector<double> h(law.n + 1);
   for (int i = 0; i <= law.n; ++i) h[i] = law.height(i);
-  for (int j = 0; j < C.size(); ++j) {
-    const Vec3 base = M.points[C.base[j]];
-    for (int i = 1; i <= C.points[j]; ++i)
-      M.points[C.vertex(j, i)] = base + C.direction[j] * (h[i] * C.scale[j]);
-  }
+  // Each curve writes only its own points (ids by prefix sum, ALGORITHM.md Sec. 3): threads
+  // over ranges of curves.
+  constexpr int chunk = 4096;
+  parallel_for((C.size() + chunk - 1) / chunk, [&](size_t c) {
+    const int end = std::min<int>(C.size(), static_cast<int>(c + 1) * chunk);
+    for (int j = static_cast<int>(c) * chunk; j < end; ++j) {
+      const Vec3 base = M.points[C.base[j]];
+      for (int i = 1; i <= C.points[j]; ++i)
+        M.points[C.vertex(j, i)] = base + C.direction[j] * (h[i] * C.scale[j]);
+    }
+  });
 }
 
 void face_prisms(Context& ctx) {
@@ -30,22 +40,35 @@ void face_prisms(Context& ctx) {
   const int n = ctx.law.n;
   auto corner = OpenMesh::getProperty<OpenMesh::HalfedgeHandle, int>(m, prop::corner_curve);
   auto patch = OpenMesh::getProperty<OpenMesh::FaceHandle, int>(m, prop::patch);
-  M.prisms.reserve(m.n_faces() * n);
-  for (auto f : m.faces()) {
-    int c[3], k = 0;
-    for (auto hh : m.fh_range(f)) c[k++] = corner[hh];  // curve at each halfedge's target
-    for (int i = 1; i <= n; ++i) {
-      int v[6];
-      for (int a = 0; a < 3; ++a) {
-        v[a] = static_cast<int>(C.vertex(c[a], i - 1));
-        v[a + 3] = static_cast<int>(C.vertex(c[a], i));
+  // Face f owns prisms f n .. f n + n - 1 and wall triangle f (after those already there):
+  // threads over ranges of faces.
+  const size_t nf = m.n_faces();
+  const int P = static_cast<int>(CellType::prism);
+  const size_t p0 = M.prisms.size(), t0 = M.tris.size();
+  M.prisms.resize(p0 + nf * n);
+  M.info[P].resize(p0 + nf * n);
+  M.tris.resize(t0 + nf);
+  M.tri_tags.resize(t0 + nf);
+  constexpr size_t chunk = 4096;
+  parallel_for((nf + chunk - 1) / chunk, [&](size_t ch) {
+    for (size_t fi = ch * chunk; fi < std::min(nf, (ch + 1) * chunk); ++fi) {
+      const auto f = m.face_handle(static_cast<int>(fi));
+      int c[3], k = 0;
+      for (auto hh : m.fh_range(f)) c[k++] = corner[hh];  // curve at each halfedge's target
+      for (int i = 1; i <= n; ++i) {
+        auto& v = M.prisms[p0 + fi * n + i - 1];
+        for (int a = 0; a < 3; ++a) {
+          v[a] = static_cast<int>(C.vertex(c[a], i - 1));
+          v[a + 3] = static_cast<int>(C.vertex(c[a], i));
+        }
+        M.info[P][p0 + fi * n + i - 1] =
+            CellInfo{static_cast<std::int16_t>(i), CellKind::layer, -1};
       }
-      M.add(CellType::prism, v, CellInfo{static_cast<std::int16_t>(i), CellKind::layer, -1});
+      M.tris[t0 + fi] = {static_cast<int>(C.vertex(c[0], 0)), static_cast<int>(C.vertex(c[1], 0)),
+                         static_cast<int>(C.vertex(c[2], 0))};
+      M.tri_tags[t0 + fi] = patch[f] + 1;
     }
-    M.tris.push_back({static_cast<int>(C.vertex(c[0], 0)), static_cast<int>(C.vertex(c[1], 0)),
-                      static_cast<int>(C.vertex(c[2], 0))});
-    M.tri_tags.push_back(patch[f] + 1);
-  }
+  });
   M.tags.clear();
   for (size_t p = 0; p < ctx.patch_names.size(); ++p)
     M.tags.push_back({static_cast<int>(p) + 1, ctx.patch_names[p], BoundaryKind::wall});

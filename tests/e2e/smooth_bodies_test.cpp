@@ -114,15 +114,17 @@ INSTANTIATE_TEST_SUITE_P(
                       Body{"catalog_08_sphere", "", catalog("08_sphere.stl")}),
     [](const auto& info) { return info.param.name; });
 
-TEST(Determinism, TwoRunsGiveIdenticalFiles) {
+// Two runs, on 1 and on 2 threads: the same bytes in every format.
+TEST(Determinism, RunsOnOneAndTwoThreadsGiveIdenticalFiles) {
   const std::string dir = testing::temp_dir("determinism");
   const std::string stl = dir + "/capsule.stl";
   ASSERT_EQ(run_command(testing::prismesh_bin() + " shape capsule spacing=0.08 --output " + stl)
                 .exit_code,
             0);
   for (const char* run : {"a", "b"}) {
+    const std::string threads = std::string("PRISMESH_THREADS=") + (run[0] == 'a' ? "1 " : "2 ");
     testing::Run r =
-        run_command(testing::prismesh_bin() + " run " + testing::source_dir() +
+        run_command(threads + testing::prismesh_bin() + " run " + testing::source_dir() +
                     "/pipelines/default.yaml --input " + stl + " --set write.output=[" + dir + "/" +
                     run + ".lb8.ugrid," + dir + "/" + run + ".msh," + dir + "/" + run + ".vtu]");
     ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -1,0 +1,16 @@
+// prismesh — a small parallel loop for the stages that scale with the mesh. Work is split into
+// a fixed number of chunks that does not depend on the thread count, and results are combined
+// in chunk order, so output is identical for any number of threads.
+#pragma once
+#include <cstddef>
+#include <functional>
+
+namespace prismesh {
+
+// Threads used: PRISMESH_THREADS if set (>= 1), else the hardware's count.
+int thread_count();
+// Runs fn(i) for every i in [0, n), on up to thread_count() threads; each call must write only
+// its own results. The first exception thrown is rethrown once all threads have stopped.
+void parallel_for(size_t n, const std::function<void(size_t)>& fn);
+
+}  // namespace prismesh
