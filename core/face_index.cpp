@@ -2,7 +2,10 @@
 #include "core/face_index.h"
 
 #include <algorithm>
+#include <atomic>
 #include <numeric>
+
+#include "core/parallel.h"
 
 namespace prismesh {
 namespace {
@@ -29,36 +32,51 @@ FaceIndex::FaceIndex(const VolumeMesh& m, bool listed, const std::vector<char>* 
       if (c[k] < 0 || c[k] >= np || (only && !(*only)[c[k]])) return false;
     return true;
   };
-  // Calls fn(cycle, ref) for every face, in cell order, then the listed faces.
-  auto each = [&](auto fn) {
+  // Calls fn(cycle, ref) for every face of the cells in [g0, g1) (global order).
+  auto cells = [&](long g0, long g1, auto fn) {
     for (int t = 0; t < cell_type_count; ++t) {
       const CellType ct = static_cast<CellType>(t);
       const auto& fs = faces(ct);
-      for (size_t i = 0; i < m.count(ct); ++i) {
-        const int* v = m.cell(ct, i);
-        const auto id = static_cast<std::int32_t>(first_[t] + static_cast<long>(i));
+      for (long g = std::max(g0, first_[t]); g < std::min(g1, first_[t + 1]); ++g) {
+        const int* v = m.cell(ct, static_cast<size_t>(g - first_[t]));
         for (size_t f = 0; f < fs.size(); ++f) {
           const auto& F = fs[f];
           fn(std::array<int, 4>{v[F[0]], v[F[1]], v[F[2]], F[3] < 0 ? -1 : v[F[3]]},
-             Ref{id, static_cast<std::int32_t>(f)});
+             Ref{static_cast<std::int32_t>(g), static_cast<std::int32_t>(f)});
         }
       }
     }
+  };
+  auto listed_faces = [&](auto fn) {
     if (!listed) return;
     std::int32_t b = 0;
     for (const auto& t : m.tris) fn(std::array<int, 4>{t[0], t[1], t[2], -1}, Ref{-(++b), 0});
     for (const auto& q : m.quads) fn(q, Ref{-(++b), 0});
   };
+  // A counting sort on threads: the order within a bucket is settled when it is expanded.
+  constexpr long chunk = 1 << 16;
+  const long total = first_[cell_type_count];
+  const size_t chunks = static_cast<size_t>((total + chunk - 1) / chunk);
+  std::vector<std::atomic<int>> count(np + 1);
+  auto counted = [&](const std::array<int, 4>& c, Ref) {
+    if (kept(c)) count[smallest(c) + 1].fetch_add(1, std::memory_order_relaxed);
+  };
+  parallel_for(chunks, [&](size_t k) {
+    cells(static_cast<long>(k) * chunk, static_cast<long>(k + 1) * chunk, counted);
+  });
+  listed_faces(counted);
   start_.assign(np + 1, 0);
-  each([&](const std::array<int, 4>& c, Ref) {
-    if (kept(c)) ++start_[smallest(c) + 1];
-  });
-  std::partial_sum(start_.begin(), start_.end(), start_.begin());
+  for (long i = 0; i < np; ++i) start_[i + 1] = start_[i] + count[i + 1];
   refs_.resize(start_[np]);
-  std::vector<long> pos(start_.begin(), start_.end() - 1);
-  each([&](const std::array<int, 4>& c, Ref r) {
-    if (kept(c)) refs_[pos[smallest(c)]++] = r;
+  std::vector<std::atomic<long>> pos(np);
+  for (long i = 0; i < np; ++i) pos[i].store(start_[i], std::memory_order_relaxed);
+  auto placed = [&](const std::array<int, 4>& c, Ref r) {
+    if (kept(c)) refs_[pos[smallest(c)].fetch_add(1, std::memory_order_relaxed)] = r;
+  };
+  parallel_for(chunks, [&](size_t k) {
+    cells(static_cast<long>(k) * chunk, static_cast<long>(k + 1) * chunk, placed);
   });
+  listed_faces(placed);
 }
 
 FaceRec FaceIndex::rec(const Ref& r) const {
@@ -86,12 +104,15 @@ void FaceIndex::expand(size_t b, Scratch& s) const {
     s.raw_keys[k] = face_key(s.raw[k].cycle);
   }
   std::iota(s.order.begin(), s.order.end(), 0);
-  // Same vertex set together; cells (owner >= 0) first, in index order; then listed faces.
+  // Same vertex set together; cells (owner >= 0) first, in index order (then by local face, so
+  // the order is total), then listed faces.
+  const Ref* ref = refs_.data() + start_[b];
   std::sort(s.order.begin(), s.order.end(), [&](int x, int y) {
     if (s.raw_keys[x] != s.raw_keys[y]) return s.raw_keys[x] < s.raw_keys[y];
     const long ox = s.raw[x].owner, oy = s.raw[y].owner;
     if ((ox >= 0) != (oy >= 0)) return ox >= 0;
-    return ox >= 0 ? ox < oy : ox > oy;
+    if (ox != oy) return ox >= 0 ? ox < oy : ox > oy;
+    return ref[x].face < ref[y].face;
   });
   for (long k = 0; k < n; ++k) s.recs[k] = s.raw[s.order[k]], s.keys[k] = s.raw_keys[s.order[k]];
 }

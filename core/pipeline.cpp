@@ -1,6 +1,8 @@
 // prismesh — pipeline loading and running.
 #include "core/pipeline.h"
 
+#include <sys/resource.h>
+
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -114,6 +116,7 @@ std::vector<std::string> Pipeline::stage_names() const {
 void Pipeline::run(Context& ctx) const {
   using clock = std::chrono::steady_clock;
   ctx.report["timings_s"] = Json::object();  // re-looked up below: members may move
+  ctx.report["peak_rss_mb"] = Json::object();
   ctx.started = clock::now();
   int i = 0;
   for (const auto& s : steps_) {
@@ -133,6 +136,10 @@ void Pipeline::run(Context& ctx) const {
     }
     const double dt = std::chrono::duration<double>(clock::now() - t0).count();
     ctx.report["timings_s"][s.name] = Json(dt);
+    // The process's high-water mark so far: the stage where it rises holds the peak.
+    rusage use{};
+    getrusage(RUSAGE_SELF, &use);
+    ctx.report["peak_rss_mb"][s.name] = Json(static_cast<double>(use.ru_maxrss) / 1024);
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.3f", dt);
     ctx.out() << "      " << s.name << " done in " << buf << " s\n";

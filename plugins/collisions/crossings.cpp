@@ -53,6 +53,24 @@ struct CellGroups {
   }
 };
 
+// Segment pq meets the closed box (slab test); much more selective than box overlap for the
+// oblique curves of a curved wall.
+bool segment_meets_box(const Vec3& p, const Vec3& q, const Box& b) {
+  double t0 = 0, t1 = 1;
+  for (int d = 0; d < 3; ++d) {
+    const double dir = q[d] - p[d];
+    if (dir == 0) {
+      if (p[d] < b.lo[d] || p[d] > b.hi[d]) return false;
+      continue;
+    }
+    double a = (b.lo[d] - p[d]) / dir, c = (b.hi[d] - p[d]) / dir;
+    if (a > c) std::swap(a, c);
+    t0 = std::max(t0, a), t1 = std::min(t1, c);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
 CellType type_of(std::uint32_t ref) { return static_cast<CellType>(ref >> type_shift); }
 size_t index_of(std::uint32_t ref) { return ref & ((1u << type_shift) - 1); }
 
@@ -121,7 +139,8 @@ void find_crossings(const Context& ctx, const std::vector<int>& base, double gap
       std::sort(cand.begin(), cand.end());
       hit.clear();
       for (int g : cand) {
-        if (near[g]) continue;  // every cell of the group has g among its wall nodes
+        // Every cell of the group has g among its wall nodes.
+        if (near[g] || !segment_meets_box(p0, p1, groups.box[g])) continue;
         for (int k = groups.start[g]; k < groups.start[g + 1]; ++k) {
           const CellType t = type_of(groups.cells[k]);
           const int* v = M.cell(t, index_of(groups.cells[k]));
@@ -132,7 +151,9 @@ void find_crossings(const Context& ctx, const std::vector<int>& base, double gap
             extend(b, M.points[v[i]]);
             local |= base[v[i]] >= 0 && near[base[v[i]]];
           }
-          if (local || !b.overlaps(seg) || !segment_crosses_cell(p0, p1, M.points, t, v)) continue;
+          if (local || !segment_meets_box(p0, p1, b) ||
+              !segment_crosses_cell(p0, p1, M.points, t, v))
+            continue;
           for (int i = 0; i < n; ++i)
             if (base[v[i]] >= 0) hit.push_back(base[v[i]]);
         }

@@ -15,6 +15,8 @@ void place_points(Context& ctx) {
   const long nv = C.assign_vertex_ids(static_cast<long>(m.n_vertices()));
   VolumeMesh& M = ctx.mesh;
   M.clear();
+  // Room for the blends' and the outer split's points, so adding a few does not move them all.
+  M.points.reserve(nv + nv / 8 + 1024);
   M.points.resize(nv);
   ctx.layer_points = nv;
   for (auto v : m.vertices()) M.points[v.idx()] = point(m, v);
@@ -45,6 +47,9 @@ void face_prisms(Context& ctx) {
   const size_t nf = m.n_faces();
   const int P = static_cast<int>(CellType::prism);
   const size_t p0 = M.prisms.size(), t0 = M.tris.size();
+  // Room for the blend prisms likewise.
+  M.prisms.reserve(p0 + nf * n + nf * n / 16 + 1024);
+  M.info[P].reserve(M.prisms.capacity());
   M.prisms.resize(p0 + nf * n);
   M.info[P].resize(p0 + nf * n);
   M.tris.resize(t0 + nf);

@@ -124,17 +124,17 @@ CheckedSurface check_surface(const RawSurface& raw, const SurfaceCheckOptions& o
     size_t j = i;
     while (j < uses.size() && uses[j].a == uses[i].a && uses[j].b == uses[i].b) ++j;
     const EdgeUse& e = uses[i];
-    const std::string at = to_string(S.points[e.a]) + "-" + to_string(S.points[e.b]);
+    auto at = [&] { return to_string(S.points[e.a]) + "-" + to_string(S.points[e.b]); };
     if (j - i == 1) {
       if (open++ == 0) first_open = i;
     } else if (j - i > 2) {
-      throw InputError(raw.where(e.tri), "non-manifold edge " + at + " shared by " +
+      throw InputError(raw.where(e.tri), "non-manifold edge " + at() + " shared by " +
                                              std::to_string(j - i) + " triangles");
     } else {
       if (uses[i].forward == uses[i + 1].forward)
         throw InputError(raw.where(uses[i + 1].tri),
                          "inconsistent orientation: this triangle and the one at " +
-                             raw.where(e.tri) + " run edge " + at + " the same way");
+                             raw.where(e.tri) + " run edge " + at() + " the same way");
       uf.join(uses[i].tri, uses[i + 1].tri);
     }
     i = j;
