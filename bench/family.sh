@@ -40,8 +40,12 @@ for m in members:
           + f"{rss:10.0f}{rss * 1048576 / c['elements']:8.0f}")
     print(f"{m + ' pap':6s}" + "".join(f"{v:15.2f}" if isinstance(v, float) else f"{v:15d}" for v in paper[int(m)]))
     t = r["timings_s"]
-    layer = t["total"] - t["tetgen_fill"]
+    tetgen = r["fill"]["tetgen_s"]  # TetGen's own call, in this run
+    layer = t["total"] - tetgen
+    peak = r["peak_rss_mb"]
+    first = next(k for k, v in peak.items() if v == max(peak.values()))
     print(f"       per stage: " + " ".join(f"{k} {v:.2f}" for k, v in t.items() if k != "total"))
-    print(f"       TetGen alone (tetgen_fill) {t['tetgen_fill']:.2f} s; whole run / TetGen "
-          f"{t['total'] / t['tetgen_fill']:.2f}; non-TetGen stages {(c['elements'] - c['inviscid_tets']) / layer / 1e6:.2f} M layer elements/s")
+    print(f"       TetGen alone {tetgen:.2f} s; whole run / TetGen {t['total'] / tetgen:.2f}; "
+          f"everything but TetGen {layer:.2f} s = {(c['elements'] - c['inviscid_tets']) / layer / 1e6:.2f} M layer elements/s; "
+          f"{t['total'] / c['elements'] * 1e6:.2f} us per element; peak reached in {first}")
 PY

@@ -67,7 +67,7 @@ FaceIndex::FaceIndex(const VolumeMesh& m, bool listed, const std::vector<char>* 
   listed_faces(counted);
   start_.assign(np + 1, 0);
   for (long i = 0; i < np; ++i) start_[i + 1] = start_[i] + count[i + 1];
-  refs_.resize(start_[np]);
+  refs_.reset(new Ref[static_cast<size_t>(start_[np])]);
   std::vector<std::atomic<long>> pos(np);
   for (long i = 0; i < np; ++i) pos[i].store(start_[i], std::memory_order_relaxed);
   auto placed = [&](const std::array<int, 4>& c, Ref r) {
@@ -106,7 +106,7 @@ void FaceIndex::expand(size_t b, Scratch& s) const {
   std::iota(s.order.begin(), s.order.end(), 0);
   // Same vertex set together; cells (owner >= 0) first, in index order (then by local face, so
   // the order is total), then listed faces.
-  const Ref* ref = refs_.data() + start_[b];
+  const Ref* ref = refs_.get() + start_[b];
   std::sort(s.order.begin(), s.order.end(), [&](int x, int y) {
     if (s.raw_keys[x] != s.raw_keys[y]) return s.raw_keys[x] < s.raw_keys[y];
     const long ox = s.raw[x].owner, oy = s.raw[y].owner;

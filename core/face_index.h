@@ -5,6 +5,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "core/volume_mesh.h"
@@ -64,7 +65,7 @@ class FaceIndex {
   const VolumeMesh& m_;
   std::array<long, cell_type_count + 1> first_;  // global index of each type's first cell
   std::vector<long> start_;
-  std::vector<Ref> refs_;
+  std::unique_ptr<Ref[]> refs_;  // every slot is written once: no zero-filling pass
 };
 
 // The vertex set of a face as a key: sorted ids, -1 last for a triangle.

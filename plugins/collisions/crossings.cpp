@@ -2,6 +2,7 @@
 #include "plugins/collisions/crossings.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 
 #include "core/geometry/adt.h"
@@ -18,7 +19,9 @@ Box empty_box() { return {Vec3::Constant(1e300), Vec3::Constant(-1e300)}; }
 
 void extend(Box& b, const Vec3& p) { b.lo = b.lo.cwiseMin(p), b.hi = b.hi.cwiseMax(p); }
 
-// The layer cells grouped by their smallest wall node (CSR), with each group's extent.
+// The layer cells grouped by their smallest wall node (CSR), with each group's extent. Built on
+// threads: the order of cells within a group varies, which nothing downstream depends on (a
+// curve's hits are sorted).
 struct CellGroups {
   std::vector<int> start;
   std::vector<std::uint32_t> cells;
@@ -32,24 +35,34 @@ struct CellGroups {
         if (base[v[k]] >= 0) g = std::min(g, base[v[k]]);
       return g;
     };
-    for (int t = 0; t < cell_type_count; ++t) {
-      const CellType ct = static_cast<CellType>(t);
-      for (size_t c = 0; c < M.count(ct); ++c) {
-        const int* v = M.cell(ct, c);
-        const int g = group(ct, v);
-        ++start[g + 1];
-        for (int k = 0; k < cell_nodes(ct); ++k) extend(box[g], M.points[v[k]]);
+    constexpr size_t chunk = 1 << 16;
+    auto each_chunk = [&](auto fn) {
+      for (int t = 0; t < cell_type_count; ++t) {
+        const CellType ct = static_cast<CellType>(t);
+        parallel_for((M.count(ct) + chunk - 1) / chunk, [&](size_t c) {
+          for (size_t i = c * chunk; i < std::min(M.count(ct), (c + 1) * chunk); ++i)
+            fn(t, i, group(ct, M.cell(ct, i)));
+        });
       }
-    }
-    for (int g = 0; g < nodes; ++g) start[g + 1] += start[g];
+    };
+    std::vector<std::atomic<int>> count(nodes);
+    each_chunk([&](int, size_t, int g) { count[g].fetch_add(1, std::memory_order_relaxed); });
+    for (int g = 0; g < nodes; ++g) start[g + 1] = start[g] + count[g];
     cells.resize(start[nodes]);
-    std::vector<int> at(start.begin(), start.end() - 1);
-    for (int t = 0; t < cell_type_count; ++t) {
-      const CellType ct = static_cast<CellType>(t);
-      for (size_t c = 0; c < M.count(ct); ++c)
-        cells[at[group(ct, M.cell(ct, c))]++] =
-            static_cast<std::uint32_t>(t) << type_shift | static_cast<std::uint32_t>(c);
-    }
+    for (int g = 0; g < nodes; ++g) count[g].store(start[g], std::memory_order_relaxed);
+    each_chunk([&](int t, size_t i, int g) {
+      cells[count[g].fetch_add(1, std::memory_order_relaxed)] =
+          static_cast<std::uint32_t>(t) << type_shift | static_cast<std::uint32_t>(i);
+    });
+    parallel_for((static_cast<size_t>(nodes) + chunk - 1) / chunk, [&](size_t c) {
+      for (int g = static_cast<int>(c * chunk);
+           g < std::min<int>(nodes, static_cast<int>((c + 1) * chunk)); ++g)
+        for (int k = start[g]; k < start[g + 1]; ++k) {
+          const CellType ct = static_cast<CellType>(cells[k] >> type_shift);
+          const int* v = M.cell(ct, cells[k] & ((1u << type_shift) - 1));
+          for (int i = 0; i < cell_nodes(ct); ++i) extend(box[g], M.points[v[i]]);
+        }
+    });
   }
 };
 
@@ -181,25 +194,30 @@ void find_folds(const Context& ctx, const std::vector<int>& base, std::vector<Fa
   }
   AlternatingDigitalTree adt(all);
   for (size_t t = 0; t < E.size(); ++t) adt.insert(boxes[t], static_cast<int>(t));
-  std::vector<int> cand;
-  for (size_t t = 0; t < E.size(); ++t) {
-    const auto& A = E[t];
-    cand.clear();
-    adt.query(boxes[t], cand);
-    std::sort(cand.begin(), cand.end());
-    for (int u : cand) {
-      if (u <= static_cast<int>(t)) continue;
-      const auto& B = E[u];
-      int shared = 0;
-      for (int a : A)
-        for (int b : B) shared += a == b;
-      if (shared) continue;
-      const std::array<Vec3, 3> PA = {M.points[A[0]], M.points[A[1]], M.points[A[2]]};
-      const std::array<Vec3, 3> PB = {M.points[B[0]], M.points[B[1]], M.points[B[2]]};
-      if (triangles_intersect(PA, PB))
-        out.push_back({bases_of(base, A.data(), 3), bases_of(base, B.data(), 3)});
+  constexpr size_t chunk = 4096;  // threads over fixed ranges, joined in order
+  std::vector<std::vector<Fault>> parts((E.size() + chunk - 1) / chunk);
+  parallel_for(parts.size(), [&](size_t part) {
+    std::vector<int> cand;
+    for (size_t t = part * chunk; t < std::min(E.size(), (part + 1) * chunk); ++t) {
+      const auto& A = E[t];
+      cand.clear();
+      adt.query(boxes[t], cand);
+      std::sort(cand.begin(), cand.end());
+      for (int u : cand) {
+        if (u <= static_cast<int>(t)) continue;
+        const auto& B = E[u];
+        int shared = 0;
+        for (int a : A)
+          for (int b : B) shared += a == b;
+        if (shared) continue;
+        const std::array<Vec3, 3> PA = {M.points[A[0]], M.points[A[1]], M.points[A[2]]};
+        const std::array<Vec3, 3> PB = {M.points[B[0]], M.points[B[1]], M.points[B[2]]};
+        if (triangles_intersect(PA, PB))
+          parts[part].push_back({bases_of(base, A.data(), 3), bases_of(base, B.data(), 3)});
+      }
     }
-  }
+  });
+  for (auto& p : parts) out.insert(out.end(), p.begin(), p.end());
 }
 
 }  // namespace

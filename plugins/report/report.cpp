@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "core/io/atomic_file.h"
+#include "core/parallel.h"
 #include "core/stage.h"
 
 namespace prismesh {
@@ -53,14 +54,22 @@ class Report : public Stage {
     {
       std::array<double, 6> worst;
       worst.fill(2.0);
-      for (int t = 0; t < cell_type_count; ++t)
-        for (size_t i = 0; i < M.count(static_cast<CellType>(t)); ++i) {
-          const CellKind k = M.info[t][i].kind;
-          if (k == CellKind::inviscid) continue;
-          double& w = worst[static_cast<int>(k)];
-          w = std::min(w, min_scaled_jacobian(M.points, static_cast<CellType>(t),
-                                              M.cell(static_cast<CellType>(t), i)));
-        }
+      for (int t = 0; t < cell_type_count; ++t) {
+        const CellType ct = static_cast<CellType>(t);
+        constexpr size_t chunk = 1 << 16;
+        std::vector<std::array<double, 6>> parts((M.count(ct) + chunk - 1) / chunk);
+        parallel_for(parts.size(), [&](size_t c) {  // minima: the same for any thread count
+          parts[c].fill(2.0);
+          for (size_t i = c * chunk; i < std::min(M.count(ct), (c + 1) * chunk); ++i) {
+            const CellKind k = M.info[t][i].kind;
+            if (k == CellKind::inviscid) continue;
+            double& w = parts[c][static_cast<int>(k)];
+            w = std::min(w, min_scaled_jacobian(M.points, ct, M.cell(ct, i)));
+          }
+        });
+        for (const auto& p : parts)
+          for (int k = 0; k < 6; ++k) worst[k] = std::min(worst[k], p[k]);
+      }
       for (int k = 0; k < 5; ++k)
         if (worst[k] <= 1.0) q[name(static_cast<CellKind>(k))] = Json(worst[k]);
     }

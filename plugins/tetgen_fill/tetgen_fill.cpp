@@ -3,6 +3,7 @@
 // fill conforms to the layers), a quality bound and per-vertex target lengths (-m), TetGen
 // interpolating them for grading (paper Sec. II-F, ALGORITHM.md Sec. 7).
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -80,7 +81,10 @@ class TetgenFill : public Stage {
     in.switches = sw;
     ctx.out() << "      TetGen -" << sw << " on " << in.points.size() << " points, "
               << in.triangles.size() << " boundary triangles\n";
+    const auto t0 = std::chrono::steady_clock::now();
     TetgenOutput out = run_tetgen(in);
+    const double tetgen_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
     for (const auto& p : out.new_points) {
       global.push_back(static_cast<int>(M.points.size()));
@@ -100,6 +104,7 @@ class TetgenFill : public Stage {
     }
     Json& r = ctx.report["fill"];
     r["switches"] = std::string(sw);
+    r["tetgen_s"] = Json(tetgen_s);  // TetGen's own call, without our conversions
     r["inviscid_tets"] = Json(static_cast<long>(out.tets.size()));
     r["steiner_points"] = Json(static_cast<long>(out.new_points.size()));
     r["min_dihedral_deg"] = Json(worst);
