@@ -1,6 +1,7 @@
 // prismesh tests — the collisions stage on a front folding on itself (contiguous, paper Sec.
 // II-E): one growth direction of a sphere tilted far over its neighbours. Smoothing of the
-// directions must unfold it with no height lost; with smoothing off the same fold costs height.
+// directions must unfold it with no height lost; with smoothing off the same fold costs height,
+// as it does with the heights stage, which only reduces.
 #include <gtest/gtest.h>
 
 #include "core/pipeline.h"
@@ -36,9 +37,9 @@ Context folded(const std::string& name, int* v_out) {
   return ctx;
 }
 
-void run_collisions(Context& ctx, const std::string& params) {
-  const auto& entry = stage_registry().get("collisions", "test");
-  Params p(YAML::Load(params), "collisions", "test.yaml");
+void run_stage(Context& ctx, const std::string& name, const std::string& params) {
+  const auto& entry = stage_registry().get(name, "test");
+  Params p(YAML::Load(params), name, "test.yaml");
   auto stage = entry.make(p);
   p.done();
   stage->run(ctx);
@@ -47,7 +48,7 @@ void run_collisions(Context& ctx, const std::string& params) {
 TEST(CollisionsFold, SmoothingUnfoldsAFrontWithFullHeight) {
   int v = 0;
   Context ctx = folded("fold_smooth", &v);
-  run_collisions(ctx, "{}");
+  run_stage(ctx, "collisions", "{}");
   const Json& r = *ctx.report.find("collisions");
   EXPECT_GT(r.find("invalid_cells_first_round")->number(), 0);
   EXPECT_GT(r.find("crossing_curves_first_round")->number(), 0);
@@ -66,11 +67,23 @@ TEST(CollisionsFold, SmoothingUnfoldsAFrontWithFullHeight) {
 TEST(CollisionsFold, WithoutSmoothingTheFoldCostsHeight) {
   int v = 0;
   Context ctx = folded("fold_reduce", &v);
-  run_collisions(ctx, "{smooth_tries: 0}");
+  run_stage(ctx, "collisions", "{smooth_tries: 0}");
   const Json& r = *ctx.report.find("collisions");
   EXPECT_EQ(r.find("nodes_smoothed")->number(), 0);
   EXPECT_GT(r.find("nodes_reduced")->number(), 0);
   EXPECT_LT(r.find("min_height_ratio")->number(), 1.0);
+  EXPECT_EQ(testing::layer_mesh_problem(ctx), "");
+}
+
+// The heights stage (outside the default pipeline) mends the same fold by reduction alone.
+TEST(CollisionsFold, HeightsStageReducesWhereCellsAreInvalid) {
+  int v = 0;
+  Context ctx = folded("fold_heights", &v);
+  run_stage(ctx, "heights", "{}");
+  const Json& r = *ctx.report.find("heights");
+  EXPECT_GT(r.find("rounds")->number(), 0);
+  EXPECT_GT(r.find("nodes_scaled")->number(), 0);
+  EXPECT_LT(r.find("min_scale")->number(), 1.0);
   EXPECT_EQ(testing::layer_mesh_problem(ctx), "");
 }
 
