@@ -54,15 +54,14 @@ FaceIndex::FaceIndex(const VolumeMesh& m, bool listed, const std::vector<char>* 
     for (const auto& q : m.quads) fn(q, Ref{-(++b), 0});
   };
   // A counting sort on threads: the order within a bucket is settled when it is expanded.
-  constexpr long chunk = 1 << 16;
-  const long total = first_[cell_type_count];
-  const size_t chunks = static_cast<size_t>((total + chunk - 1) / chunk);
+  constexpr size_t chunk = 1 << 16;
+  const size_t total = static_cast<size_t>(first_[cell_type_count]);
   std::vector<std::atomic<int>> count(np + 1);
   auto counted = [&](const std::array<int, 4>& c, Ref) {
     if (kept(c)) count[smallest(c) + 1].fetch_add(1, std::memory_order_relaxed);
   };
-  parallel_for(chunks, [&](size_t k) {
-    cells(static_cast<long>(k) * chunk, static_cast<long>(k + 1) * chunk, counted);
+  parallel_ranges(total, chunk, [&](size_t, size_t b, size_t e) {
+    cells(static_cast<long>(b), static_cast<long>(e), counted);
   });
   listed_faces(counted);
   start_.assign(np + 1, 0);
@@ -73,8 +72,8 @@ FaceIndex::FaceIndex(const VolumeMesh& m, bool listed, const std::vector<char>* 
   auto placed = [&](const std::array<int, 4>& c, Ref r) {
     if (kept(c)) refs_[pos[smallest(c)].fetch_add(1, std::memory_order_relaxed)] = r;
   };
-  parallel_for(chunks, [&](size_t k) {
-    cells(static_cast<long>(k) * chunk, static_cast<long>(k + 1) * chunk, placed);
+  parallel_ranges(total, chunk, [&](size_t, size_t b, size_t e) {
+    cells(static_cast<long>(b), static_cast<long>(e), placed);
   });
   listed_faces(placed);
 }
@@ -88,10 +87,8 @@ FaceRec FaceIndex::rec(const Ref& r) const {
     }
     return {m_.quads[i - m_.tris.size()], r.id};
   }
-  int t = 0;
-  while (r.id >= first_[t + 1]) ++t;
-  const CellType ct = static_cast<CellType>(t);
-  const int* v = m_.cell(ct, static_cast<size_t>(r.id - first_[t]));
+  const auto [ct, i] = cell_of(m_, r.id);
+  const int* v = m_.cell(ct, i);
   const auto& F = faces(ct)[r.face];
   return {{v[F[0]], v[F[1]], v[F[2]], F[3] < 0 ? -1 : v[F[3]]}, r.id};
 }

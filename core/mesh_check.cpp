@@ -46,17 +46,17 @@ CheckResult check_mesh(const VolumeMesh& m, const CheckOptions& opt) {
 
   // 1. Corner Jacobians; cell volumes by the divergence theorem. In fixed chunks of the global
   // cell order (threads), combined in order: the same sums and messages for any thread count.
-  constexpr long chunk = 1 << 16;
-  const long total = static_cast<long>(m.cell_count());
+  constexpr size_t chunk = 1 << 16;
+  const size_t total = m.cell_count();
   struct Part {
     double min_sj = 1, volume = 0;
     std::vector<std::string> failures;
   };
-  std::vector<Part> parts(static_cast<size_t>((total + chunk - 1) / chunk));
-  parallel_for(parts.size(), [&](size_t c) {
+  std::vector<Part> parts(range_count(total, chunk));
+  parallel_ranges(total, chunk, [&](size_t c, size_t begin, size_t end_) {
     Part& part = parts[c];
-    long g = static_cast<long>(c) * chunk;
-    const long end = std::min(total, g + chunk);
+    long g = static_cast<long>(begin);
+    const long end = static_cast<long>(end_);
     while (g < end) {
       auto [ct, i] = cell_of(m, g);
       const int nn = cell_nodes(ct);
@@ -112,10 +112,9 @@ CheckResult check_mesh(const VolumeMesh& m, const CheckOptions& opt) {
       if (failures.size() < 20) failures.push_back(s);
     }
   };
-  std::vector<Faces> face_parts((index.buckets() + chunk - 1) / chunk);
-  parallel_for(face_parts.size(), [&](size_t c) {
+  std::vector<Faces> face_parts(range_count(index.buckets(), chunk));
+  parallel_ranges(index.buckets(), chunk, [&](size_t c, size_t b0, size_t b1) {
     Faces& P = face_parts[c];
-    const size_t b0 = c * chunk, b1 = std::min(index.buckets(), b0 + chunk);
     index.for_each_group(
         [&](const FaceRec* f, int count) {
           int cells = 0, listed = 0;

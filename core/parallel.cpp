@@ -1,6 +1,7 @@
 // prismesh — parallel loop.
 #include "core/parallel.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <exception>
@@ -43,6 +44,12 @@ void parallel_for(size_t n, const std::function<void(size_t)>& fn) {
   work();
   for (auto& t : pool) t.join();
   if (error) std::rethrow_exception(error);
+}
+
+void parallel_ranges(size_t n, size_t chunk,
+                     const std::function<void(size_t, size_t, size_t)>& fn) {
+  parallel_for(range_count(n, chunk),
+               [&](size_t k) { fn(k, k * chunk, std::min(n, (k + 1) * chunk)); });
 }
 
 }  // namespace prismesh

@@ -12,5 +12,9 @@ int thread_count();
 // Runs fn(i) for every i in [0, n), on up to thread_count() threads; each call must write only
 // its own results. The first exception thrown is rethrown once all threads have stopped.
 void parallel_for(size_t n, const std::function<void(size_t)>& fn);
+// The same over [0, n) cut into ranges of `chunk`: fn(k, begin, end) for range k.
+void parallel_ranges(size_t n, size_t chunk, const std::function<void(size_t, size_t, size_t)>& fn);
+// The number of ranges parallel_ranges(n, chunk, ...) makes (to size per-range results).
+inline size_t range_count(size_t n, size_t chunk) { return (n + chunk - 1) / chunk; }
 
 }  // namespace prismesh

@@ -65,4 +65,14 @@ inline Vec3 face_normal(const SurfaceMesh& m, SurfaceMesh::FaceHandle f) {
   return triangle_normal(a, b, c);
 }
 
+// Grows `ring` (nodes already taken) breadth first by `rings` rings of neighbours; take(u)
+// decides and records whether node u joins (false if already taken or not wanted).
+template <class Take>
+void grow_rings(const SurfaceMesh& m, std::vector<int>& ring, int rings, Take take) {
+  for (int r = 0; r < rings; ++r)
+    for (size_t i = 0, n = ring.size(); i < n; ++i)
+      for (auto u : m.vv_range(m.vertex_handle(ring[i])))
+        if (take(u.idx())) ring.push_back(u.idx());
+}
+
 }  // namespace prismesh

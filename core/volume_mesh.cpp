@@ -87,17 +87,9 @@ const std::vector<Corner>& corners(CellType t) {
                                           {3, 5, 4, 0}, {4, 3, 5, 1}, {5, 4, 3, 2}};
   static const std::vector<Corner> hex = {{0, 1, 3, 4}, {1, 2, 0, 5}, {2, 3, 1, 6}, {3, 0, 2, 7},
                                           {4, 7, 5, 0}, {5, 4, 6, 1}, {6, 5, 7, 2}, {7, 6, 4, 3}};
-  switch (t) {
-    case CellType::tet:
-      return tet;
-    case CellType::pyramid:
-      return pyr;
-    case CellType::prism:
-      return pri;
-    case CellType::hex:
-      return hex;
-  }
-  return tet;
+  static const std::array<const std::vector<Corner>*, cell_type_count> all = {&tet, &pyr, &pri,
+                                                                              &hex};
+  return *all[static_cast<int>(t)];
 }
 
 const std::vector<std::array<int, 4>>& faces(CellType t) {
@@ -109,17 +101,9 @@ const std::vector<std::array<int, 4>>& faces(CellType t) {
       {0, 2, 1, -1}, {3, 4, 5, -1}, {0, 1, 4, 3}, {1, 2, 5, 4}, {2, 0, 3, 5}};
   static const std::vector<std::array<int, 4>> hex = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
                                                       {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
-  switch (t) {
-    case CellType::tet:
-      return tet;
-    case CellType::pyramid:
-      return pyr;
-    case CellType::prism:
-      return pri;
-    case CellType::hex:
-      return hex;
-  }
-  return tet;
+  static const std::array<const std::vector<std::array<int, 4>>*, cell_type_count> all = {
+      &tet, &pyr, &pri, &hex};
+  return *all[static_cast<int>(t)];
 }
 
 static double corner_det(const std::vector<Vec3>& p, const int* n, const Corner& c, double* scale) {

@@ -16,7 +16,7 @@ add_library(prismesh_plugins OBJECT
   blends/blends.cpp blends/emit_blends.cpp
   outer_split/outer_split.cpp outer_split/split_outer.cpp
   heights/heights.cpp heights/rebuild.cpp
-  collisions/collisions.cpp collisions/crossings.cpp
+  collisions/collisions.cpp collisions/crossings.cpp collisions/mend.cpp
   farfield/farfield.cpp
   tetgen_fill/tetgen_fill.cpp tetgen_fill/tetgen_call.cpp tetgen_fill/tetgen_terminate.cpp
   write/write.cpp

@@ -53,6 +53,22 @@ bool triangles_intersect(const std::array<Vec3, 3>& A, const std::array<Vec3, 3>
   return false;
 }
 
+bool segment_meets_box(const Vec3& p, const Vec3& q, const Box& b) {
+  double t0 = 0, t1 = 1;
+  for (int d = 0; d < 3; ++d) {
+    const double dir = q[d] - p[d];
+    if (dir == 0) {
+      if (p[d] < b.lo[d] || p[d] > b.hi[d]) return false;
+      continue;
+    }
+    double a = (b.lo[d] - p[d]) / dir, c = (b.hi[d] - p[d]) / dir;
+    if (a > c) std::swap(a, c);
+    t0 = std::max(t0, a), t1 = std::min(t1, c);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
 Box Box::of(const Vec3& a, const Vec3& b, const Vec3& c) {
   return {a.cwiseMin(b).cwiseMin(c), a.cwiseMax(b).cwiseMax(c)};
 }

@@ -27,10 +27,17 @@ bool triangles_intersect(const std::array<Vec3, 3>& A, const std::array<Vec3, 3>
 struct Box {
   Vec3 lo, hi;
   static Box of(const Vec3& a, const Vec3& b, const Vec3& c);
+  static Box empty() { return {Vec3::Constant(1e300), Vec3::Constant(-1e300)}; }
+  void extend(const Vec3& p) { lo = lo.cwiseMin(p), hi = hi.cwiseMax(p); }
+  void extend(const Box& b) { lo = lo.cwiseMin(b.lo), hi = hi.cwiseMax(b.hi); }
   bool overlaps(const Box& o) const {
     return (lo.array() <= o.hi.array()).all() && (o.lo.array() <= hi.array()).all();
   }
 };
+
+// Segment pq meets the closed box (slab test); much more selective than box overlap for an
+// oblique segment.
+bool segment_meets_box(const Vec3& p, const Vec3& q, const Box& b);
 
 // All pairs (i < j) of boxes that overlap, found with a uniform hash grid of the given cell
 // size; each pair once, sorted.

@@ -48,14 +48,16 @@ FanSummary build_fans(Context& ctx, const BlendTemplate& ridge, double H, double
         uf.join(first, e.idx());
     }
   }
-  // Fan size per chain: the largest the ridge template asks for at any dividing end.
-  std::map<int, int> segments, cap;
+  // Fan size per chain: the largest the ridge template asks for at any dividing end, at most
+  // the smallest turn * max_aspect * h1 / L over the chain's dividing ends.
+  std::map<int, int> segments;
+  std::map<int, double> most;
   for (auto e : m.edges()) {
     if (!blended[e.idx()]) continue;
     const int root = uf.find(e.idx());
     int& seg = segments[root];
     seg = std::max(seg, 1);
-    auto [limit, fresh] = cap.try_emplace(root, 1 << 20);
+    double& limit = most.try_emplace(root, 1e6).first->second;
     const double edge_length = m.calc_edge_length(e);
     for (int end = 0; end < 2; ++end) {
       const auto& x = ends[e.idx()][end];
@@ -68,13 +70,12 @@ FanSummary build_fans(Context& ctx, const BlendTemplate& ridge, double H, double
       const double turn =
           std::acos(std::clamp(C.direction[x[0]].dot(C.direction[x[1]]), -1.0, 1.0));
       seg = std::max(seg, ridge.fan_segments(turn, H, len / n));
-      const double most = std::floor(turn * max_aspect * h1 / edge_length);
-      limit->second = std::min(limit->second, static_cast<int>(std::min(most, 1e6)));
+      limit = std::min(limit, turn * max_aspect * h1 / edge_length);
     }
   }
   for (auto& [root, seg] : segments) {
-    const int most = std::max(1, cap[root]);
-    if (seg > most) seg = most, ++s.capped_chains;
+    const int cap = std::max(1, static_cast<int>(std::floor(most[root])));
+    if (seg > cap) seg = cap, ++s.capped_chains;
   }
   s.chains = static_cast<int>(segments.size());
   for (const auto& [root, seg] : segments) s.chains_by_segments[seg]++;

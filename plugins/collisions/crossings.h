@@ -13,6 +13,7 @@ namespace prismesh {
 // of an invalid cell (then `b` is empty: the fault is local by nature).
 struct Fault {
   std::vector<int> a, b;
+  long cell = -1;  // an invalid cell's global index (tets, pyramids, prisms, hexes in turn)
 };
 
 struct Faults {
@@ -26,5 +27,7 @@ struct Faults {
 // alternating digital tree of element extents; the elements are grouped by their smallest wall
 // node, so the tree holds one box per wall node and the tests stay O(n log n).
 Faults find_faults(const Context& ctx, double gap);
+// Only the invalid cells (for the heights stage, which mends nothing else).
+Faults find_invalid_cells(const Context& ctx);
 
 }  // namespace prismesh

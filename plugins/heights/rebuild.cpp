@@ -54,26 +54,6 @@ Reduction Reduction::read(Params& p, const std::string& what, int rounds) {
   return r;
 }
 
-int reduce_until_clean(Context& ctx, const Reduction& r,
-                       const std::function<std::vector<int>()>& find_bad,
-                       const std::function<std::string(const std::vector<int>&)>& where,
-                       const std::string& problem) {
-  std::vector<double> s = node_scales(ctx);
-  for (int round = 0;; ++round) {
-    const std::vector<int> bad = find_bad();
-    if (bad.empty()) return round;
-    if (round == r.rounds)
-      throw GeometryError(where(bad) + ": " + problem + " after " + std::to_string(r.rounds) +
-                          " height reductions");
-    for (int v : bad)
-      if ((s[v] *= r.factor) < r.min_scale)
-        throw GeometryError(where(bad) + ": " + problem + " even at " +
-                            std::to_string(r.min_scale) + " of the layer height");
-    apply_scales(ctx, s, r.grade);
-    rebuild_layers(ctx);
-  }
-}
-
 std::vector<int> point_bases(const Context& ctx) {
   const GrowthCurves& C = ctx.curves;
   std::vector<int> base(ctx.mesh.points.size(), -1);

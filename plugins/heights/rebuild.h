@@ -1,7 +1,6 @@
-// prismesh — rebuilding the layer mesh after curve heights changed (shared by the collisions and
-// heights stages), and grading of per-node height scales.
+// prismesh — rebuilding the layer mesh after curve heights or directions changed (the mending
+// rounds of plugins/collisions/mend.h), and grading of per-node height scales.
 #pragma once
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -24,14 +23,6 @@ struct Reduction {
   // Reads factor, grade, min_scale, rounds; `what` says which nodes are scaled.
   static Reduction read(Params& p, const std::string& what, int rounds);
 };
-// Repeats: bad = find_bad(); if empty, stop; else scale those nodes by r.factor, grade, rebuild.
-// Returns the number of rounds. Throws GeometryError "<where(bad)>: <problem> ..." when the
-// rounds run out or a node falls below r.min_scale.
-int reduce_until_clean(Context& ctx, const Reduction& r,
-                       const std::function<std::vector<int>()>& find_bad,
-                       const std::function<std::string(const std::vector<int>&)>& where,
-                       const std::string& problem);
-
 // The wall node under each layer point (-1 for Steiner points).
 std::vector<int> point_bases(const Context& ctx);
 

@@ -24,10 +24,8 @@ void place_points(Context& ctx) {
   for (int i = 0; i <= law.n; ++i) h[i] = law.height(i);
   // Each curve writes only its own points (ids by prefix sum, ALGORITHM.md Sec. 3): threads
   // over ranges of curves.
-  constexpr int chunk = 4096;
-  parallel_for((C.size() + chunk - 1) / chunk, [&](size_t c) {
-    const int end = std::min<int>(C.size(), static_cast<int>(c + 1) * chunk);
-    for (int j = static_cast<int>(c) * chunk; j < end; ++j) {
+  parallel_ranges(C.size(), 4096, [&](size_t, size_t begin, size_t end) {
+    for (int j = static_cast<int>(begin); j < static_cast<int>(end); ++j) {
       const Vec3 base = M.points[C.base[j]];
       for (int i = 1; i <= C.points[j]; ++i)
         M.points[C.vertex(j, i)] = base + C.direction[j] * (h[i] * C.scale[j]);
@@ -54,9 +52,8 @@ void face_prisms(Context& ctx) {
   M.info[P].resize(p0 + nf * n);
   M.tris.resize(t0 + nf);
   M.tri_tags.resize(t0 + nf);
-  constexpr size_t chunk = 4096;
-  parallel_for((nf + chunk - 1) / chunk, [&](size_t ch) {
-    for (size_t fi = ch * chunk; fi < std::min(nf, (ch + 1) * chunk); ++fi) {
+  parallel_ranges(nf, 4096, [&](size_t, size_t begin, size_t end) {
+    for (size_t fi = begin; fi < end; ++fi) {
       const auto f = m.face_handle(static_cast<int>(fi));
       int c[3], k = 0;
       for (auto hh : m.fh_range(f)) c[k++] = corner[hh];  // curve at each halfedge's target

@@ -57,10 +57,11 @@ class Report : public Stage {
       for (int t = 0; t < cell_type_count; ++t) {
         const CellType ct = static_cast<CellType>(t);
         constexpr size_t chunk = 1 << 16;
-        std::vector<std::array<double, 6>> parts((M.count(ct) + chunk - 1) / chunk);
-        parallel_for(parts.size(), [&](size_t c) {  // minima: the same for any thread count
+        std::vector<std::array<double, 6>> parts(range_count(M.count(ct), chunk));
+        // Minima: the same for any thread count.
+        parallel_ranges(M.count(ct), chunk, [&](size_t c, size_t begin, size_t end) {
           parts[c].fill(2.0);
-          for (size_t i = c * chunk; i < std::min(M.count(ct), (c + 1) * chunk); ++i) {
+          for (size_t i = begin; i < end; ++i) {
             const CellKind k = M.info[t][i].kind;
             if (k == CellKind::inviscid) continue;
             double& w = parts[c][static_cast<int>(k)];

@@ -16,20 +16,25 @@ std::vector<char> single_curve_nodes(Context& ctx) {
 }
 
 std::vector<VH> with_rings(const SurfaceMesh& m, const std::vector<char>& single,
-                           std::vector<VH> region, int rings) {
+                           const std::vector<VH>& region, int rings) {
   std::vector<char> in(m.n_vertices(), 0);
-  std::vector<VH> kept;
+  std::vector<int> ring;
   for (VH v : region)
-    if (!in[v.idx()]) in[v.idx()] = 1, kept.push_back(v);
-  region.swap(kept);
-  for (int r = 0; r < rings; ++r) {
-    const size_t n = region.size();
-    for (size_t i = 0; i < n; ++i)
-      for (auto u : m.vv_range(region[i]))
-        if (!in[u.idx()] && single[u.idx()]) in[u.idx()] = 1, region.push_back(u);
-  }
-  std::sort(region.begin(), region.end(), [](VH a, VH b) { return a.idx() < b.idx(); });
-  return region;
+    if (!in[v.idx()]) in[v.idx()] = 1, ring.push_back(v.idx());
+  grow_rings(m, ring, rings, [&](int u) {
+    if (in[u] || !single[u]) return false;
+    in[u] = 1;
+    return true;
+  });
+  std::sort(ring.begin(), ring.end());
+  std::vector<VH> out;
+  for (int v : ring) out.push_back(m.vertex_handle(v));
+  return out;
+}
+
+bool better_direction(const Vec3& next, const Vec3& current, const std::vector<Vec3>& faces,
+                      double margin) {
+  return visibility(next, faces) > std::max(margin, std::min(0.5, visibility(current, faces)));
 }
 
 long smooth_directions(Context& ctx, const std::vector<VH>& region, int iterations, double margin) {
@@ -51,8 +56,7 @@ long smooth_directions(Context& ctx, const std::vector<VH>& region, int iteratio
       fn.clear();
       for (auto f : m.vf_range(v)) fn.push_back(face_normal(m, f).normalized());
       const int c = set[v].curves[0];
-      if (visibility(next[i], fn) >
-          std::max(margin, std::min(0.5, visibility(ctx.curves.direction[c], fn)))) {
+      if (better_direction(next[i], ctx.curves.direction[c], fn, margin)) {
         moved += next[i] != ctx.curves.direction[c];
         ctx.curves.direction[c] = next[i];
         set[v].directions[0] = next[i];

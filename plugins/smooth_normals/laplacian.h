@@ -16,11 +16,16 @@ std::vector<char> single_curve_nodes(Context& ctx);
 // Grows `region` by `rings` rings of single-curve neighbours and returns it sorted by index,
 // each node once.
 std::vector<VH> with_rings(const SurfaceMesh& m, const std::vector<char>& single,
-                           std::vector<VH> region, int rings);
+                           const std::vector<VH>& region, int rings);
+
+// A smoothed direction is taken only if it sees the node's faces better than
+// max(margin, min(0.5, visibility of the current one)): smoothing never makes a poorly visible
+// direction worse, nor a good one poor.
+bool better_direction(const Vec3& next, const Vec3& current, const std::vector<Vec3>& faces,
+                      double margin);
 
 // Jacobi iterations d_v <- normalise(d_v + sum of single-curve neighbour directions) over the
-// region; a new direction is taken only if its visibility (smallest dot product with the node's
-// face normals) exceeds max(margin, min(0.5, current visibility)). Returns the number of moves.
+// region, each new direction taken if better_direction. Returns the number of moves.
 long smooth_directions(Context& ctx, const std::vector<VH>& region, int iterations, double margin);
 
 }  // namespace prismesh

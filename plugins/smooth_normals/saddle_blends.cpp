@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <map>
 
-#include "core/geometry/node_normal.h"
+#include "plugins/smooth_normals/laplacian.h"
 
 namespace prismesh {
 
@@ -58,7 +58,7 @@ SaddleSmoothing smooth_saddle_blends(Context& ctx, int rings, int iterations, do
     }
     for (const auto& [c, n] : next) {
       const auto& fn = faces[c];
-      if (visibility(n, fn) > std::max(margin, std::min(0.5, visibility(d[c], fn)))) {
+      if (better_direction(n, d[c], fn, margin)) {
         out.moves += n != d[c];
         d[c] = n;
       }

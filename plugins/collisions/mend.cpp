@@ -1,0 +1,115 @@
+// prismesh — the mending rounds.
+#include "plugins/collisions/mend.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+
+#include "core/errors.h"
+#include "core/face_index.h"
+#include "plugins/smooth_normals/laplacian.h"
+
+namespace prismesh {
+namespace {
+
+Vec3 wall_normal(const SurfaceMesh& m, int v) {
+  Vec3 n = Vec3::Zero();
+  for (auto f : m.vf_range(m.vertex_handle(v))) n += face_normal(m, f);
+  return n.normalized();
+}
+
+// The sides of x are within `rings` rings of each other and face the same way.
+bool contiguous(const SurfaceMesh& m, const Fault& x, int rings, std::vector<int>& stamp, int& id) {
+  if (x.b.empty()) return true;
+  for (int a : x.a) {
+    std::vector<int> ring = {a};
+    stamp[a] = ++id;
+    grow_rings(m, ring, rings, [&](int u) {
+      if (stamp[u] == id) return false;
+      stamp[u] = id;
+      return true;
+    });
+    const Vec3 na = wall_normal(m, a);
+    for (int b : x.b)
+      if (stamp[b] == id && na.dot(wall_normal(m, b)) > 0) return true;
+  }
+  return false;
+}
+
+std::string where(const Context& ctx, const Faults& f) {
+  const std::vector<Fault>& l =
+      !f.crossings.empty() ? f.crossings : (!f.folds.empty() ? f.folds : f.invalid);
+  const int v = l.front().a.front();
+  std::ostringstream o;
+  o << "near node " << v << " at " << to_string(point(ctx.surface, ctx.surface.vertex_handle(v)))
+    << ": layers still collide (" << f.crossings.size() << " crossing curves, " << f.folds.size()
+    << " envelope folds, " << f.invalid.size() << " invalid cells";
+  if (l.front().cell >= 0) {
+    const auto [t, c] = cell_of(ctx.mesh, l.front().cell);
+    const CellInfo& i = ctx.mesh.info[static_cast<int>(t)][c];
+    o << "; first: " << name(i.kind) << " " << name(t) << " in layer " << i.layer;
+    if (i.node_class >= 0) o << " of a " << name(static_cast<NodeClass>(i.node_class));
+  }
+  o << ")";
+  return o.str();
+}
+
+}  // namespace
+
+MendResult mend_layers(Context& ctx, const MendOptions& o, const std::function<Faults()>& find) {
+  const SurfaceMesh& m = ctx.surface;
+  const int nodes = static_cast<int>(m.n_vertices());
+  const Reduction& r = o.reduction;
+  std::vector<double> s = node_scales(ctx);
+  std::vector<int> tries(nodes, 0), stamp(nodes, 0);
+  int stamp_id = 0;
+  const std::vector<char> single = single_curve_nodes(ctx);
+  MendResult out;
+  for (;; ++out.rounds) {
+    const Faults f = find();
+    if (out.rounds == 0)
+      out.crossings = static_cast<long>(f.crossings.size()),
+      out.folds = static_cast<long>(f.folds.size()),
+      out.invalid = static_cast<long>(f.invalid.size());
+    if (f.empty()) break;
+    if (out.rounds == r.rounds)
+      throw GeometryError(where(ctx, f) + " after " + std::to_string(r.rounds) + " rounds");
+    std::vector<char> smooth(nodes, 0), reduce(nodes, 0);
+    for (const auto* list : {&f.crossings, &f.folds, &f.invalid})
+      for (const Fault& x : *list) {
+        // Smoothing can only unfold a front whose directions may all move.
+        bool movable = true;
+        for (const auto* side : {&x.a, &x.b})
+          for (int v : *side) movable &= single[v] && tries[v] < o.smooth_tries;
+        if (movable && contiguous(m, x, o.contiguous_rings, stamp, stamp_id)) {
+          for (const auto* side : {&x.a, &x.b})
+            for (int v : *side) smooth[v] = 1;
+          continue;
+        }
+        for (int v : x.a) reduce[v] = 1;
+        if (list != &f.crossings)
+          for (int v : x.b) reduce[v] = 1;
+      }
+    std::vector<VH> seeds;
+    bool reduced = false;
+    for (int v = 0; v < nodes; ++v) {
+      if (smooth[v]) seeds.push_back(m.vertex_handle(v)), ++tries[v];
+      if (reduce[v] && (reduced = true, s[v] *= r.factor) < r.min_scale) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, " even at %g of the layer height", r.min_scale);
+        throw GeometryError(where(ctx, f) + buf);
+      }
+    }
+    if (!seeds.empty())
+      out.moves +=
+          smooth_directions(ctx, with_rings(m, single, seeds, o.rings), o.iterations, o.visibility);
+    if (reduced) apply_scales(ctx, s, r.grade);
+    rebuild_layers(ctx);
+  }
+  for (int t : tries) out.nodes_smoothed += t > 0;
+  for (double x : node_scales(ctx))
+    out.min_scale = std::min(out.min_scale, x), out.nodes_reduced += x < 1;
+  return out;
+}
+
+}  // namespace prismesh
