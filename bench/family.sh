@@ -2,12 +2,17 @@
 # Bench (not in the test suite): the paper's hemisphere-cylinder convergence family (Sec. III,
 # Tables 2-3). Mesh i scales the surface spacing and first height by 2^(-i/3) and the layer
 # count by 2^(i/3), total height fixed; diameter 1, cylinder 10, farfield 50 chords. Prints our
-# counts and seconds beside the paper's, peak memory, per-stage times and TetGen's own time.
+# counts and seconds beside the paper's, peak memory, per-stage times, and TetGen alone: the
+# run calls TetGen a second time on the same input with nothing beside it (tetgen_fill.time_alone;
+# that second call is taken off the run's wall time). FILL_SCALE=s passes
+# tetgen_fill.size_scale=s (smaller: a finer inviscid fill, e.g. 0.6 for the paper's tet counts).
 # usage: bench/family.sh [members="0 1 2"]
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 bin=$top/build/bin/prismesh
 members=${1:-"0 1 2"}
+fill=()
+[ -n "${FILL_SCALE:-}" ] && fill=(--set tetgen_fill.size_scale="$FILL_SCALE")
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 for i in $members; do
@@ -19,8 +24,10 @@ for i in $members; do
   /usr/bin/time -v "$bin" run "$top/pipelines/default.yaml" --input "$work/hc$i.stl" \
     --output "$work/hc$i.lb8.ugrid" --report "$work/hc$i.json" \
     --set read_surface.chord=1 --set farfield.D=50 --set layers.N="$n" --set layers.H=0.05 \
-    --set layers.h1="$(python3 -c "print(2e-5 * $s)")" >/dev/null 2>"$work/hc$i.log"
+    --set layers.h1="$(python3 -c "print(2e-5 * $s)")" --set tetgen_fill.time_alone=true \
+    "${fill[@]}" >/dev/null 2>"$work/hc$i.log"
   grep "Maximum resident" "$work/hc$i.log" | awk '{print $6}' > "$work/hc$i.rss"
+  grep "Elapsed (wall clock)" "$work/hc$i.log" | awk '{print $NF}' > "$work/hc$i.wall"
 done
 python3 - "$work" "$members" <<'PY'
 import json, sys
@@ -34,18 +41,23 @@ for m in members:
     r = json.load(open(f"{work}/hc{m}.json"))
     c = r["counts"]
     rss = int(open(f"{work}/hc{m}.rss").read()) / 1024
+    clock = [float(x) for x in open(f"{work}/hc{m}.wall").read().strip().split(":")]
+    alone = r["fill"]["tetgen_alone_s"]  # TetGen alone on the same input, in this run
+    wall = clock[-1] + 60 * clock[-2] + (3600 * clock[-3] if len(clock) > 2 else 0) - alone
     ours = (r["surface"]["vertices"], c["vertices"], c["elements"], c["prisms"], c["hexes"],
-            c["pyramids"], c["layer_tets"], c["inviscid_tets"], r["timings_s"]["total"])
+            c["pyramids"], c["layer_tets"], c["inviscid_tets"], wall)
     print(f"{m + ' ours':6s}" + "".join(f"{v:15.2f}" if isinstance(v, float) else f"{v:15d}" for v in ours)
           + f"{rss:10.0f}{rss * 1048576 / c['elements']:8.0f}")
     print(f"{m + ' pap':6s}" + "".join(f"{v:15.2f}" if isinstance(v, float) else f"{v:15d}" for v in paper[int(m)]))
     t = r["timings_s"]
-    tetgen = r["fill"]["tetgen_s"]  # TetGen's own call, in this run
-    layer = t["total"] - tetgen
+    tetgen = r["fill"]["tetgen_s"]  # TetGen's call within the run (the layer check beside it)
+    layer = wall - tetgen
     peak = r["peak_rss_mb"]
     first = next(k for k, v in peak.items() if v == max(peak.values()))
-    print(f"       per stage: " + " ".join(f"{k} {v:.2f}" for k, v in t.items() if k != "total"))
-    print(f"       TetGen alone {tetgen:.2f} s; whole run / TetGen {t['total'] / tetgen:.2f}; "
-          f"everything but TetGen {layer:.2f} s = {(c['elements'] - c['inviscid_tets']) / layer / 1e6:.2f} M layer elements/s; "
-          f"{t['total'] / c['elements'] * 1e6:.2f} us per element; peak reached in {first}")
+    print(f"       per stage: " + " ".join(f"{k} {v:.2f}" for k, v in t.items() if k != "total")
+          + f"; check after TetGen {r['check']['seconds']:.2f}")
+    print(f"       TetGen alone {alone:.2f} s, in the run {tetgen:.2f} s; whole run (wall) / "
+          f"TetGen alone {wall / alone:.2f}; everything but TetGen {layer:.2f} s = "
+          f"{(c['elements'] - c['inviscid_tets']) / layer / 1e6:.2f} M layer elements/s; "
+          f"{wall / c['elements'] * 1e6:.2f} us per element; peak reached in {first}")
 PY

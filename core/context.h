@@ -12,6 +12,7 @@
 #include "core/blend_template.h"
 #include "core/growth.h"
 #include "core/json.h"
+#include "core/mesh_check.h"
 #include "core/surface_mesh.h"
 #include "core/volume_mesh.h"
 
@@ -40,6 +41,9 @@ struct Context {
   std::vector<std::array<int, 3>> farfield;  // wound into the domain
   std::vector<double> target_size;           // per mesh point; set on envelope and farfield
   int farfield_tag = 0;
+  // tetgen_fill: the cells before TetGen's, checked on another core while TetGen ran; write
+  // finishes the check (check_rest)
+  CheckPart checked;
 
   Json report = Json::object();
   std::ostream* log = &std::cerr;

@@ -22,7 +22,11 @@ std::array<int, 4> face_key(const std::array<int, 4>& c) {
   return k;
 }
 
-FaceIndex::FaceIndex(const VolumeMesh& m, bool listed, const std::vector<char>* only) : m_(m) {
+FaceIndex::FaceIndex(const VolumeMesh& m, bool listed, const std::vector<char>* only)
+    : FaceIndex(m, FaceSelection{listed, only}) {}
+
+FaceIndex::FaceIndex(const VolumeMesh& m, const FaceSelection& sel) : m_(m) {
+  const std::vector<char>* only = sel.only;
   first_[0] = 0;
   for (int t = 0; t < cell_type_count; ++t)
     first_[t + 1] = first_[t] + static_cast<long>(m.count(static_cast<CellType>(t)));
@@ -37,7 +41,8 @@ FaceIndex::FaceIndex(const VolumeMesh& m, bool listed, const std::vector<char>* 
     for (int t = 0; t < cell_type_count; ++t) {
       const CellType ct = static_cast<CellType>(t);
       const auto& fs = faces(ct);
-      for (long g = std::max(g0, first_[t]); g < std::min(g1, first_[t + 1]); ++g) {
+      const long from = first_[t] + static_cast<long>(sel.from[t]);
+      for (long g = std::max(g0, from); g < std::min(g1, first_[t + 1]); ++g) {
         const int* v = m.cell(ct, static_cast<size_t>(g - first_[t]));
         for (size_t f = 0; f < fs.size(); ++f) {
           const auto& F = fs[f];
@@ -47,11 +52,19 @@ FaceIndex::FaceIndex(const VolumeMesh& m, bool listed, const std::vector<char>* 
       }
     }
   };
+  // The listed faces, then the extra ones.
   auto listed_faces = [&](auto fn) {
-    if (!listed) return;
-    std::int32_t b = 0;
-    for (const auto& t : m.tris) fn(std::array<int, 4>{t[0], t[1], t[2], -1}, Ref{-(++b), 0});
-    for (const auto& q : m.quads) fn(q, Ref{-(++b), 0});
+    if (sel.listed) {
+      const size_t nt = m.tris.size();
+      for (size_t i = sel.from_tri; i < nt; ++i) {
+        const auto& t = m.tris[i];
+        fn(std::array<int, 4>{t[0], t[1], t[2], -1}, Ref{-static_cast<std::int32_t>(i + 1), 0});
+      }
+      for (size_t i = sel.from_quad; i < m.quads.size(); ++i)
+        fn(m.quads[i], Ref{-static_cast<std::int32_t>(nt + i + 1), 0});
+    }
+    if (sel.extra)
+      for (const Ref& r : *sel.extra) fn(rec(r).cycle, r);
   };
   // A counting sort on threads: the order within a bucket is settled when it is expanded.
   constexpr size_t chunk = 1 << 16;
@@ -78,19 +91,28 @@ FaceIndex::FaceIndex(const VolumeMesh& m, bool listed, const std::vector<char>* 
   listed_faces(placed);
 }
 
+std::vector<size_t> FaceIndex::bucket_ranges(size_t faces) const {
+  std::vector<size_t> r = {0};
+  const size_t n = buckets();
+  for (size_t b = 0; b < n; ++b)
+    if (static_cast<size_t>(start_[b + 1] - start_[r.back()]) >= faces) r.push_back(b + 1);
+  if (r.back() != n) r.push_back(n);
+  return r;
+}
+
 FaceRec FaceIndex::rec(const Ref& r) const {
   if (r.id < 0) {
     const size_t i = static_cast<size_t>(-r.id - 1);
     if (i < m_.tris.size()) {
       const auto& t = m_.tris[i];
-      return {{t[0], t[1], t[2], -1}, r.id};
+      return {{t[0], t[1], t[2], -1}, r.id, 0};
     }
-    return {m_.quads[i - m_.tris.size()], r.id};
+    return {m_.quads[i - m_.tris.size()], r.id, 0};
   }
   const auto [ct, i] = cell_of(m_, r.id);
   const int* v = m_.cell(ct, i);
   const auto& F = faces(ct)[r.face];
-  return {{v[F[0]], v[F[1]], v[F[2]], F[3] < 0 ? -1 : v[F[3]]}, r.id};
+  return {{v[F[0]], v[F[1]], v[F[2]], F[3] < 0 ? -1 : v[F[3]]}, r.id, r.face};
 }
 
 void FaceIndex::expand(size_t b, Scratch& s) const {
@@ -103,13 +125,12 @@ void FaceIndex::expand(size_t b, Scratch& s) const {
   std::iota(s.order.begin(), s.order.end(), 0);
   // Same vertex set together; cells (owner >= 0) first, in index order (then by local face, so
   // the order is total), then listed faces.
-  const Ref* ref = refs_.get() + start_[b];
   std::sort(s.order.begin(), s.order.end(), [&](int x, int y) {
     if (s.raw_keys[x] != s.raw_keys[y]) return s.raw_keys[x] < s.raw_keys[y];
     const long ox = s.raw[x].owner, oy = s.raw[y].owner;
     if ((ox >= 0) != (oy >= 0)) return ox >= 0;
     if (ox != oy) return ox >= 0 ? ox < oy : ox > oy;
-    return ref[x].face < ref[y].face;
+    return s.raw[x].face < s.raw[y].face;
   });
   for (long k = 0; k < n; ++k) s.recs[k] = s.raw[s.order[k]], s.keys[k] = s.raw_keys[s.order[k]];
 }

@@ -16,7 +16,23 @@ struct FaceRec {
   std::array<int, 4> cycle;  // as wound (outward from its cell); cycle[3] = -1 for triangles
   long owner;                // global cell index (tets, pyramids, prisms, hexes in turn), or
                              // -(i + 1) for listed boundary face i (triangles, then quads)
+  int face;                  // local face of the cell (0 for a listed face)
   int size() const { return cycle[3] < 0 ? 3 : 4; }
+};
+
+// One face: of global cell `id` (local face `face`), or of listed boundary face -(id + 1).
+struct FaceRef {
+  std::int32_t id;
+  std::int32_t face;
+};
+
+// Which faces an index holds.
+struct FaceSelection {
+  bool listed = true;                           // the listed boundary faces too
+  const std::vector<char>* only = nullptr;      // just faces whose every vertex v has (*only)[v]
+  std::array<size_t, cell_type_count> from{};   // cells of each type from this index on
+  size_t from_tri = 0, from_quad = 0;           // listed faces from these on
+  const std::vector<FaceRef>* extra = nullptr;  // and these (not among the above)
 };
 
 class FaceIndex {
@@ -25,6 +41,7 @@ class FaceIndex {
   // just the faces whose every vertex v has (*only)[v] set (a face is kept or dropped for all
   // its cells alike, so the groups of kept faces are complete).
   FaceIndex(const VolumeMesh& m, bool listed, const std::vector<char>* only = nullptr);
+  FaceIndex(const VolumeMesh& m, const FaceSelection& s);
   // Calls fn(first, count) for each group of faces with the same vertex set, cells before
   // listed faces and cells in index order, groups in a deterministic order.
   template <class Fn>
@@ -48,12 +65,12 @@ class FaceIndex {
     }
   }
   size_t buckets() const { return start_.size() - 1; }
+  // Bucket ranges [r[k], r[k + 1]) of about `faces` faces each (never splitting a bucket), to
+  // share the groups out evenly however the faces are spread over the vertex ids.
+  std::vector<size_t> bucket_ranges(size_t faces) const;
 
  private:
-  struct Ref {
-    std::int32_t id;    // global cell index, or -(i + 1) for listed face i
-    std::int32_t face;  // local face of the cell
-  };
+  using Ref = FaceRef;
   struct Scratch {
     std::vector<FaceRec> raw, recs;
     std::vector<std::array<int, 4>> raw_keys, keys;

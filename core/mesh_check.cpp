@@ -3,18 +3,22 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
+#include <cstring>
 #include <sstream>
 
-#include "core/face_index.h"
 #include "core/parallel.h"
 
 namespace prismesh {
 namespace {
 
+constexpr size_t chunk = 1 << 16;
+
+std::string cell_name(CellType t, size_t i) {
+  return std::string(name(t)) + " " + std::to_string(i);
+}
 std::string cell_name(const VolumeMesh& m, long g) {
   const auto [t, i] = cell_of(m, g);
-  return std::string(name(t)) + " " + std::to_string(i);
+  return cell_name(t, i);
 }
 
 std::string face_name(const std::array<int, 4>& c) {
@@ -25,101 +29,158 @@ std::string face_name(const std::array<int, 4>& c) {
   return s.str();
 }
 
-}  // namespace
-
-CheckResult check_mesh(const VolumeMesh& m, const CheckOptions& opt) {
-  CheckResult r;
-  const auto& p = m.points;
-  const long np = static_cast<long>(p.size());
-  if (m.cell_count() == 0) r.fail("mesh has no cells");
-
-  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
-  for (const auto& x : p) {
-    if (!finite(x)) {
-      r.fail("non-finite point coordinate");
-      return r;
-    }
-    lo = lo.cwiseMin(x);
-    hi = hi.cwiseMax(x);
+// FNV-1a over 8-byte words of the first n elements of v.
+template <class T>
+void hash_into(std::uint64_t& h, const std::vector<T>& v, size_t n) {
+  const auto* b = reinterpret_cast<const unsigned char*>(v.data());
+  const size_t bytes = n * sizeof(T);
+  size_t k = 0;
+  for (; k + 8 <= bytes; k += 8) {
+    std::uint64_t w;
+    std::memcpy(&w, b + k, 8);
+    h = (h ^ w) * 0x100000001b3ull;
   }
-  const Vec3 ref = p.empty() ? Vec3::Zero() : Vec3(0.5 * (lo + hi));
+  for (; k < bytes; ++k) h = (h ^ b[k]) * 0x100000001b3ull;
+}
 
-  // 1. Corner Jacobians; cell volumes by the divergence theorem. In fixed chunks of the global
-  // cell order (threads), combined in order: the same sums and messages for any thread count.
-  constexpr size_t chunk = 1 << 16;
-  const size_t total = m.cell_count();
+// The earlier part of m as the part saw it: points, cells and listed faces.
+std::uint64_t fingerprint(const VolumeMesh& m, const CheckPart& part) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  hash_into(h, m.points, part.points);
+  hash_into(h, m.tets, part.cells[0]);
+  hash_into(h, m.pyramids, part.cells[1]);
+  hash_into(h, m.prisms, part.cells[2]);
+  hash_into(h, m.hexes, part.cells[3]);
+  hash_into(h, m.tris, part.tris);
+  hash_into(h, m.quads, part.quads);
+  return h;
+}
+
+bool grew_from(const VolumeMesh& m, const CheckPart& part) {
+  for (int t = 0; t < cell_type_count; ++t)
+    if (m.count(static_cast<CellType>(t)) < part.cells[t]) return false;
+  return m.tris.size() >= part.tris && m.quads.size() >= part.quads &&
+         m.points.size() >= part.points && fingerprint(m, part) == part.fingerprint;
+}
+
+// 1. Corner Jacobians and divergence-theorem volumes of the cells from `from` on. With
+// `earlier`, their points of the earlier part must be open. In fixed chunks (threads),
+// combined in order: the same sums and messages for any thread count.
+void judge_cells(const VolumeMesh& m, const std::array<size_t, cell_type_count>& from,
+                 const Vec3& ref, const CheckPart* earlier, CheckResult& r) {
+  struct Run {
+    CellType t;
+    size_t b, e;
+  };
+  std::vector<Run> runs;
+  for (int t = 0; t < cell_type_count; ++t) {
+    const CellType ct = static_cast<CellType>(t);
+    for (size_t b = from[t]; b < m.count(ct); b += chunk)
+      runs.push_back({ct, b, std::min(m.count(ct), b + chunk)});
+  }
   struct Part {
     double min_sj = 1, volume = 0;
     std::vector<std::string> failures;
+    void fail(const std::string& s) {
+      if (failures.size() < 20) failures.push_back(s);
+    }
   };
-  std::vector<Part> parts(range_count(total, chunk));
-  parallel_ranges(total, chunk, [&](size_t c, size_t begin, size_t end_) {
-    Part& part = parts[c];
-    long g = static_cast<long>(begin);
-    const long end = static_cast<long>(end_);
-    while (g < end) {
-      auto [ct, i] = cell_of(m, g);
-      const int nn = cell_nodes(ct);
-      for (; i < m.count(ct) && g < end; ++i, ++g) {
-        const int* v = m.cell(ct, i);
-        bool bad_index = false;
-        for (int k = 0; k < nn; ++k) bad_index |= v[k] < 0 || v[k] >= np;
-        if (bad_index) {
-          if (part.failures.size() < 20)
-            part.failures.push_back(cell_name(m, g) + " has a vertex index out of range");
-          continue;
-        }
-        const double sj = min_scaled_jacobian(p, ct, v);
-        part.min_sj = std::min(part.min_sj, sj);
-        if (!(min_corner_det(p, ct, v) > 0) && part.failures.size() < 20)
-          part.failures.push_back(cell_name(m, g) + " has a non-positive corner volume (scaled " +
-                                  "Jacobian " + std::to_string(sj) + ")");
-        part.volume += cell_volume(p, ct, v, ref);
+  const auto& p = m.points;
+  const long np = static_cast<long>(p.size());
+  std::vector<Part> parts(runs.size());
+  parallel_for(runs.size(), [&](size_t k) {
+    const Run& run = runs[k];
+    Part& part = parts[k];
+    const int nn = cell_nodes(run.t);
+    for (size_t i = run.b; i < run.e; ++i) {
+      const int* v = m.cell(run.t, i);
+      bool bad_index = false;
+      for (int j = 0; j < nn; ++j) bad_index |= v[j] < 0 || v[j] >= np;
+      if (bad_index) {
+        part.fail(cell_name(run.t, i) + " has a vertex index out of range");
+        continue;
       }
+      if (earlier)
+        for (int j = 0; j < nn; ++j)
+          if (static_cast<size_t>(v[j]) < earlier->points && !earlier->open[v[j]])
+            part.fail(cell_name(run.t, i) + " uses point " + std::to_string(v[j]) +
+                      " of the earlier part where that part is closed");
+      const double sj = min_scaled_jacobian(p, run.t, v);
+      part.min_sj = std::min(part.min_sj, sj);
+      if (!(min_corner_det(p, run.t, v) > 0))
+        part.fail(cell_name(run.t, i) + " has a non-positive corner volume (scaled Jacobian " +
+                  std::to_string(sj) + ")");
+      part.volume += cell_volume(p, run.t, v, ref);
     }
   });
-  double cell_sum = 0;
   for (const Part& part : parts) {
     r.min_scaled_jacobian = std::min(r.min_scaled_jacobian, part.min_sj);
-    cell_sum += part.volume;
+    r.cell_volume += part.volume;
     for (const auto& f : part.failures) r.fail(f);
   }
-  r.cell_volume = cell_sum;
-  if (!r.ok) return r;
+}
 
-  // 2-3. Conformity and boundary: every face is used by one cell and one listed boundary face,
-  // or by two cells wound oppositely.
-  for (const auto& t : m.tris)
-    for (int v : t)
-      if (v < 0 || v >= np) {
-        r.fail("listed boundary triangle has a vertex index out of range");
-        return r;
+// Listed faces from the given ones on: indices in range; with `earlier`, open where they use
+// its points.
+void judge_listed(const VolumeMesh& m, size_t from_tri, size_t from_quad, const CheckPart* earlier,
+                  CheckResult& r) {
+  const size_t np = m.points.size();
+  auto judge = [&](const int* v, int n, const char* what) {
+    for (int k = 0; k < n; ++k) {
+      if (v[k] < 0 || static_cast<size_t>(v[k]) >= np) {
+        r.fail(std::string("listed boundary ") + what + " has a vertex index out of range");
+        return;
       }
-  for (const auto& q : m.quads)
-    for (int v : q)
-      if (v < 0 || v >= np) {
-        r.fail("listed boundary quad has a vertex index out of range");
-        return r;
-      }
-  // Face groups in fixed chunks of buckets (threads), combined in order like the cells.
-  FaceIndex index(m, true);
+      if (earlier && static_cast<size_t>(v[k]) < earlier->points && !earlier->open[v[k]])
+        r.fail(std::string("listed boundary ") + what + " uses point " + std::to_string(v[k]) +
+               " of the earlier part where that part is closed");
+    }
+  };
+  for (size_t i = from_tri; i < m.tris.size(); ++i) judge(m.tris[i].data(), 3, "triangle");
+  for (size_t i = from_quad; i < m.quads.size(); ++i) judge(m.quads[i].data(), 4, "quad");
+}
+
+// 2-3. Conformity and boundary: every face is used by one cell and one listed boundary face,
+// or by two cells wound oppositely. With `hand_on`, the groups whose every point is open are
+// not judged but handed on. Groups in bucket ranges of about equal face counts (threads),
+// combined in order.
+void judge_faces(const VolumeMesh& m, const FaceIndex& index, const Vec3& ref,
+                 const std::vector<char>* hand_on, CheckPart& acc) {
+  const auto& p = m.points;
   struct Faces {
     std::vector<std::array<int, 4>> exposed_quads, exposed_tri_keys;
+    std::vector<FaceRef> handed_on;
     double boundary = 0;
     size_t interior = 0, exposed = 0;
     std::vector<std::string> failures;
     void fail(const std::string& s) {
       if (failures.size() < 20) failures.push_back(s);
     }
+    void expose(const std::array<int, 4>& c) {
+      if (c[3] >= 0)
+        exposed_quads.push_back(c);
+      else
+        exposed_tri_keys.push_back(face_key(c));
+    }
   };
-  std::vector<Faces> face_parts(range_count(index.buckets(), chunk));
-  parallel_ranges(index.buckets(), chunk, [&](size_t c, size_t b0, size_t b1) {
-    Faces& P = face_parts[c];
+  const std::vector<size_t> ranges = index.bucket_ranges(4 * chunk);
+  std::vector<Faces> parts(ranges.size() - 1);
+  parallel_for(parts.size(), [&](size_t c) {
+    Faces& P = parts[c];
     index.for_each_group(
         [&](const FaceRec* f, int count) {
+          const FaceRec& a = f[0];
+          if (hand_on) {
+            bool open = true;
+            for (int k = 0; k < a.size(); ++k) open &= (*hand_on)[a.cycle[k]] != 0;
+            if (open) {
+              for (int k = 0; k < count; ++k)
+                P.handed_on.push_back({static_cast<std::int32_t>(f[k].owner), f[k].face});
+              return;
+            }
+          }
           int cells = 0, listed = 0;
           for (int k = 0; k < count; ++k) (f[k].owner >= 0 ? cells : listed)++;
-          const FaceRec& a = f[0];
           if (cells == 2 && listed == 0) {
             ++P.interior;
             if (!opposite(f[0].cycle, f[1].cycle))
@@ -127,10 +188,7 @@ CheckResult check_mesh(const VolumeMesh& m, const CheckOptions& opt) {
                      cell_name(m, f[1].owner) + " is not wound oppositely (overlap or twist)");
           } else if (cells == 1 && listed == 1) {
             ++P.exposed;
-            if (a.size() == 4)
-              P.exposed_quads.push_back(a.cycle);
-            else
-              P.exposed_tri_keys.push_back(face_key(a.cycle));
+            P.expose(a.cycle);
             const FaceRec& b = f[1];
             if (!opposite(a.cycle, b.cycle))
               P.fail("boundary " + face_name(b.cycle) + " is not wound into the domain");
@@ -138,10 +196,7 @@ CheckResult check_mesh(const VolumeMesh& m, const CheckOptions& opt) {
           } else if (cells == 1 && listed == 0) {
             P.fail("exposed " + face_name(a.cycle) + " of " + cell_name(m, a.owner) +
                    " is not a listed boundary face (boundary not closed)");
-            if (a.size() == 4)
-              P.exposed_quads.push_back(a.cycle);
-            else
-              P.exposed_tri_keys.push_back(face_key(a.cycle));
+            P.expose(a.cycle);
           } else if (cells == 0) {
             P.fail("listed boundary " + face_name(a.cycle) + " belongs to no cell" +
                    (listed > 1 ? " and is listed twice" : ""));
@@ -151,38 +206,133 @@ CheckResult check_mesh(const VolumeMesh& m, const CheckOptions& opt) {
             P.fail(face_name(a.cycle) + " is used by " + std::to_string(cells) + " cells");
           }
         },
-        b0, b1);
+        ranges[c], ranges[c + 1]);
   });
-  std::vector<std::array<int, 4>> exposed_quads, exposed_tri_keys;
-  double boundary_sum = 0;
-  for (const Faces& P : face_parts) {
-    r.interior_faces += P.interior, r.exposed_faces += P.exposed, boundary_sum += P.boundary;
-    exposed_quads.insert(exposed_quads.end(), P.exposed_quads.begin(), P.exposed_quads.end());
-    exposed_tri_keys.insert(exposed_tri_keys.end(), P.exposed_tri_keys.begin(),
-                            P.exposed_tri_keys.end());
+  CheckResult& r = acc.result;
+  for (const Faces& P : parts) {
+    r.interior_faces += P.interior, r.exposed_faces += P.exposed, r.boundary_volume += P.boundary;
+    acc.exposed_quads.insert(acc.exposed_quads.end(), P.exposed_quads.begin(),
+                             P.exposed_quads.end());
+    acc.exposed_tri_keys.insert(acc.exposed_tri_keys.end(), P.exposed_tri_keys.begin(),
+                                P.exposed_tri_keys.end());
+    acc.handed_on.insert(acc.handed_on.end(), P.handed_on.begin(), P.handed_on.end());
     for (const auto& f : P.failures) r.fail(f);
   }
+}
+
+// Points finite; their bounding box.
+bool judge_points(const VolumeMesh& m, size_t from, Vec3& lo, Vec3& hi, CheckResult& r) {
+  for (size_t i = from; i < m.points.size(); ++i) {
+    const Vec3& x = m.points[i];
+    if (!finite(x)) {
+      r.fail("non-finite point coordinate (point " + std::to_string(i) + ")");
+      return false;
+    }
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+  return true;
+}
+
+// The earlier part's handed-on faces in the numbering of the complete mesh.
+std::vector<FaceRef> renumbered(const VolumeMesh& m, const CheckPart& part) {
+  std::array<long, cell_type_count> was{}, now{};
+  for (int t = 1; t < cell_type_count; ++t) {
+    was[t] = was[t - 1] + static_cast<long>(part.cells[t - 1]);
+    now[t] = now[t - 1] + static_cast<long>(m.count(static_cast<CellType>(t - 1)));
+  }
+  std::vector<FaceRef> out;
+  out.reserve(part.handed_on.size());
+  for (FaceRef f : part.handed_on) {
+    if (f.id >= 0) {
+      int t = cell_type_count - 1;
+      while (f.id < was[t]) --t;
+      f.id = static_cast<std::int32_t>(f.id - was[t] + now[t]);
+    } else if (static_cast<size_t>(-f.id - 1) >= part.tris) {
+      f.id = -static_cast<std::int32_t>(m.tris.size() + (-f.id - 1 - part.tris) + 1);
+    }
+    out.push_back(f);
+  }
+  return out;
+}
+
+}  // namespace
+
+CheckPart check_first(const VolumeMesh& m, std::vector<char> open) {
+  CheckPart part;
+  part.started = true;
+  for (int t = 0; t < cell_type_count; ++t) part.cells[t] = m.count(static_cast<CellType>(t));
+  part.tris = m.tris.size(), part.quads = m.quads.size(), part.points = m.points.size();
+  // Points no cell or listed face uses yet are open too: nothing of the part surrounds them.
+  open.resize(part.points, 0);
+  std::vector<char> used(part.points, 0);
+  auto use = [&](const int* v, int n) {
+    for (int k = 0; k < n; ++k)
+      if (v[k] >= 0 && static_cast<size_t>(v[k]) < part.points) used[v[k]] = 1;
+  };
+  for (int t = 0; t < cell_type_count; ++t) {
+    const CellType ct = static_cast<CellType>(t);
+    for (size_t i = 0; i < m.count(ct); ++i) use(m.cell(ct, i), cell_nodes(ct));
+  }
+  for (const auto& t : m.tris) use(t.data(), 3);
+  for (const auto& q : m.quads) use(q.data(), 4);
+  for (size_t v = 0; v < part.points; ++v) open[v] |= !used[v];
+  part.open = std::move(open);
+  CheckResult& r = part.result;
+  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+  if (!judge_points(m, 0, lo, hi, r)) return part;
+  part.ref = m.points.empty() ? Vec3::Zero() : Vec3(0.5 * (lo + hi));
+  part.fingerprint = fingerprint(m, part);
+  judge_cells(m, {}, part.ref, nullptr, r);
+  if (!r.ok) return part;
+  judge_listed(m, 0, 0, nullptr, r);
+  if (!r.ok) return part;
+  judge_faces(m, FaceIndex(m, true), part.ref, &part.open, part);
+  return part;
+}
+
+CheckResult check_rest(const VolumeMesh& m, CheckPart part, const CheckOptions& opt) {
+  if (part.started && !grew_from(m, part)) part = CheckPart{};
+  if (part.started && !part.result.ok) return part.result;
+  const CheckPart* earlier = part.started ? &part : nullptr;
+  CheckResult& r = part.result;
+  if (m.cell_count() == 0) r.fail("mesh has no cells");
+  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+  if (!judge_points(m, 0, lo, hi, r)) return r;
+  const Vec3 ref = earlier ? part.ref : m.points.empty() ? Vec3::Zero() : Vec3(0.5 * (lo + hi));
+
+  judge_cells(m, part.cells, ref, earlier, r);
+  if (!r.ok) return r;
+  judge_listed(m, part.tris, part.quads, earlier, r);
+  if (!r.ok) return r;
+  const std::vector<FaceRef> handed_on = renumbered(m, part);
+  FaceSelection sel;
+  sel.from = part.cells, sel.from_tri = part.tris, sel.from_quad = part.quads;
+  sel.extra = &handed_on;
+  judge_faces(m, FaceIndex(m, sel), ref, nullptr, part);
+
   // An exposed quad against two exposed triangles is the non-conformal interface of Fig. 3.
-  std::sort(exposed_tri_keys.begin(), exposed_tri_keys.end());
-  for (const auto& q : exposed_quads) {
+  auto& tri_keys = part.exposed_tri_keys;
+  std::sort(tri_keys.begin(), tri_keys.end());
+  for (const auto& q : part.exposed_quads) {
     for (int s = 0; s < 2; ++s) {
       auto t1 = face_key({q[s], q[s + 1], q[(s + 2) % 4], -1});
       auto t2 = face_key({q[s], q[(s + 2) % 4], q[(s + 3) % 4], -1});
-      if (std::binary_search(exposed_tri_keys.begin(), exposed_tri_keys.end(), t1) &&
-          std::binary_search(exposed_tri_keys.begin(), exposed_tri_keys.end(), t2))
+      if (std::binary_search(tri_keys.begin(), tri_keys.end(), t1) &&
+          std::binary_search(tri_keys.begin(), tri_keys.end(), t2))
         r.fail("quad " + face_name(q) + " faces two triangles (non-conformal interface)");
     }
   }
-  r.boundary_volume = boundary_sum;
 
   // 4. Volume balance.
-  double scale = std::max(std::abs(cell_sum), std::abs(boundary_sum));
-  if (!(std::abs(cell_sum - boundary_sum) <= opt.volume_tolerance * scale))
-    r.fail("cell volumes sum to " + std::to_string(cell_sum) + " but the boundary encloses " +
-           std::to_string(boundary_sum));
+  double scale = std::max(std::abs(r.cell_volume), std::abs(r.boundary_volume));
+  if (!(std::abs(r.cell_volume - r.boundary_volume) <= opt.volume_tolerance * scale))
+    r.fail("cell volumes sum to " + std::to_string(r.cell_volume) + " but the boundary encloses " +
+           std::to_string(r.boundary_volume));
 
   // 5. Wall faces equal the input triangles (after welding within the tolerance).
   if (opt.surface) {
+    const auto& p = m.points;
     double tol = opt.surface_tolerance * (hi - lo).norm();
     auto q = [&](const Vec3& x) {
       return std::array<long long, 3>{std::llround(x.x() / tol), std::llround(x.y() / tol),
@@ -217,6 +367,10 @@ CheckResult check_mesh(const VolumeMesh& m, const CheckOptions& opt) {
     }
   }
   return r;
+}
+
+CheckResult check_mesh(const VolumeMesh& m, const CheckOptions& opt) {
+  return check_rest(m, CheckPart{}, opt);
 }
 
 }  // namespace prismesh

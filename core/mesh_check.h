@@ -2,9 +2,11 @@
 // corner Jacobians of every element, face conformity, closed boundary = listed boundary faces,
 // cell volumes = enclosed volume, and optionally wall faces = input surface triangles.
 #pragma once
+#include <cstdint>
 #include <string>
 #include <vector>
 
+#include "core/face_index.h"
 #include "core/volume_mesh.h"
 
 namespace prismesh {
@@ -30,5 +32,26 @@ struct CheckResult {
 };
 
 CheckResult check_mesh(const VolumeMesh& m, const CheckOptions& opt = {});
+
+// The same check in two parts, for a mesh that is finished in a second step which only appends
+// (TetGen's cells and points after the layers): check_first judges the cells and listed faces
+// present now, but hands on the faces whose every point is `open` (where later cells may
+// attach; points nothing uses yet are open too); check_rest judges the rest once the mesh is
+// complete. Later cells and faces may use earlier points only where open; if the earlier part
+// changed meanwhile (its fingerprint), check_rest checks the whole mesh instead. Same verdicts as
+// check_mesh.
+struct CheckPart {
+  bool started = false;
+  std::array<size_t, cell_type_count> cells{};  // cells of each type judged
+  size_t tris = 0, quads = 0, points = 0;
+  std::vector<char> open;
+  Vec3 ref = Vec3::Zero();  // volume reference point
+  std::uint64_t fingerprint = 0;
+  std::vector<FaceRef> handed_on;  // in the part's numbering
+  CheckResult result;              // sums and failures so far
+  std::vector<std::array<int, 4>> exposed_quads, exposed_tri_keys;
+};
+CheckPart check_first(const VolumeMesh& m, std::vector<char> open);
+CheckResult check_rest(const VolumeMesh& m, CheckPart part, const CheckOptions& opt = {});
 
 }  // namespace prismesh

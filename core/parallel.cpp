@@ -10,8 +10,15 @@
 #include <vector>
 
 namespace prismesh {
+namespace {
+thread_local bool serial = false;
+}  // namespace
+
+SerialScope::SerialScope() : saved_(serial) { serial = true; }
+SerialScope::~SerialScope() { serial = saved_; }
 
 int thread_count() {
+  if (serial) return 1;
   if (const char* s = std::getenv("PRISMESH_THREADS")) {
     const int n = std::atoi(s);
     if (n >= 1) return n;

@@ -7,8 +7,21 @@
 
 namespace prismesh {
 
-// Threads used: PRISMESH_THREADS if set (>= 1), else the hardware's count.
+// Threads used: PRISMESH_THREADS if set (>= 1), else the hardware's count; 1 within a
+// SerialScope.
 int thread_count();
+// While one exists, the parallel loops started on its thread run on that thread alone (for work
+// done beside a single-threaded call that keeps the other cores busy).
+class SerialScope {
+ public:
+  SerialScope();
+  ~SerialScope();
+  SerialScope(const SerialScope&) = delete;
+  SerialScope& operator=(const SerialScope&) = delete;
+
+ private:
+  bool saved_;
+};
 // Runs fn(i) for every i in [0, n), on up to thread_count() threads; each call must write only
 // its own results. The first exception thrown is rethrown once all threads have stopped.
 void parallel_for(size_t n, const std::function<void(size_t)>& fn);

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include "core/errors.h"
@@ -33,26 +34,27 @@ std::string mapbc_path(const std::string& path) {
 // Buffered binary writer with optional byte swapping.
 class BinOut {
  public:
-  BinOut(std::ofstream& os, bool big) : os_(os), swap_(big) { buf_.reserve(1 << 20); }
+  BinOut(std::ofstream& os, bool big) : os_(os), swap_(big), buf_(new unsigned char[size]) {}
   ~BinOut() { flush(); }
   template <class T>
   void put(T v) {
-    unsigned char b[sizeof(T)];
+    if (n_ + sizeof(T) > size) flush();
+    unsigned char* b = buf_.get() + n_;
     std::memcpy(b, &v, sizeof(T));
     if (swap_) std::reverse(b, b + sizeof(T));
-    buf_.insert(buf_.end(), b, b + sizeof(T));
-    if (buf_.size() >= (1 << 20)) flush();
+    n_ += sizeof(T);
   }
   void flush() {
-    os_.write(reinterpret_cast<const char*>(buf_.data()),
-              static_cast<std::streamsize>(buf_.size()));
-    buf_.clear();
+    os_.write(reinterpret_cast<const char*>(buf_.get()), static_cast<std::streamsize>(n_));
+    n_ = 0;
   }
 
  private:
+  static constexpr size_t size = 1 << 20;
   std::ofstream& os_;
   bool swap_;
-  std::vector<unsigned char> buf_;
+  std::unique_ptr<unsigned char[]> buf_;
+  size_t n_ = 0;
 };
 
 void write_mapbc(const VolumeMesh& m, const std::string& path) {

@@ -6,9 +6,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <future>
 #include <sstream>
 
 #include "core/errors.h"
+#include "core/mesh_check.h"
+#include "core/parallel.h"
 #include "core/stage.h"
 #include "plugins/tetgen_fill/tetgen_call.h"
 
@@ -42,6 +45,9 @@ class TetgenFill : public Stage {
                       Range{0, 30, false, false});
     size_scale_ = p.number("size_scale", 1.0, "multiplies the target lengths at the envelope",
                            Range::positive());
+    time_alone_ = p.flag("time_alone", false,
+                         "benchmarks: run TetGen once more on the same input with nothing "
+                         "beside it, reported as fill.tetgen_alone_s");
   }
   std::vector<std::string> needs() const override { return {"envelope", "farfield"}; }
   std::vector<std::string> provides() const override { return {"volume"}; }
@@ -81,30 +87,62 @@ class TetgenFill : public Stage {
     in.switches = sw;
     ctx.out() << "      TetGen -" << sw << " on " << in.points.size() << " points, "
               << in.triangles.size() << " boundary triangles\n";
+    // The cells so far are final and TetGen runs on one core: check them on another meanwhile
+    // (write finishes the check). TetGen attaches only at its input points.
+    std::vector<char> open(M.points.size(), 0);
+    for (int v : global) open[v] = 1;
+    auto checking = std::async(std::launch::async, [&M, open = std::move(open)]() mutable {
+      SerialScope serial;
+      return check_first(M, std::move(open));
+    });
     const auto t0 = std::chrono::steady_clock::now();
     TetgenOutput out = run_tetgen(in);
     const double tetgen_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ctx.checked = checking.get();
+    const double waited_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - tetgen_s;
+    if (time_alone_) {
+      const auto t1 = std::chrono::steady_clock::now();
+      run_tetgen(in);
+      ctx.report["fill"]["tetgen_alone_s"] =
+          Json(std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
+    }
 
     for (const auto& p : out.new_points) {
       global.push_back(static_cast<int>(M.points.size()));
       M.points.push_back(p);
     }
+    // Tets in TetGen's order, in fixed chunks (threads), the smallest dihedral angle combined
+    // in order.
+    const size_t first = M.tets.size(), n = out.tets.size();
+    M.tets.resize(first + n);
+    M.info[static_cast<int>(CellType::tet)].resize(first + n, CellInfo{0, CellKind::inviscid, -1});
+    constexpr size_t chunk = 1 << 15;
+    struct Quality {
+      double worst = 180;
+      long below = 0;
+    };
+    std::vector<Quality> parts(range_count(n, chunk));
+    parallel_ranges(n, chunk, [&](size_t k, size_t b, size_t e) {
+      for (size_t i = b; i < e; ++i) {
+        const auto& t = out.tets[i];
+        std::array<int, 4> g = {global[t[0]], global[t[1]], global[t[2]], global[t[3]]};
+        const auto& P = M.points;
+        if (orient3d(P[g[0]], P[g[1]], P[g[2]], P[g[3]]) < 0) std::swap(g[2], g[3]);
+        M.tets[first + i] = g;
+        const double d = min_dihedral(P[g[0]], P[g[1]], P[g[2]], P[g[3]]);
+        parts[k].worst = std::min(parts[k].worst, d);
+        parts[k].below += d < angle_;
+      }
+    });
     double worst = 180;
     long below = 0;
-    M.tets.reserve(M.tets.size() + out.tets.size());
-    for (auto t : out.tets) {
-      std::array<int, 4> g = {global[t[0]], global[t[1]], global[t[2]], global[t[3]]};
-      if (orient3d(M.points[g[0]], M.points[g[1]], M.points[g[2]], M.points[g[3]]) < 0)
-        std::swap(g[2], g[3]);
-      M.add(CellType::tet, g.data(), CellInfo{0, CellKind::inviscid, -1});
-      double d = min_dihedral(M.points[g[0]], M.points[g[1]], M.points[g[2]], M.points[g[3]]);
-      worst = std::min(worst, d);
-      below += d < angle_;
-    }
+    for (const Quality& q : parts) worst = std::min(worst, q.worst), below += q.below;
     Json& r = ctx.report["fill"];
     r["switches"] = std::string(sw);
-    r["tetgen_s"] = Json(tetgen_s);  // TetGen's own call, without our conversions
+    r["tetgen_s"] = Json(tetgen_s);      // TetGen's own call, without our conversions
+    r["check_wait_s"] = Json(waited_s);  // for the check of the layer cells, after TetGen
     r["inviscid_tets"] = Json(static_cast<long>(out.tets.size()));
     r["steiner_points"] = Json(static_cast<long>(out.new_points.size()));
     r["min_dihedral_deg"] = Json(worst);
@@ -118,6 +156,7 @@ class TetgenFill : public Stage {
 
  private:
   double ratio_, angle_, size_scale_;
+  bool time_alone_;
 };
 
 }  // namespace

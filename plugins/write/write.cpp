@@ -40,7 +40,8 @@ class Write : public Stage {
     CheckOptions opt;
     opt.surface = &wall;
     const auto t0 = std::chrono::steady_clock::now();
-    CheckResult r = check_mesh(ctx.mesh, opt);
+    CheckResult r = check_rest(ctx.mesh, std::move(ctx.checked), opt);
+    ctx.checked = CheckPart{};
     const double check_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     Json& j = ctx.report["check"];

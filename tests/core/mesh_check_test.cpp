@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "tests/fixtures/volume_fixture.h"
 
 namespace prismesh {
@@ -80,6 +82,115 @@ TEST(MeshCheck, SurfaceComparison) {
   EXPECT_TRUE(has(r, "wall has a quad face"));
   wall.pop_back();
   EXPECT_TRUE(has(check_mesh(m, opt), "wall faces differ from the input surface"));
+}
+
+}  // namespace prismesh
+
+namespace prismesh {
+namespace {
+
+// The two-prism cube in two steps: prism 0 with its own boundary faces first, then prism 1 and
+// the rest appended (as TetGen's cells are after the layers').
+struct TwoSteps {
+  VolumeMesh whole = testing::two_prism_cube(), first;
+  explicit TwoSteps() {
+    first = whole;
+    first.prisms.resize(1);
+    first.info[static_cast<int>(CellType::prism)].resize(1);
+    first.tris.clear(), first.tri_tags.clear(), first.quads.clear(), first.quad_tags.clear();
+    for (int pass = 0; pass < 2; ++pass)
+      for (size_t i = 0; i < whole.tris.size(); ++i)
+        if (in_first(whole.tris[i].data(), 3) == (pass == 0)) later_tris.push_back(i);
+    for (int pass = 0; pass < 2; ++pass)
+      for (size_t i = 0; i < whole.quads.size(); ++i)
+        if (in_first(whole.quads[i].data(), 4) == (pass == 0)) later_quads.push_back(i);
+    for (size_t i : later_tris)
+      if (in_first(whole.tris[i].data(), 3))
+        first.tris.push_back(whole.tris[i]), first.tri_tags.push_back(whole.tri_tags[i]);
+    for (size_t i : later_quads)
+      if (in_first(whole.quads[i].data(), 4))
+        first.quads.push_back(whole.quads[i]), first.quad_tags.push_back(whole.quad_tags[i]);
+  }
+  // Appends what the second step adds: prism 1 and the faces not of prism 0.
+  void grow(VolumeMesh& m) const {
+    m.add(CellType::prism, whole.prisms[1].data(), {});
+    for (size_t i : later_tris)
+      if (!in_first(whole.tris[i].data(), 3))
+        m.tris.push_back(whole.tris[i]), m.tri_tags.push_back(whole.tri_tags[i]);
+    for (size_t i : later_quads)
+      if (!in_first(whole.quads[i].data(), 4))
+        m.quads.push_back(whole.quads[i]), m.quad_tags.push_back(whole.quad_tags[i]);
+  }
+  bool in_first(const int* v, int n) const {
+    for (int k = 0; k < n; ++k)
+      if (std::find(whole.prisms[0].begin(), whole.prisms[0].end(), v[k]) == whole.prisms[0].end())
+        return false;
+    return true;
+  }
+  static std::vector<char> open(std::initializer_list<int> points) {
+    std::vector<char> o(8, 0);
+    for (int v : points) o[v] = 1;
+    return o;
+  }
+  std::vector<size_t> later_tris, later_quads;
+};
+
+}  // namespace
+
+TEST(MeshCheckInTwoParts, AgreesWithTheWholeCheck) {
+  TwoSteps s;
+  for (auto open : {TwoSteps::open({0, 2, 4, 6}), TwoSteps::open({0, 1, 2, 3, 4, 5, 6, 7})}) {
+    VolumeMesh m = s.first;
+    CheckPart part = check_first(m, open);
+    EXPECT_TRUE(part.result.ok) << part.result.failures[0];
+    s.grow(m);
+    const CheckResult two = check_rest(m, std::move(part)), whole = check_mesh(m);
+    EXPECT_TRUE(two.ok) << (two.failures.empty() ? "" : two.failures[0]);
+    EXPECT_TRUE(whole.ok);
+    EXPECT_EQ(two.interior_faces, whole.interior_faces);
+    EXPECT_EQ(two.exposed_faces, whole.exposed_faces);
+    EXPECT_NEAR(two.cell_volume, 1.0, 1e-14);
+    EXPECT_NEAR(two.boundary_volume, 1.0, 1e-14);
+  }
+}
+
+TEST(MeshCheckInTwoParts, FaceOnAClosedPointIsJudgedAtOnce) {
+  TwoSteps s;
+  CheckPart part = check_first(s.first, TwoSteps::open({0, 2, 4}));  // 6 closed
+  EXPECT_TRUE(has(part.result, "is not a listed boundary face"));
+  VolumeMesh m = s.first;
+  s.grow(m);
+  EXPECT_FALSE(check_rest(m, std::move(part)).ok);
+}
+
+TEST(MeshCheckInTwoParts, LaterCellOnAClosedPointFails) {
+  VolumeMesh m = testing::two_prism_cube();
+  CheckPart part = check_first(m, {});  // complete and closed
+  EXPECT_TRUE(part.result.ok);
+  const int tet[4] = {0, 1, 2, 4};  // inside prism 0
+  m.add(CellType::tet, tet, {});
+  EXPECT_TRUE(has(check_rest(m, std::move(part)), "uses point 0 of the earlier part"));
+}
+
+TEST(MeshCheckInTwoParts, LaterCellOnAHandedOnFaceFails) {
+  VolumeMesh m = testing::two_prism_cube();
+  CheckPart part = check_first(m, std::vector<char>(8, 1));  // every face handed on
+  EXPECT_EQ(part.result.interior_faces + part.result.exposed_faces, 0u);
+  m.add(CellType::prism, m.prisms[0].data(), {});  // prism 0 again: its faces used thrice
+  const CheckResult r = check_rest(m, std::move(part));
+  EXPECT_FALSE(r.ok);
+  EXPECT_TRUE(has(r, "cells") || has(r, "interior face"));
+}
+
+TEST(MeshCheckInTwoParts, ChangedEarlierPartIsCheckedWhole) {
+  TwoSteps s;
+  VolumeMesh m = s.first;
+  CheckPart part = check_first(m, TwoSteps::open({0, 2, 4, 6}));
+  EXPECT_TRUE(part.result.ok);
+  std::swap(m.prisms[0][1], m.prisms[0][2]);  // inverted after its check
+  std::swap(m.prisms[0][4], m.prisms[0][5]);
+  s.grow(m);
+  EXPECT_TRUE(has(check_rest(m, std::move(part)), "prism 0 has a non-positive corner volume"));
 }
 
 }  // namespace prismesh
