@@ -5,6 +5,7 @@
 #include <array>
 #include <chrono>
 #include <iostream>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -44,6 +45,8 @@ struct Context {
   // tetgen_fill: the cells before TetGen's, checked on another core while TetGen ran; write
   // finishes the check (check_rest)
   CheckPart checked;
+  // write: the verdict on the mesh written (the report takes the cell quality from it)
+  std::optional<CheckResult> check;
 
   Json report = Json::object();
   std::ostream* log = &std::cerr;

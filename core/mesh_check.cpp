@@ -80,6 +80,7 @@ void judge_cells(const VolumeMesh& m, const std::array<size_t, cell_type_count>&
   }
   struct Part {
     double min_sj = 1, volume = 0;
+    std::array<double, 6> by_kind = {2, 2, 2, 2, 2, 2};
     std::vector<std::string> failures;
     void fail(const std::string& s) {
       if (failures.size() < 20) failures.push_back(s);
@@ -92,6 +93,7 @@ void judge_cells(const VolumeMesh& m, const std::array<size_t, cell_type_count>&
     const Run& run = runs[k];
     Part& part = parts[k];
     const int nn = cell_nodes(run.t);
+    const auto& info = m.info[static_cast<int>(run.t)];
     for (size_t i = run.b; i < run.e; ++i) {
       const int* v = m.cell(run.t, i);
       bool bad_index = false;
@@ -107,6 +109,9 @@ void judge_cells(const VolumeMesh& m, const std::array<size_t, cell_type_count>&
                       " of the earlier part where that part is closed");
       const double sj = min_scaled_jacobian(p, run.t, v);
       part.min_sj = std::min(part.min_sj, sj);
+      double& kind =
+          part.by_kind[static_cast<int>(i < info.size() ? info[i].kind : CellKind::inviscid)];
+      kind = std::min(kind, sj);
       if (!(min_corner_det(p, run.t, v) > 0))
         part.fail(cell_name(run.t, i) + " has a non-positive corner volume (scaled Jacobian " +
                   std::to_string(sj) + ")");
@@ -115,6 +120,9 @@ void judge_cells(const VolumeMesh& m, const std::array<size_t, cell_type_count>&
   });
   for (const Part& part : parts) {
     r.min_scaled_jacobian = std::min(r.min_scaled_jacobian, part.min_sj);
+    for (int k = 0; k < 6; ++k)
+      r.min_scaled_jacobian_by_kind[k] =
+          std::min(r.min_scaled_jacobian_by_kind[k], part.by_kind[k]);
     r.cell_volume += part.volume;
     for (const auto& f : part.failures) r.fail(f);
   }
@@ -366,6 +374,12 @@ CheckResult check_rest(const VolumeMesh& m, CheckPart part, const CheckOptions& 
              std::to_string(diff.size()) + " unmatched");
     }
   }
+  return r;
+}
+
+CheckResult check_cells(const VolumeMesh& m) {
+  CheckResult r;
+  judge_cells(m, {}, Vec3::Zero(), nullptr, r);
   return r;
 }
 

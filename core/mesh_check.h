@@ -21,6 +21,7 @@ struct CheckResult {
   bool ok = true;
   std::vector<std::string> failures;  // one line each
   double min_scaled_jacobian = 1;
+  std::array<double, 6> min_scaled_jacobian_by_kind = {2, 2, 2, 2, 2, 2};  // CellKind; 2: none
   double cell_volume = 0;
   double boundary_volume = 0;
   size_t exposed_faces = 0;
@@ -32,6 +33,8 @@ struct CheckResult {
 };
 
 CheckResult check_mesh(const VolumeMesh& m, const CheckOptions& opt = {});
+// Just the corner-Jacobian pass of the check: min_scaled_jacobian(_by_kind) of every cell.
+CheckResult check_cells(const VolumeMesh& m);
 
 // The same check in two parts, for a mesh that is finished in a second step which only appends
 // (TetGen's cells and points after the layers): check_first judges the cells and listed faces

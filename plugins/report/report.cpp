@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "core/io/atomic_file.h"
-#include "core/parallel.h"
+#include "core/mesh_check.h"
 #include "core/stage.h"
 
 namespace prismesh {
@@ -48,43 +48,26 @@ class Report : public Stage {
     c["layer_tets"] = Json(layer_tets);
     c["inviscid_tets"] = Json(inviscid);
     c["wall_triangles"] = Json(static_cast<long>(ctx.surface.n_faces()));
-    // Smallest scaled corner Jacobian of the boundary-layer cells, by what made them.
+    // Smallest scaled corner Jacobian of the boundary-layer cells, by what made them: from the
+    // check before the write, or the check's cell pass when nothing was written.
     Json& q = ctx.report["layer_quality"];
     q = Json::object();
-    {
-      std::array<double, 6> worst;
-      worst.fill(2.0);
-      for (int t = 0; t < cell_type_count; ++t) {
-        const CellType ct = static_cast<CellType>(t);
-        constexpr size_t chunk = 1 << 16;
-        std::vector<std::array<double, 6>> parts(range_count(M.count(ct), chunk));
-        // Minima: the same for any thread count.
-        parallel_ranges(M.count(ct), chunk, [&](size_t c, size_t begin, size_t end) {
-          parts[c].fill(2.0);
-          for (size_t i = begin; i < end; ++i) {
-            const CellKind k = M.info[t][i].kind;
-            if (k == CellKind::inviscid) continue;
-            double& w = parts[c][static_cast<int>(k)];
-            w = std::min(w, min_scaled_jacobian(M.points, ct, M.cell(ct, i)));
-          }
-        });
-        for (const auto& p : parts)
-          for (int k = 0; k < 6; ++k) worst[k] = std::min(worst[k], p[k]);
-      }
-      for (int k = 0; k < 5; ++k)
-        if (worst[k] <= 1.0) q[name(static_cast<CellKind>(k))] = Json(worst[k]);
-    }
+    const CheckResult quality = ctx.check ? *ctx.check : check_cells(M);
+    for (int k = 0; k < 5; ++k)
+      if (quality.min_scaled_jacobian_by_kind[k] <= 1.0)
+        q[name(static_cast<CellKind>(k))] = Json(quality.min_scaled_jacobian_by_kind[k]);
     // Cells by what made them and by type (the blends a user sees in ParaView's `kind`).
+    std::array<std::array<long, cell_type_count>, 6> kinds{};
+    for (int t = 0; t < cell_type_count; ++t)
+      for (const auto& i : M.info[t]) ++kinds[static_cast<int>(i.kind)][t];
     Json& by_kind = ctx.report["cells_by_kind"];
     by_kind = Json::object();
     for (int k = 0; k < 6; ++k) {
       Json entry = Json::object();
       long total = 0;
       for (int t = 0; t < cell_type_count; ++t) {
-        long n = 0;
-        for (const auto& i : M.info[t]) n += static_cast<int>(i.kind) == k;
-        if (n) entry[name(static_cast<CellType>(t))] = Json(n);
-        total += n;
+        if (kinds[k][t]) entry[name(static_cast<CellType>(t))] = Json(kinds[k][t]);
+        total += kinds[k][t];
       }
       if (total) by_kind[name(static_cast<CellKind>(k))] = entry;
     }

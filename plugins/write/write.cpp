@@ -42,6 +42,7 @@ class Write : public Stage {
     const auto t0 = std::chrono::steady_clock::now();
     CheckResult r = check_rest(ctx.mesh, std::move(ctx.checked), opt);
     ctx.checked = CheckPart{};
+    ctx.check = r;
     const double check_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     Json& j = ctx.report["check"];

@@ -194,3 +194,23 @@ TEST(MeshCheckInTwoParts, ChangedEarlierPartIsCheckedWhole) {
 }
 
 }  // namespace prismesh
+
+namespace prismesh {
+
+TEST(MeshCheck, CellQualityByKind) {
+  VolumeMesh m = testing::two_prism_cube();
+  m.points[4] = Vec3(0.2, 0.1, 1);  // skews prism 0 only
+  auto& info = m.info[static_cast<int>(CellType::prism)];
+  info[0].kind = CellKind::layer, info[1].kind = CellKind::ridge_blend;
+  const CheckResult r = check_cells(m);
+  const auto& k = r.min_scaled_jacobian_by_kind;
+  EXPECT_NEAR(k[static_cast<int>(CellKind::layer)],
+              min_scaled_jacobian(m.points, CellType::prism, m.cell(CellType::prism, 0)), 1e-15);
+  EXPECT_NEAR(k[static_cast<int>(CellKind::ridge_blend)],
+              min_scaled_jacobian(m.points, CellType::prism, m.cell(CellType::prism, 1)), 1e-15);
+  EXPECT_LT(k[static_cast<int>(CellKind::layer)], k[static_cast<int>(CellKind::ridge_blend)]);
+  EXPECT_EQ(k[static_cast<int>(CellKind::inviscid)], 2);  // none
+  EXPECT_EQ(r.min_scaled_jacobian, k[static_cast<int>(CellKind::layer)]);
+}
+
+}  // namespace prismesh
