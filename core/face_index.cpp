@@ -17,8 +17,16 @@ int smallest(const std::array<int, 4>& c) {
 }  // namespace
 
 std::array<int, 4> face_key(const std::array<int, 4>& c) {
+  // A sorting network (the key is made for every face the validator sees).
   std::array<int, 4> k = c;
-  std::sort(k.begin(), k.begin() + (c[3] < 0 ? 3 : 4));
+  auto order = [&](int i, int j) {
+    if (k[j] < k[i]) std::swap(k[i], k[j]);
+  };
+  if (c[3] < 0) {
+    order(0, 1), order(1, 2), order(0, 1);
+  } else {
+    order(0, 1), order(2, 3), order(0, 2), order(1, 3), order(1, 2);
+  }
   return k;
 }
 
@@ -66,12 +74,29 @@ FaceIndex::FaceIndex(const VolumeMesh& m, const FaceSelection& sel) : m_(m) {
     if (sel.extra)
       for (const Ref& r : *sel.extra) fn(rec(r).cycle, r);
   };
-  // A counting sort on threads: the order within a bucket is settled when it is expanded.
+  // A counting sort (on threads, with atomic counters; plain ones on one thread, where the
+  // atomics' locked additions would be most of its time). The order within a bucket is settled
+  // when it is expanded.
+  if (thread_count() > 1)
+    fill<std::atomic<int>, std::atomic<long>>(np, cells, listed_faces, kept);
+  else
+    fill<int, long>(np, cells, listed_faces, kept);
+}
+
+namespace {
+int bump(int& c) { return c++; }
+long bump(long& c) { return c++; }
+int bump(std::atomic<int>& c) { return c.fetch_add(1, std::memory_order_relaxed); }
+long bump(std::atomic<long>& c) { return c.fetch_add(1, std::memory_order_relaxed); }
+}  // namespace
+
+template <class Count, class Pos, class Cells, class Listed, class Kept>
+void FaceIndex::fill(long np, const Cells& cells, const Listed& listed_faces, const Kept& kept) {
   constexpr size_t chunk = 1 << 16;
   const size_t total = static_cast<size_t>(first_[cell_type_count]);
-  std::vector<std::atomic<int>> count(np + 1);
+  std::vector<Count> count(np + 1);
   auto counted = [&](const std::array<int, 4>& c, Ref) {
-    if (kept(c)) count[smallest(c) + 1].fetch_add(1, std::memory_order_relaxed);
+    if (kept(c)) bump(count[smallest(c) + 1]);
   };
   parallel_ranges(total, chunk, [&](size_t, size_t b, size_t e) {
     cells(static_cast<long>(b), static_cast<long>(e), counted);
@@ -80,10 +105,10 @@ FaceIndex::FaceIndex(const VolumeMesh& m, const FaceSelection& sel) : m_(m) {
   start_.assign(np + 1, 0);
   for (long i = 0; i < np; ++i) start_[i + 1] = start_[i] + count[i + 1];
   refs_.reset(new Ref[static_cast<size_t>(start_[np])]);
-  std::vector<std::atomic<long>> pos(np);
-  for (long i = 0; i < np; ++i) pos[i].store(start_[i], std::memory_order_relaxed);
+  std::vector<Pos> pos(np);
+  for (long i = 0; i < np; ++i) pos[i] = start_[i];
   auto placed = [&](const std::array<int, 4>& c, Ref r) {
-    if (kept(c)) refs_[pos[smallest(c)].fetch_add(1, std::memory_order_relaxed)] = r;
+    if (kept(c)) refs_[bump(pos[smallest(c)])] = r;
   };
   parallel_ranges(total, chunk, [&](size_t, size_t b, size_t e) {
     cells(static_cast<long>(b), static_cast<long>(e), placed);
@@ -126,7 +151,9 @@ void FaceIndex::expand(size_t b, Scratch& s) const {
   // Same vertex set together; cells (owner >= 0) first, in index order (then by local face, so
   // the order is total), then listed faces.
   std::sort(s.order.begin(), s.order.end(), [&](int x, int y) {
-    if (s.raw_keys[x] != s.raw_keys[y]) return s.raw_keys[x] < s.raw_keys[y];
+    const auto &kx = s.raw_keys[x], &ky = s.raw_keys[y];
+    for (int i = 0; i < 4; ++i)
+      if (kx[i] != ky[i]) return kx[i] < ky[i];
     const long ox = s.raw[x].owner, oy = s.raw[y].owner;
     if ((ox >= 0) != (oy >= 0)) return ox >= 0;
     if (ox != oy) return ox >= 0 ? ox < oy : ox > oy;

@@ -58,13 +58,16 @@ class FaceIndex {
       expand(b, s);
       for (size_t i = 0; i < s.recs.size();) {
         size_t j = i + 1;
-        while (j < s.recs.size() && s.keys[j] == s.keys[i]) ++j;
+        while (j < s.recs.size() && same(s.keys[j], s.keys[i])) ++j;
         fn(s.recs.data() + i, static_cast<int>(j - i));
         i = j;
       }
     }
   }
   size_t buckets() const { return start_.size() - 1; }
+  static bool same(const std::array<int, 4>& a, const std::array<int, 4>& b) {
+    return a[0] == b[0] && a[1] == b[1] && a[2] == b[2] && a[3] == b[3];
+  }
   // Bucket ranges [r[k], r[k + 1]) of about `faces` faces each (never splitting a bucket), to
   // share the groups out evenly however the faces are spread over the vertex ids.
   std::vector<size_t> bucket_ranges(size_t faces) const;
@@ -76,6 +79,10 @@ class FaceIndex {
     std::vector<std::array<int, 4>> raw_keys, keys;
     std::vector<int> order;
   };
+  // Counts the kept faces per bucket and places their references (Count, Pos: the counters,
+  // atomic or plain).
+  template <class Count, class Pos, class Cells, class Listed, class Kept>
+  void fill(long np, const Cells& cells, const Listed& listed, const Kept& kept);
   // The faces of bucket b into s.recs, sorted by key (s.keys), cells first in index order.
   void expand(size_t b, Scratch& s) const;
   FaceRec rec(const Ref& r) const;

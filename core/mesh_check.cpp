@@ -107,12 +107,13 @@ void judge_cells(const VolumeMesh& m, const std::array<size_t, cell_type_count>&
           if (static_cast<size_t>(v[j]) < earlier->points && !earlier->open[v[j]])
             part.fail(cell_name(run.t, i) + " uses point " + std::to_string(v[j]) +
                       " of the earlier part where that part is closed");
-      const double sj = min_scaled_jacobian(p, run.t, v);
+      const CornerQuality q = corner_quality(p, run.t, v);
+      const double sj = q.min_scaled;
       part.min_sj = std::min(part.min_sj, sj);
       double& kind =
           part.by_kind[static_cast<int>(i < info.size() ? info[i].kind : CellKind::inviscid)];
       kind = std::min(kind, sj);
-      if (!(min_corner_det(p, run.t, v) > 0))
+      if (!(q.min_det > 0))
         part.fail(cell_name(run.t, i) + " has a non-positive corner volume (scaled Jacobian " +
                   std::to_string(sj) + ")");
       part.volume += cell_volume(p, run.t, v, ref);

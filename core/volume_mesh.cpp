@@ -114,14 +114,19 @@ static double corner_det(const std::vector<Vec3>& p, const int* n, const Corner&
   return det;
 }
 
-double min_scaled_jacobian(const std::vector<Vec3>& p, CellType t, const int* nodes) {
-  double worst = std::numeric_limits<double>::infinity();
+CornerQuality corner_quality(const std::vector<Vec3>& p, CellType t, const int* nodes) {
+  CornerQuality q{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
   for (const Corner& c : corners(t)) {
     double s = 0;
-    double det = corner_det(p, nodes, c, &s);
-    worst = std::min(worst, s > 0 ? det / s : -1.0);
+    const double det = corner_det(p, nodes, c, &s);
+    q.min_det = std::min(q.min_det, det);
+    q.min_scaled = std::min(q.min_scaled, s > 0 ? det / s : -1.0);
   }
-  return worst;
+  return q;
+}
+
+double min_scaled_jacobian(const std::vector<Vec3>& p, CellType t, const int* nodes) {
+  return corner_quality(p, t, nodes).min_scaled;
 }
 
 double min_corner_det(const std::vector<Vec3>& p, CellType t, const int* nodes) {

@@ -78,6 +78,11 @@ const std::vector<std::array<int, 4>>& faces(CellType t);
 // Smallest scaled corner Jacobian det/(|a||b||c|) of one cell (negative = inverted).
 double min_scaled_jacobian(const std::vector<Vec3>& p, CellType t, const int* nodes);
 double min_corner_det(const std::vector<Vec3>& p, CellType t, const int* nodes);
+// Both at once.
+struct CornerQuality {
+  double min_det, min_scaled;
+};
+CornerQuality corner_quality(const std::vector<Vec3>& p, CellType t, const int* nodes);
 // Divergence-theorem volume of one cell, quads split at their smallest vertex id.
 double cell_volume(const std::vector<Vec3>& p, CellType t, const int* nodes, const Vec3& ref);
 // Signed contribution (p0-ref).((p1-ref)x(p2-ref))/6 of a face, quads split at the smallest id.
