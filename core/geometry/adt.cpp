@@ -50,46 +50,23 @@ void AlternatingDigitalTree::insert(const Box& b, int id) {
 
 void AlternatingDigitalTree::query(const Box& q, std::vector<int>& out) const {
   if (nodes_.empty()) return;
-  // In 6-D the hits are the points with lo <= q.hi and hi >= q.lo.
-  std::array<double, 6> want_lo, want_hi;
+  // In 6-D the hits are the points with lo <= q.hi and hi >= q.lo. A subtree whose extent
+  // misses q is skipped whole; that also covers the 6-D regions' own pruning (a subtree's
+  // extent lies within its region), so no region is carried down.
   const auto x = normalise(q);
-  for (int d = 0; d < 3; ++d) {
-    want_lo[d] = -1e300, want_hi[d] = x[d + 3];
-    want_lo[d + 3] = x[d], want_hi[d + 3] = 1e300;
-  }
-  struct Item {
-    int node, level;
-    std::array<double, 6> lo, hi;
+  auto near = [&](const std::array<double, 6>& b) {
+    return b[0] <= x[3] && b[1] <= x[4] && b[2] <= x[5] && b[3] >= x[0] && b[4] >= x[1] &&
+           b[5] >= x[2];
   };
-  thread_local std::vector<Item> stack;  // reused: queries come by the million
+  thread_local std::vector<int> stack;  // reused: queries come by the million
   stack.clear();
-  Item root{0, 0, {}, {}};
-  root.hi.fill(1.0);
-  // Points outside [0,1] (clamped on insertion) belong to the boundary regions.
-  stack.push_back(root);
+  if (near(nodes_[0].sub)) stack.push_back(0);
   while (!stack.empty()) {
-    Item it = stack.back();
+    const Node& n = nodes_[stack.back()];
     stack.pop_back();
-    const Node& n = nodes_[it.node];
-    bool near = true;
-    for (int k = 0; k < 3 && near; ++k) near = n.sub[k] <= x[k + 3] && n.sub[k + 3] >= x[k];
-    if (!near) continue;
-    bool hit = true;
-    for (int d = 0; d < 6 && hit; ++d) hit = n.x[d] >= want_lo[d] && n.x[d] <= want_hi[d];
-    if (hit) out.push_back(n.id);
-    const int d = it.level % 6;
-    const double mid = 0.5 * (it.lo[d] + it.hi[d]);
-    for (int side = 0; side < 2; ++side) {
-      if (n.child[side] < 0) continue;
-      Item c = it;
-      c.node = n.child[side];
-      c.level = it.level + 1;
-      (side == 0 ? c.hi[d] : c.lo[d]) = mid;
-      // Region of the child, widened to infinity at the unit box's faces (clamped points).
-      const double rlo = c.lo[d] <= 0 ? -1e300 : c.lo[d], rhi = c.hi[d] >= 1 ? 1e300 : c.hi[d];
-      if (rhi < want_lo[d] || rlo > want_hi[d]) continue;
-      stack.push_back(c);
-    }
+    if (near(n.x)) out.push_back(n.id);
+    for (int side = 1; side >= 0; --side)
+      if (n.child[side] >= 0 && near(nodes_[n.child[side]].sub)) stack.push_back(n.child[side]);
   }
 }
 
