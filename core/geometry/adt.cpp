@@ -3,6 +3,8 @@
 
 #include <algorithm>
 
+#include "core/parallel.h"
+
 namespace prismesh {
 
 AlternatingDigitalTree::AlternatingDigitalTree(const Box& bounds) : lo_(bounds.lo) {
@@ -68,6 +70,28 @@ void AlternatingDigitalTree::query(const Box& q, std::vector<int>& out) const {
     for (int side = 1; side >= 0; --side)
       if (n.child[side] >= 0 && near(nodes_[n.child[side]].sub)) stack.push_back(n.child[side]);
   }
+}
+
+std::vector<std::array<int, 2>> overlapping_pairs(const std::vector<Box>& boxes) {
+  Box all = Box::empty();
+  for (const Box& b : boxes) all.extend(b);
+  AlternatingDigitalTree adt(all);
+  for (size_t i = 0; i < boxes.size(); ++i) adt.insert(boxes[i], static_cast<int>(i));
+  constexpr size_t chunk = 4096;
+  std::vector<std::vector<std::array<int, 2>>> parts(range_count(boxes.size(), chunk));
+  parallel_ranges(boxes.size(), chunk, [&](size_t k, size_t b, size_t e) {
+    std::vector<int> hits;
+    for (size_t i = b; i < e; ++i) {
+      hits.clear();
+      adt.query(boxes[i], hits);
+      std::sort(hits.begin(), hits.end());
+      for (int j : hits)
+        if (j > static_cast<int>(i)) parts[k].push_back({static_cast<int>(i), j});
+    }
+  });
+  std::vector<std::array<int, 2>> pairs;
+  for (const auto& p : parts) pairs.insert(pairs.end(), p.begin(), p.end());
+  return pairs;
 }
 
 }  // namespace prismesh

@@ -1,9 +1,8 @@
-// prismesh — intersection predicates and a hash-grid broad phase.
+// prismesh — intersection predicates.
 #include "core/geometry/intersect.h"
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 
 namespace prismesh {
 namespace {
@@ -71,49 +70,6 @@ bool segment_meets_box(const Vec3& p, const Vec3& q, const Box& b) {
 
 Box Box::of(const Vec3& a, const Vec3& b, const Vec3& c) {
   return {a.cwiseMin(b).cwiseMin(c), a.cwiseMax(b).cwiseMax(c)};
-}
-
-std::vector<std::array<int, 2>> overlapping_pairs(const std::vector<Box>& boxes, double cell) {
-  std::vector<std::array<int, 2>> pairs;
-  if (boxes.empty()) return pairs;
-  Vec3 origin = boxes[0].lo;
-  for (const auto& b : boxes) origin = origin.cwiseMin(b.lo);
-  auto idx = [&](double x, double o) { return static_cast<long long>(std::floor((x - o) / cell)); };
-  auto key = [](long long i, long long j, long long k) {
-    return (i * 73856093LL) ^ (j * 19349663LL) ^ (k * 83492791LL);
-  };
-  struct Item {
-    long long i, j, k;
-    int box;
-  };
-  std::unordered_map<long long, std::vector<Item>> grid;
-  for (int n = 0; n < static_cast<int>(boxes.size()); ++n) {
-    const Box& b = boxes[n];
-    for (long long i = idx(b.lo.x(), origin.x()); i <= idx(b.hi.x(), origin.x()); ++i)
-      for (long long j = idx(b.lo.y(), origin.y()); j <= idx(b.hi.y(), origin.y()); ++j)
-        for (long long k = idx(b.lo.z(), origin.z()); k <= idx(b.hi.z(), origin.z()); ++k)
-          grid[key(i, j, k)].push_back({i, j, k, n});
-  }
-  for (const auto& [h, items] : grid) {
-    for (size_t a = 0; a < items.size(); ++a)
-      for (size_t b = a + 1; b < items.size(); ++b) {
-        const Item& x = items[a];
-        const Item& y = items[b];
-        if (x.i != y.i || x.j != y.j || x.k != y.k) continue;  // hash collision
-        const Box& A = boxes[x.box];
-        const Box& B = boxes[y.box];
-        if (!A.overlaps(B)) continue;
-        // Report the pair only in the cell holding the low corner of the overlap box.
-        Vec3 lo = A.lo.cwiseMax(B.lo);
-        if (idx(lo.x(), origin.x()) != x.i || idx(lo.y(), origin.y()) != x.j ||
-            idx(lo.z(), origin.z()) != x.k)
-          continue;
-        pairs.push_back({std::min(x.box, y.box), std::max(x.box, y.box)});
-      }
-  }
-  std::sort(pairs.begin(), pairs.end());
-  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
-  return pairs;
 }
 
 }  // namespace prismesh

@@ -39,8 +39,4 @@ struct Box {
 // oblique segment.
 bool segment_meets_box(const Vec3& p, const Vec3& q, const Box& b);
 
-// All pairs (i < j) of boxes that overlap, found with a uniform hash grid of the given cell
-// size; each pair once, sorted.
-std::vector<std::array<int, 2>> overlapping_pairs(const std::vector<Box>& boxes, double cell);
-
 }  // namespace prismesh

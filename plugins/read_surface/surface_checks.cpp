@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "core/errors.h"
+#include "core/geometry/adt.h"
 #include "core/geometry/intersect.h"
 #include "core/union_find.h"
 
@@ -191,13 +192,9 @@ CheckedSurface check_surface(const RawSurface& raw, const SurfaceCheckOptions& o
   // Self-intersections, within and between shells.
   if (opt.self_intersection) {
     std::vector<Box> boxes(nt);
-    double mean = 0;
-    for (int t = 0; t < nt; ++t) {
+    for (int t = 0; t < nt; ++t)
       boxes[t] = Box::of(S.points[tris[t][0]], S.points[tris[t][1]], S.points[tris[t][2]]);
-      mean += (boxes[t].hi - boxes[t].lo).maxCoeff();
-    }
-    mean /= nt;
-    for (const auto& pr : overlapping_pairs(boxes, 2 * mean)) {
+    for (const auto& pr : overlapping_pairs(boxes)) {
       const auto& A = tris[pr[0]];
       const auto& B = tris[pr[1]];
       int sa = -1, sb = -1, shared = 0;

@@ -50,7 +50,7 @@ TEST(Intersect, BroadPhaseMatchesBruteForce) {
   for (int i = 0; i < 400; ++i)
     for (int j = i + 1; j < 400; ++j)
       if (boxes[i].overlaps(boxes[j])) brute.push_back({i, j});
-  for (double cell : {0.3, 1.0, 4.0}) EXPECT_EQ(overlapping_pairs(boxes, cell), brute) << cell;
+  EXPECT_EQ(overlapping_pairs(boxes), brute);
 }
 
 }  // namespace prismesh
