@@ -1,0 +1,88 @@
+// prismesh tests — the fill stage with the layer cells checked beside TetGen: on a cube of six
+// tets inside a farfield box, the check finished over TetGen's cells agrees with a whole check;
+// an envelope TetGen rejects is a clean error while the check is still running.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <sstream>
+
+#include "core/errors.h"
+#include "core/mesh_check.h"
+#include "core/stage.h"
+
+namespace prismesh {
+namespace {
+
+std::unique_ptr<Stage> make(const std::string& stage, const std::string& yaml) {
+  Params p(YAML::Load(yaml), stage, "test");
+  return stage_registry().find(stage)->make(p);
+}
+
+// The unit cube at `lo` as the six tets round its main diagonal; its once-used faces, wound out
+// of the cube, appended to the envelope.
+void add_cube(Context& ctx, const Vec3& lo) {
+  VolumeMesh& M = ctx.mesh;
+  const int base = static_cast<int>(M.points.size());
+  for (int k = 0; k < 8; ++k) M.points.push_back(lo + Vec3(k & 1, (k >> 1) & 1, (k >> 2) & 1));
+  for (auto [a, b] : {std::pair{1, 3}, {1, 5}, {2, 3}, {2, 6}, {4, 5}, {4, 6}}) {
+    int t[4] = {base, base + a, base + b, base + 7};
+    if (orient3d(M.points[t[0]], M.points[t[1]], M.points[t[2]], M.points[t[3]]) < 0)
+      std::swap(t[2], t[3]);
+    M.add(CellType::tet, t, {1, CellKind::layer, -1});
+  }
+  std::map<std::array<int, 3>, std::pair<int, std::array<int, 3>>> seen;
+  for (size_t i = M.tets.size() - 6; i < M.tets.size(); ++i)
+    for (const auto& f : faces(CellType::tet)) {
+      std::array<int, 3> c = {M.tets[i][f[0]], M.tets[i][f[1]], M.tets[i][f[2]]}, k = c;
+      std::sort(k.begin(), k.end());
+      seen[k].first++, seen[k].second = c;
+    }
+  for (const auto& [k, e] : seen)
+    if (e.first == 1) ctx.envelope.push_back(e.second);
+  ctx.holes.push_back(lo + Vec3::Constant(0.5));
+}
+
+Context cube_in_box() {
+  Context ctx;
+  std::ostringstream quiet;
+  ctx.log = &quiet;
+  add_cube(ctx, Vec3(0, 0, 0));
+  ctx.chord = 1, ctx.bbox_lo = Vec3(0, 0, 0), ctx.bbox_hi = Vec3(1, 1, 1);
+  make("farfield", "{D: 1, L: 0.5}")->run(ctx);
+  ctx.log = &std::cerr;
+  return ctx;
+}
+
+}  // namespace
+
+TEST(TetgenFill, CheckBesideTetgenAgreesWithAWholeCheck) {
+  Context ctx = cube_in_box();
+  std::ostringstream log;
+  ctx.log = &log;
+  make("tetgen_fill", "{}")->run(ctx);
+  ASSERT_TRUE(ctx.checked.started);
+  EXPECT_GT(ctx.mesh.tets.size(), 6u);
+  const CheckResult whole = check_mesh(ctx.mesh);
+  const CheckResult two = check_rest(ctx.mesh, std::move(ctx.checked));
+  ASSERT_TRUE(whole.ok) << whole.failures[0];
+  EXPECT_TRUE(two.ok) << (two.failures.empty() ? "" : two.failures[0]);
+  EXPECT_EQ(two.interior_faces, whole.interior_faces);
+  EXPECT_EQ(two.exposed_faces, whole.exposed_faces);
+  EXPECT_NEAR(two.cell_volume, 27.0, 1e-9);  // the box [-1, 2]^3
+  EXPECT_NEAR(two.boundary_volume, 27.0, 1e-9);
+}
+
+TEST(TetgenFill, RejectedEnvelopeIsACleanErrorWhileTheCheckRuns) {
+  Context ctx = cube_in_box();
+  add_cube(ctx, Vec3(0.5, 0.5, 0.5));  // a second cube through the first
+  std::ostringstream log;
+  ctx.log = &log;
+  try {
+    make("tetgen_fill", "{}")->run(ctx);
+    FAIL() << "TetGen filled round crossing cubes";
+  } catch (const GeometryError& e) {
+    EXPECT_NE(std::string(e.what()).find("TetGen failed"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace prismesh
