@@ -30,36 +30,45 @@ struct CellGroups {
 
   CellGroups(const VolumeMesh& M, const std::vector<int>& base, int nodes)
       : start(nodes + 1, 0), box(nodes, Box::empty()) {
-    auto group = [&](CellType t, const int* v) {
-      int g = nodes;
-      for (int k = 0; k < cell_nodes(t); ++k)
-        if (base[v[k]] >= 0) g = std::min(g, base[v[k]]);
-      return g;
-    };
-    auto each_cell = [&](auto fn) {
-      for (int t = 0; t < cell_type_count; ++t) {
-        const CellType ct = static_cast<CellType>(t);
-        parallel_ranges(M.count(ct), cell_chunk, [&](size_t, size_t b, size_t e) {
-          for (size_t i = b; i < e; ++i) fn(t, i, group(ct, M.cell(ct, i)));
-        });
-      }
-    };
+    std::array<size_t, cell_type_count + 1> first{};
+    for (int t = 0; t < cell_type_count; ++t)
+      first[t + 1] = first[t] + M.count(static_cast<CellType>(t));
+    const size_t total = first[cell_type_count];
+    // Pass 1, in storage order: each cell's group, the group sizes, and the extents (one set of
+    // boxes per thread's share of the cells, merged after: min and max need no order).
+    std::vector<int> group(total);
     std::vector<std::atomic<int>> count(nodes);
-    each_cell([&](int, size_t, int g) { count[g].fetch_add(1, std::memory_order_relaxed); });
+    const size_t shares = static_cast<size_t>(std::max(1, thread_count()));
+    std::vector<std::vector<Box>> boxes(shares);
+    parallel_for(shares, [&](size_t k) {
+      std::vector<Box>& own = boxes[k];
+      own.assign(nodes, Box::empty());
+      for (size_t c = total * k / shares; c < total * (k + 1) / shares; ++c) {
+        const int t =
+            static_cast<int>(std::upper_bound(first.begin(), first.end(), c) - first.begin()) - 1;
+        const CellType ct = static_cast<CellType>(t);
+        const int* v = M.cell(ct, c - first[t]);
+        int g = nodes;
+        for (int i = 0; i < cell_nodes(ct); ++i)
+          if (base[v[i]] >= 0) g = std::min(g, base[v[i]]);
+        group[c] = g;
+        count[g].fetch_add(1, std::memory_order_relaxed);
+        for (int i = 0; i < cell_nodes(ct); ++i) own[g].extend(M.points[v[i]]);
+      }
+    });
+    for (const auto& own : boxes)
+      for (int g = 0; g < nodes; ++g) box[g].extend(own[g]);
     for (int g = 0; g < nodes; ++g) start[g + 1] = start[g] + count[g];
     cells.resize(start[nodes]);
     for (int g = 0; g < nodes; ++g) count[g].store(start[g], std::memory_order_relaxed);
-    each_cell([&](int t, size_t i, int g) {
-      cells[count[g].fetch_add(1, std::memory_order_relaxed)] =
-          static_cast<std::uint32_t>(t) << type_shift | static_cast<std::uint32_t>(i);
-    });
-    parallel_ranges(nodes, cell_chunk, [&](size_t, size_t b, size_t e) {
-      for (size_t g = b; g < e; ++g)
-        for (int k = start[g]; k < start[g + 1]; ++k) {
-          const CellType ct = type_of(cells[k]);
-          const int* v = M.cell(ct, index_of(cells[k]));
-          for (int i = 0; i < cell_nodes(ct); ++i) box[g].extend(M.points[v[i]]);
-        }
+    // Pass 2: the cells into their groups.
+    parallel_ranges(total, cell_chunk, [&](size_t, size_t b, size_t e) {
+      for (size_t c = b; c < e; ++c) {
+        const int t =
+            static_cast<int>(std::upper_bound(first.begin(), first.end(), c) - first.begin()) - 1;
+        cells[count[group[c]].fetch_add(1, std::memory_order_relaxed)] =
+            static_cast<std::uint32_t>(t) << type_shift | static_cast<std::uint32_t>(c - first[t]);
+      }
     });
   }
 };
