@@ -15,28 +15,35 @@ namespace prismesh {
 namespace {
 
 // Welds points closer than tol (hash grid of cell tol, first occurrence wins: deterministic).
+// A point's own cell is searched first: repeated vertices (every STL vertex comes once per
+// triangle) are found there at once.
 std::vector<int> weld(const std::vector<Vec3>& pts, double tol, std::vector<Vec3>& out) {
   std::vector<int> map(pts.size());
   std::unordered_map<long long, std::vector<int>> grid;
+  grid.reserve(pts.size());
+  out.reserve(pts.size());
   auto cell = [&](double x) { return static_cast<long long>(std::floor(x / tol)); };
   auto key = [](long long i, long long j, long long k) {
     return (i * 73856093LL) ^ (j * 19349663LL) ^ (k * 83492791LL);
   };
   for (size_t n = 0; n < pts.size(); ++n) {
     const Vec3& p = pts[n];
-    long long ci = cell(p.x()), cj = cell(p.y()), ck = cell(p.z());
+    const long long ci = cell(p.x()), cj = cell(p.y()), ck = cell(p.z());
     int found = -1;
+    auto search = [&](long long i, long long j, long long k) {
+      auto it = grid.find(key(i, j, k));
+      if (it == grid.end()) return;
+      for (int q : it->second)
+        if ((out[q] - p).norm() <= tol) {
+          found = q;
+          return;
+        }
+    };
+    search(ci, cj, ck);
     for (long long i = ci - 1; i <= ci + 1 && found < 0; ++i)
       for (long long j = cj - 1; j <= cj + 1 && found < 0; ++j)
-        for (long long k = ck - 1; k <= ck + 1 && found < 0; ++k) {
-          auto it = grid.find(key(i, j, k));
-          if (it == grid.end()) continue;
-          for (int q : it->second)
-            if ((out[q] - p).norm() <= tol) {
-              found = q;
-              break;
-            }
-        }
+        for (long long k = ck - 1; k <= ck + 1 && found < 0; ++k)
+          if (i != ci || j != cj || k != ck) search(i, j, k);
     if (found < 0) {
       found = static_cast<int>(out.size());
       out.push_back(p);
@@ -82,6 +89,7 @@ CheckedSurface check_surface(const RawSurface& raw, const SurfaceCheckOptions& o
   std::vector<Vec3> welded;
   std::vector<int> map = weld(raw.points, opt.weld_tolerance * diag, welded);
   std::vector<std::array<int, 3>> tris;
+  tris.reserve(raw.tris.size());
   for (size_t t = 0; t < raw.tris.size(); ++t) {
     std::array<int, 3> w = {map[raw.tris[t][0]], map[raw.tris[t][1]], map[raw.tris[t][2]]};
     const double area2 = triangle_normal(welded[w[0]], welded[w[1]], welded[w[2]]).norm();
