@@ -5,6 +5,7 @@
 #include <atomic>
 #include <numeric>
 
+#include "core/errors.h"
 #include "core/parallel.h"
 
 namespace prismesh {
@@ -52,6 +53,11 @@ FaceIndex::FaceIndex(const VolumeMesh& m, const FaceSelection& sel) : m_(m) {
       const long from = first_[t] + static_cast<long>(sel.from[t]);
       for (long g = std::max(g0, from); g < std::min(g1, first_[t + 1]); ++g) {
         const int* v = m.cell(ct, static_cast<size_t>(g - first_[t]));
+        if (only) {  // no face of a cell with fewer than three kept vertices is kept
+          int n = 0;
+          for (int k = 0; k < cell_nodes(ct); ++k) n += v[k] >= 0 && v[k] < np && (*only)[v[k]];
+          if (n < 3) continue;
+        }
         for (size_t f = 0; f < fs.size(); ++f) {
           const auto& F = fs[f];
           fn(std::array<int, 4>{v[F[0]], v[F[1]], v[F[2]], F[3] < 0 ? -1 : v[F[3]]},
@@ -77,20 +83,37 @@ FaceIndex::FaceIndex(const VolumeMesh& m, const FaceSelection& sel) : m_(m) {
   // A counting sort (on threads, with atomic counters; plain ones on one thread, where the
   // atomics' locked additions would be most of its time). The order within a bucket is settled
   // when it is expanded.
+  const size_t slots =
+      static_cast<size_t>(first_[cell_type_count]) + m.tris.size() + m.quads.size();
+  if (slots >= (size_t{1} << 29))
+    throw GeometryError("mesh too large for the face index (2^29 cells and listed faces)");
   if (thread_count() > 1)
-    fill<std::atomic<int>, std::atomic<long>>(np, cells, listed_faces, kept);
+    fill<std::atomic<std::uint32_t>>(np, cells, listed_faces, kept);
   else
-    fill<int, long>(np, cells, listed_faces, kept);
+    fill<std::uint32_t>(np, cells, listed_faces, kept);
+}
+
+FaceIndex::Packed FaceIndex::pack(const Ref& r) const {
+  const auto cells = static_cast<Packed>(first_[cell_type_count]);
+  return r.id >= 0 ? static_cast<Packed>(r.id) << 3 | static_cast<Packed>(r.face)
+                   : (cells + static_cast<Packed>(-r.id - 1)) << 3;
+}
+
+FaceIndex::Ref FaceIndex::unpack(Packed p) const {
+  const auto cells = static_cast<Packed>(first_[cell_type_count]);
+  const Packed slot = p >> 3;
+  if (slot < cells) return {static_cast<std::int32_t>(slot), static_cast<std::int32_t>(p & 7)};
+  return {-static_cast<std::int32_t>(slot - cells + 1), 0};
 }
 
 namespace {
-int bump(int& c) { return c++; }
-long bump(long& c) { return c++; }
-int bump(std::atomic<int>& c) { return c.fetch_add(1, std::memory_order_relaxed); }
-long bump(std::atomic<long>& c) { return c.fetch_add(1, std::memory_order_relaxed); }
+std::uint32_t bump(std::uint32_t& c) { return c++; }
+std::uint32_t bump(std::atomic<std::uint32_t>& c) {
+  return c.fetch_add(1, std::memory_order_relaxed);
+}
 }  // namespace
 
-template <class Count, class Pos, class Cells, class Listed, class Kept>
+template <class Count, class Cells, class Listed, class Kept>
 void FaceIndex::fill(long np, const Cells& cells, const Listed& listed_faces, const Kept& kept) {
   constexpr size_t chunk = 1 << 16;
   const size_t total = static_cast<size_t>(first_[cell_type_count]);
@@ -104,11 +127,11 @@ void FaceIndex::fill(long np, const Cells& cells, const Listed& listed_faces, co
   listed_faces(counted);
   start_.assign(np + 1, 0);
   for (long i = 0; i < np; ++i) start_[i + 1] = start_[i] + count[i + 1];
-  refs_.reset(new Ref[static_cast<size_t>(start_[np])]);
-  std::vector<Pos> pos(np);
-  for (long i = 0; i < np; ++i) pos[i] = start_[i];
+  refs_.reset(new Packed[start_[np]]);
+  // The counters, reused as each bucket's next free place.
+  for (long i = 0; i < np; ++i) count[i] = start_[i];
   auto placed = [&](const std::array<int, 4>& c, Ref r) {
-    if (kept(c)) refs_[bump(pos[smallest(c)])] = r;
+    if (kept(c)) refs_[bump(count[smallest(c)])] = pack(r);
   };
   parallel_ranges(total, chunk, [&](size_t, size_t b, size_t e) {
     cells(static_cast<long>(b), static_cast<long>(e), placed);
@@ -144,7 +167,7 @@ void FaceIndex::expand(size_t b, Scratch& s) const {
   const long n = start_[b + 1] - start_[b];
   s.raw.resize(n), s.raw_keys.resize(n), s.order.resize(n), s.recs.resize(n), s.keys.resize(n);
   for (long k = 0; k < n; ++k) {
-    s.raw[k] = rec(refs_[start_[b] + k]);
+    s.raw[k] = rec(unpack(refs_[start_[b] + k]));
     s.raw_keys[k] = face_key(s.raw[k].cycle);
   }
   std::iota(s.order.begin(), s.order.end(), 0);

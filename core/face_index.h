@@ -74,6 +74,11 @@ class FaceIndex {
 
  private:
   using Ref = FaceRef;
+  // A reference as stored: slot << 3 | local face, the slot a cell's global index or, past the
+  // cells, a listed face's (half the bytes of a Ref: the index is most of the validator's memory).
+  using Packed = std::uint32_t;
+  Packed pack(const Ref& r) const;
+  Ref unpack(Packed p) const;
   struct Scratch {
     std::vector<FaceRec> raw, recs;
     std::vector<std::array<int, 4>> raw_keys, keys;
@@ -81,15 +86,15 @@ class FaceIndex {
   };
   // Counts the kept faces per bucket and places their references (Count, Pos: the counters,
   // atomic or plain).
-  template <class Count, class Pos, class Cells, class Listed, class Kept>
+  template <class Count, class Cells, class Listed, class Kept>
   void fill(long np, const Cells& cells, const Listed& listed, const Kept& kept);
   // The faces of bucket b into s.recs, sorted by key (s.keys), cells first in index order.
   void expand(size_t b, Scratch& s) const;
   FaceRec rec(const Ref& r) const;
   const VolumeMesh& m_;
   std::array<long, cell_type_count + 1> first_;  // global index of each type's first cell
-  std::vector<long> start_;
-  std::unique_ptr<Ref[]> refs_;  // every slot is written once: no zero-filling pass
+  std::vector<std::uint32_t> start_;
+  std::unique_ptr<Packed[]> refs_;  // every slot is written once: no zero-filling pass
 };
 
 // The vertex set of a face as a key: sorted ids, -1 last for a triangle.

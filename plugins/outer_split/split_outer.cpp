@@ -161,8 +161,9 @@ SplitCounts split_outer(Context& ctx) {
   }
   // Drop the split cells (order kept), then add their pieces.
   auto compact = [&](auto& cells, int t) {
-    size_t w = 0;
-    for (size_t i = 0; i < cells.size(); ++i)
+    const auto& r = removed[t];
+    size_t w = static_cast<size_t>(std::find(r.begin(), r.end(), 1) - r.begin());
+    for (size_t i = w; i < cells.size(); ++i)
       if (!removed[t][i]) cells[w] = cells[i], M.info[t][w] = M.info[t][i], ++w;
     cells.resize(w);
     M.info[t].resize(w);
