@@ -2,9 +2,10 @@
 # Bench (not in the test suite): the paper's hemisphere-cylinder convergence family (Sec. III,
 # Tables 2-3). Mesh i scales the surface spacing and first height by 2^(-i/3) and the layer
 # count by 2^(i/3), total height fixed; diameter 1, cylinder 10, farfield 50 chords. Prints our
-# counts and seconds beside the paper's, peak memory, per-stage times, and TetGen alone: the
-# run calls TetGen a second time on the same input with nothing beside it (tetgen_fill.time_alone;
-# that second call is taken off the run's wall time). FILL_SCALE=s passes
+# counts and seconds beside the paper's, peak memory, per-stage times, and TetGen alone: the run
+# saves TetGen's input (tetgen_fill.save_input) and Debian's tetgen program (the same TetGen 1.5)
+# meshes it right after, in a process of its own, with the same switches; its own "Total running
+# seconds" (no file reading or writing) is the time of TetGen alone. FILL_SCALE=s passes
 # tetgen_fill.size_scale=s (smaller: a finer inviscid fill, e.g. 0.6 for the paper's tet counts).
 # usage: bench/family.sh [members="0 1 2"]
 set -euo pipefail
@@ -13,6 +14,11 @@ bin=$top/build/bin/prismesh
 members=${1:-"0 1 2"}
 fill=()
 [ -n "${FILL_SCALE:-}" ] && fill=(--set tetgen_fill.size_scale="$FILL_SCALE")
+if ! command -v tetgen >/dev/null; then
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo=sudo
+  $sudo apt-get install -y -qq --no-install-recommends tetgen >/dev/null
+fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 for i in $members; do
@@ -24,8 +30,10 @@ for i in $members; do
   /usr/bin/time -v "$bin" run "$top/pipelines/default.yaml" --input "$work/hc$i.stl" \
     --output "$work/hc$i.lb8.ugrid" --report "$work/hc$i.json" \
     --set read_surface.chord=1 --set farfield.D=50 --set layers.N="$n" --set layers.H=0.05 \
-    --set layers.h1="$(python3 -c "print(2e-5 * $s)")" --set tetgen_fill.time_alone=true \
+    --set layers.h1="$(python3 -c "print(2e-5 * $s)")" --set tetgen_fill.save_input="$work/in$i" \
     "${fill[@]}" >/dev/null 2>"$work/hc$i.log"
+  sw=$(python3 -c "import json; print(json.load(open('$work/hc$i.json'))['fill']['switches'])")
+  tetgen "-${sw}zVNEF" "$work/in$i.poly" | awk '/Total running seconds/ {print $4}' > "$work/hc$i.alone"
   grep "Maximum resident" "$work/hc$i.log" | awk '{print $6}' > "$work/hc$i.rss"
   grep "Elapsed (wall clock)" "$work/hc$i.log" | awk '{print $NF}' > "$work/hc$i.wall"
 done
@@ -42,8 +50,8 @@ for m in members:
     c = r["counts"]
     rss = int(open(f"{work}/hc{m}.rss").read()) / 1024
     clock = [float(x) for x in open(f"{work}/hc{m}.wall").read().strip().split(":")]
-    alone = r["fill"]["tetgen_alone_s"]  # TetGen alone on the same input, in this run
-    wall = clock[-1] + 60 * clock[-2] + (3600 * clock[-3] if len(clock) > 2 else 0) - alone
+    alone = float(open(f"{work}/hc{m}.alone").read())  # TetGen alone on the same input
+    wall = clock[-1] + 60 * clock[-2] + (3600 * clock[-3] if len(clock) > 2 else 0)
     ours = (r["surface"]["vertices"], c["vertices"], c["elements"], c["prisms"], c["hexes"],
             c["pyramids"], c["layer_tets"], c["inviscid_tets"], wall)
     print(f"{m + ' ours':6s}" + "".join(f"{v:15.2f}" if isinstance(v, float) else f"{v:15d}" for v in ours)

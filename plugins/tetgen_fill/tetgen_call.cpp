@@ -7,9 +7,11 @@
 
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <vector>
 
 #include "core/errors.h"
+#include "core/io/atomic_file.h"
 
 namespace prismesh {
 namespace {
@@ -116,6 +118,30 @@ TetgenOutput run_tetgen(const TetgenInput& in) {
   out.tets.resize(tout.numberoftetrahedra);
   std::memcpy(out.tets.data(), tout.tetrahedronlist, sizeof(int) * 4 * out.tets.size());
   return out;
+}
+
+void save_tetgen_input(const TetgenInput& in, const std::string& base) {
+  auto file = [&](const std::string& ext) {
+    auto f = std::make_unique<AtomicFile>(base + ext);
+    f->stream().precision(17);
+    return f;
+  };
+  auto node = file(".node"), poly = file(".poly"), mtr = file(".mtr");
+  node->stream() << in.points.size() << " 3 0 0\n";
+  mtr->stream() << in.points.size() << " 1\n";
+  for (size_t i = 0; i < in.points.size(); ++i) {
+    const Vec3& p = in.points[i];
+    node->stream() << i << " " << p.x() << " " << p.y() << " " << p.z() << "\n";
+    mtr->stream() << in.target[i] << "\n";
+  }
+  auto& P = poly->stream();
+  P << "0 3 0 0\n" << in.triangles.size() << " 0\n";
+  for (const auto& t : in.triangles) P << "1\n3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
+  P << in.holes.size() << "\n";
+  for (size_t h = 0; h < in.holes.size(); ++h)
+    P << h << " " << in.holes[h].x() << " " << in.holes[h].y() << " " << in.holes[h].z() << "\n";
+  P << "0\n";
+  node->commit(), poly->commit(), mtr->commit();
 }
 
 }  // namespace prismesh

@@ -23,5 +23,8 @@ struct TetgenOutput {
 };
 
 TetgenOutput run_tetgen(const TetgenInput& in);
+// Writes `in` as TetGen's own files base.node, base.poly (with the holes) and base.mtr, all
+// numbers exact (%.17g), so `tetgen -<switches>z base.poly` meshes the same input.
+void save_tetgen_input(const TetgenInput& in, const std::string& base);
 
 }  // namespace prismesh

@@ -45,9 +45,9 @@ class TetgenFill : public Stage {
                       Range{0, 30, false, false});
     size_scale_ = p.number("size_scale", 1.0, "multiplies the target lengths at the envelope",
                            Range::positive());
-    time_alone_ = p.flag("time_alone", false,
-                         "benchmarks: run TetGen once more on the same input with nothing "
-                         "beside it, reported as fill.tetgen_alone_s");
+    save_input_ = p.text("save_input", "",
+                         "also write TetGen's input as PATH.node/.poly/.mtr (to inspect a "
+                         "failure, or to time TetGen alone: bench/family.sh)");
   }
   std::vector<std::string> needs() const override { return {"envelope", "farfield"}; }
   std::vector<std::string> provides() const override { return {"volume"}; }
@@ -87,6 +87,7 @@ class TetgenFill : public Stage {
     in.switches = sw;
     ctx.out() << "      TetGen -" << sw << " on " << in.points.size() << " points, "
               << in.triangles.size() << " boundary triangles\n";
+    if (!save_input_.empty()) save_tetgen_input(in, save_input_);
     // The cells so far are final and TetGen runs on one core: check them on another meanwhile
     // (write finishes the check). TetGen attaches only at its input points.
     std::vector<char> open(M.points.size(), 0);
@@ -102,12 +103,6 @@ class TetgenFill : public Stage {
     ctx.checked = checking.get();
     const double waited_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - tetgen_s;
-    if (time_alone_) {
-      const auto t1 = std::chrono::steady_clock::now();
-      run_tetgen(in);
-      ctx.report["fill"]["tetgen_alone_s"] =
-          Json(std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
-    }
 
     for (const auto& p : out.new_points) {
       global.push_back(static_cast<int>(M.points.size()));
@@ -156,7 +151,7 @@ class TetgenFill : public Stage {
 
  private:
   double ratio_, angle_, size_scale_;
-  bool time_alone_;
+  std::string save_input_;
 };
 
 }  // namespace

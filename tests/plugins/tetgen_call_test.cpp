@@ -3,6 +3,9 @@
 #include "plugins/tetgen_fill/tetgen_call.h"
 
 #include <gtest/gtest.h>
+#include <tetgen.h>
+
+#include <cmath>
 
 #include "core/errors.h"
 
@@ -55,6 +58,34 @@ TEST(TetgenCall, IntersectingInputIsACleanError) {
   add_box(good, Vec3(0, 0, 0), Vec3(1, 1, 1), 0.3);
   good.switches = "pYq1.3/15m";
   EXPECT_GE(run_tetgen(good).tets.size(), 6u);
+}
+
+TEST(TetgenCall, SavedInputReadsBackExactly) {
+  TetgenInput in;
+  add_box(in, Vec3(0, 0, 0), Vec3(3, 3, 3), 0.7);
+  add_box(in, Vec3(1, 1, 1), Vec3(1 + 1.0 / 3, 1.1, 1 + M_PI / 10), 0.1 / 3);
+  for (int k = 12; k < 24; ++k) std::swap(in.triangles[k][1], in.triangles[k][2]);
+  in.holes.push_back(Vec3(1.1, 1.05, 1.2));
+  const std::string base = ::testing::TempDir() + "/saved_box";
+  save_tetgen_input(in, base);
+  tetgenio io;
+  std::vector<char> name(base.begin(), base.end());
+  name.push_back(0);
+  ASSERT_TRUE(io.load_poly(name.data()));
+  ASSERT_TRUE(io.load_mtr(name.data()));
+  ASSERT_EQ(io.numberofpoints, static_cast<int>(in.points.size()));
+  for (int i = 0; i < io.numberofpoints; ++i) {
+    for (int d = 0; d < 3; ++d) EXPECT_EQ(io.pointlist[3 * i + d], in.points[i][d]);
+    EXPECT_EQ(io.pointmtrlist[i], in.target[i]);
+  }
+  ASSERT_EQ(io.numberoffacets, static_cast<int>(in.triangles.size()));
+  for (int f = 0; f < io.numberoffacets; ++f) {
+    const tetgenio::polygon& p = io.facetlist[f].polygonlist[0];
+    ASSERT_EQ(p.numberofvertices, 3);
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(p.vertexlist[k] - io.firstnumber, in.triangles[f][k]);
+  }
+  ASSERT_EQ(io.numberofholes, 1);
+  for (int d = 0; d < 3; ++d) EXPECT_EQ(io.holelist[d], in.holes[0][d]);
 }
 
 }  // namespace prismesh
