@@ -56,18 +56,10 @@ std::uint64_t fingerprint(const VolumeMesh& m, const CheckPart& part) {
   return h;
 }
 
-bool grew_from(const VolumeMesh& m, const CheckPart& part) {
-  for (int t = 0; t < cell_type_count; ++t)
-    if (m.count(static_cast<CellType>(t)) < part.cells[t]) return false;
-  return m.tris.size() >= part.tris && m.quads.size() >= part.quads &&
-         m.points.size() >= part.points && fingerprint(m, part) == part.fingerprint;
-}
-
-// 1. Corner Jacobians and divergence-theorem volumes of the cells from `from` on. With
-// `earlier`, their points of the earlier part must be open. In fixed chunks (threads),
-// combined in order: the same sums and messages for any thread count.
+// 1. Corner Jacobians and divergence-theorem volumes of the cells from `from` on. In fixed
+// chunks (threads), combined in order: the same sums and messages for any thread count.
 void judge_cells(const VolumeMesh& m, const std::array<size_t, cell_type_count>& from,
-                 const Vec3& ref, const CheckPart* earlier, CheckResult& r) {
+                 const Vec3& ref, CheckResult& r) {
   struct Run {
     CellType t;
     size_t b, e;
@@ -102,11 +94,6 @@ void judge_cells(const VolumeMesh& m, const std::array<size_t, cell_type_count>&
         part.fail(cell_name(run.t, i) + " has a vertex index out of range");
         continue;
       }
-      if (earlier)
-        for (int j = 0; j < nn; ++j)
-          if (static_cast<size_t>(v[j]) < earlier->points && !earlier->open[v[j]])
-            part.fail(cell_name(run.t, i) + " uses point " + std::to_string(v[j]) +
-                      " of the earlier part where that part is closed");
       const CornerQuality q = corner_quality(p, run.t, v);
       const double sj = q.min_scaled;
       part.min_sj = std::min(part.min_sj, sj);
@@ -129,24 +116,38 @@ void judge_cells(const VolumeMesh& m, const std::array<size_t, cell_type_count>&
   }
 }
 
-// Listed faces from the given ones on: indices in range; with `earlier`, open where they use
-// its points.
-void judge_listed(const VolumeMesh& m, size_t from_tri, size_t from_quad, const CheckPart* earlier,
-                  CheckResult& r) {
+// Listed faces from the given ones on: indices in range.
+void judge_listed(const VolumeMesh& m, size_t from_tri, size_t from_quad, CheckResult& r) {
   const size_t np = m.points.size();
   auto judge = [&](const int* v, int n, const char* what) {
-    for (int k = 0; k < n; ++k) {
+    for (int k = 0; k < n; ++k)
       if (v[k] < 0 || static_cast<size_t>(v[k]) >= np) {
         r.fail(std::string("listed boundary ") + what + " has a vertex index out of range");
         return;
       }
-      if (earlier && static_cast<size_t>(v[k]) < earlier->points && !earlier->open[v[k]])
-        r.fail(std::string("listed boundary ") + what + " uses point " + std::to_string(v[k]) +
-               " of the earlier part where that part is closed");
-    }
   };
   for (size_t i = from_tri; i < m.tris.size(); ++i) judge(m.tris[i].data(), 3, "triangle");
   for (size_t i = from_quad; i < m.quads.size(); ++i) judge(m.quads[i].data(), 4, "quad");
+}
+
+// The cells and listed faces added since the part touch its points only where open: what the
+// part's judgement assumed (a face it judged can gain no later face).
+bool attached_where_open(const VolumeMesh& m, const CheckPart& part) {
+  auto open = [&](const int* v, int n) {
+    for (int k = 0; k < n; ++k)
+      if (v[k] >= 0 && static_cast<size_t>(v[k]) < part.points && !part.open[v[k]]) return false;
+    return true;
+  };
+  for (int t = 0; t < cell_type_count; ++t) {
+    const CellType ct = static_cast<CellType>(t);
+    for (size_t i = part.cells[t]; i < m.count(ct); ++i)
+      if (!open(m.cell(ct, i), cell_nodes(ct))) return false;
+  }
+  for (size_t i = part.tris; i < m.tris.size(); ++i)
+    if (!open(m.tris[i].data(), 3)) return false;
+  for (size_t i = part.quads; i < m.quads.size(); ++i)
+    if (!open(m.quads[i].data(), 4)) return false;
+  return true;
 }
 
 // 2-3. Conformity and boundary: every face is used by one cell and one listed boundary face,
@@ -288,31 +289,42 @@ CheckPart check_first(const VolumeMesh& m, std::vector<char> open) {
   for (size_t v = 0; v < part.points; ++v) open[v] |= !used[v];
   part.open = std::move(open);
   CheckResult& r = part.result;
-  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
-  if (!judge_points(m, 0, lo, hi, r)) return part;
-  part.ref = m.points.empty() ? Vec3::Zero() : Vec3(0.5 * (lo + hi));
+  if (!judge_points(m, 0, part.lo, part.hi, r)) return part;
+  part.ref = m.points.empty() ? Vec3::Zero() : Vec3(0.5 * (part.lo + part.hi));
   part.fingerprint = fingerprint(m, part);
-  judge_cells(m, {}, part.ref, nullptr, r);
+  judge_cells(m, {}, part.ref, r);
   if (!r.ok) return part;
-  judge_listed(m, 0, 0, nullptr, r);
+  judge_listed(m, 0, 0, r);
   if (!r.ok) return part;
   judge_faces(m, FaceIndex(m, true), part.ref, &part.open, part);
   return part;
 }
 
+// The mesh m grew from the part's: nothing removed, the part's points, cells and listed faces
+// unchanged, and the new ones attached where the part left points open.
+bool grew_from(const VolumeMesh& m, const CheckPart& part) {
+  for (int t = 0; t < cell_type_count; ++t)
+    if (m.count(static_cast<CellType>(t)) < part.cells[t]) return false;
+  return m.tris.size() >= part.tris && m.quads.size() >= part.quads &&
+         m.points.size() >= part.points && fingerprint(m, part) == part.fingerprint &&
+         attached_where_open(m, part);
+}
+
 CheckResult check_rest(const VolumeMesh& m, CheckPart part, const CheckOptions& opt) {
+  // Where the mesh did not grow as the part assumed, the whole mesh is checked.
   if (part.started && !grew_from(m, part)) part = CheckPart{};
   if (part.started && !part.result.ok) return part.result;
-  const CheckPart* earlier = part.started ? &part : nullptr;
   CheckResult& r = part.result;
   if (m.cell_count() == 0) r.fail("mesh has no cells");
-  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
-  if (!judge_points(m, 0, lo, hi, r)) return r;
-  const Vec3 ref = earlier ? part.ref : m.points.empty() ? Vec3::Zero() : Vec3(0.5 * (lo + hi));
+  Vec3 lo = part.lo, hi = part.hi;
+  if (!judge_points(m, part.points, lo, hi, r)) return r;
+  const Vec3 ref = part.started       ? part.ref
+                   : m.points.empty() ? Vec3::Zero()
+                                      : Vec3(0.5 * (lo + hi));
 
-  judge_cells(m, part.cells, ref, earlier, r);
+  judge_cells(m, part.cells, ref, r);
   if (!r.ok) return r;
-  judge_listed(m, part.tris, part.quads, earlier, r);
+  judge_listed(m, part.tris, part.quads, r);
   if (!r.ok) return r;
   const std::vector<FaceRef> handed_on = renumbered(m, part);
   FaceSelection sel;
@@ -380,7 +392,7 @@ CheckResult check_rest(const VolumeMesh& m, CheckPart part, const CheckOptions& 
 
 CheckResult check_cells(const VolumeMesh& m) {
   CheckResult r;
-  judge_cells(m, {}, Vec3::Zero(), nullptr, r);
+  judge_cells(m, {}, Vec3::Zero(), r);
   return r;
 }
 

@@ -40,15 +40,16 @@ CheckResult check_cells(const VolumeMesh& m);
 // (TetGen's cells and points after the layers): check_first judges the cells and listed faces
 // present now, but hands on the faces whose every point is `open` (where later cells may
 // attach; points nothing uses yet are open too); check_rest judges the rest once the mesh is
-// complete. Later cells and faces may use earlier points only where open; if the earlier part
-// changed meanwhile (its fingerprint), check_rest checks the whole mesh instead. Same verdicts as
-// check_mesh.
+// complete. Where the mesh did not grow that way (the earlier part changed, by its fingerprint,
+// or later cells or faces use its points where not open), check_rest checks the whole mesh
+// instead. Same verdicts as check_mesh.
 struct CheckPart {
   bool started = false;
   std::array<size_t, cell_type_count> cells{};  // cells of each type judged
   size_t tris = 0, quads = 0, points = 0;
   std::vector<char> open;
-  Vec3 ref = Vec3::Zero();  // volume reference point
+  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);  // the part's points' extent
+  Vec3 ref = Vec3::Zero();                                       // volume reference point
   std::uint64_t fingerprint = 0;
   std::vector<FaceRef> handed_on;  // in the part's numbering
   CheckResult result;              // sums and failures so far

@@ -158,18 +158,23 @@ TEST(MeshCheckInTwoParts, FaceOnAClosedPointIsJudgedAtOnce) {
   TwoSteps s;
   CheckPart part = check_first(s.first, TwoSteps::open({0, 2, 4}));  // 6 closed
   EXPECT_TRUE(has(part.result, "is not a listed boundary face"));
+  // Prism 1 then attaches at the closed point: the part's premise fails, so the whole mesh is
+  // checked, and it is valid.
   VolumeMesh m = s.first;
   s.grow(m);
-  EXPECT_FALSE(check_rest(m, std::move(part)).ok);
+  EXPECT_TRUE(check_rest(m, std::move(part)).ok);
+  EXPECT_TRUE(check_mesh(m).ok);
 }
 
-TEST(MeshCheckInTwoParts, LaterCellOnAClosedPointFails) {
+TEST(MeshCheckInTwoParts, LaterCellOnAClosedPointIsCheckedWhole) {
   VolumeMesh m = testing::two_prism_cube();
   CheckPart part = check_first(m, {});  // complete and closed
   EXPECT_TRUE(part.result.ok);
   const int tet[4] = {0, 1, 2, 4};  // inside prism 0
   m.add(CellType::tet, tet, {});
-  EXPECT_TRUE(has(check_rest(m, std::move(part)), "uses point 0 of the earlier part"));
+  const CheckResult two = check_rest(m, std::move(part)), whole = check_mesh(m);
+  EXPECT_FALSE(two.ok);
+  EXPECT_EQ(two.failures, whole.failures);  // the whole check, as the tet touches closed points
 }
 
 TEST(MeshCheckInTwoParts, LaterCellOnAHandedOnFaceFails) {
