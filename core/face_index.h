@@ -1,5 +1,5 @@
 // prismesh — all faces of a volume mesh grouped by vertex set, in linear time: faces are
-// bucketed by their smallest vertex (a counting sort of 8-byte references), and each small
+// bucketed by their smallest vertex (a counting sort of 4-byte references), and each small
 // bucket is expanded and sorted only when it is visited. Used by the validator and by the outer
 // split to find shared and exposed faces.
 #pragma once
@@ -65,9 +65,6 @@ class FaceIndex {
     }
   }
   size_t buckets() const { return start_.size() - 1; }
-  static bool same(const std::array<int, 4>& a, const std::array<int, 4>& b) {
-    return a[0] == b[0] && a[1] == b[1] && a[2] == b[2] && a[3] == b[3];
-  }
   // Bucket ranges [r[k], r[k + 1]) of about `faces` faces each (never splitting a bucket), to
   // share the groups out evenly however the faces are spread over the vertex ids.
   std::vector<size_t> bucket_ranges(size_t faces) const;
@@ -84,8 +81,11 @@ class FaceIndex {
     std::vector<std::array<int, 4>> raw_keys, keys;
     std::vector<int> order;
   };
-  // Counts the kept faces per bucket and places their references (Count, Pos: the counters,
-  // atomic or plain).
+  static bool same(const std::array<int, 4>& a, const std::array<int, 4>& b) {
+    return a[0] == b[0] && a[1] == b[1] && a[2] == b[2] && a[3] == b[3];
+  }
+  // Counts the kept faces per bucket and places their references (Count: the counters, atomic
+  // or plain, reused as each bucket's next free place).
   template <class Count, class Cells, class Listed, class Kept>
   void fill(long np, const Cells& cells, const Listed& listed, const Kept& kept);
   // The faces of bucket b into s.recs, sorted by key (s.keys), cells first in index order.
