@@ -56,7 +56,9 @@ for m in members:
             c["pyramids"], c["layer_tets"], c["inviscid_tets"], wall)
     print(f"{m + ' ours':6s}" + "".join(f"{v:15.2f}" if isinstance(v, float) else f"{v:15d}" for v in ours)
           + f"{rss:10.0f}{rss * 1048576 / c['elements']:8.0f}")
-    print(f"{m + ' pap':6s}" + "".join(f"{v:15.2f}" if isinstance(v, float) else f"{v:15d}" for v in paper[int(m)]))
+    if int(m) in paper:  # the paper has no mesh 3
+        print(f"{m + ' pap':6s}" + "".join(f"{v:15.2f}" if isinstance(v, float) else f"{v:15d}"
+                                          for v in paper[int(m)]))
     t = r["timings_s"]
     tetgen = r["fill"]["tetgen_s"]  # TetGen's call within the run (the layer check beside it)
     layer = wall - tetgen
