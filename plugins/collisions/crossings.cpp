@@ -172,34 +172,23 @@ void find_folds(const Context& ctx, const std::vector<int>& base, std::vector<Fa
   const VolumeMesh& M = ctx.mesh;
   const auto& E = ctx.envelope;
   std::vector<Box> boxes(E.size());
-  Box all = Box::empty();
-  for (size_t t = 0; t < E.size(); ++t) {
+  for (size_t t = 0; t < E.size(); ++t)
     boxes[t] = Box::of(M.points[E[t][0]], M.points[E[t][1]], M.points[E[t][2]]);
-    all.extend(boxes[t]);
-  }
-  AlternatingDigitalTree adt(all);
-  for (size_t t = 0; t < E.size(); ++t) adt.insert(boxes[t], static_cast<int>(t));
-  constexpr size_t chunk = 4096;  // threads over fixed ranges, joined in order
-  std::vector<std::vector<Fault>> parts(range_count(E.size(), chunk));
-  parallel_ranges(E.size(), chunk, [&](size_t part, size_t begin, size_t end) {
-    std::vector<int> cand;
-    for (size_t t = begin; t < end; ++t) {
-      const auto& A = E[t];
-      cand.clear();
-      adt.query(boxes[t], cand);
-      std::sort(cand.begin(), cand.end());
-      for (int u : cand) {
-        if (u <= static_cast<int>(t)) continue;
-        const auto& B = E[u];
-        int shared = 0;
-        for (int a : A)
-          for (int b : B) shared += a == b;
-        if (shared) continue;
-        const std::array<Vec3, 3> PA = {M.points[A[0]], M.points[A[1]], M.points[A[2]]};
-        const std::array<Vec3, 3> PB = {M.points[B[0]], M.points[B[1]], M.points[B[2]]};
-        if (triangles_intersect(PA, PB))
-          parts[part].push_back({bases_of(base, A.data(), 3), bases_of(base, B.data(), 3)});
-      }
+  const auto pairs = overlapping_pairs(boxes);
+  constexpr size_t chunk = 1 << 14;  // threads over fixed ranges of pairs, joined in order
+  std::vector<std::vector<Fault>> parts(range_count(pairs.size(), chunk));
+  parallel_ranges(pairs.size(), chunk, [&](size_t part, size_t begin, size_t end) {
+    for (size_t k = begin; k < end; ++k) {
+      const auto& A = E[pairs[k][0]];
+      const auto& B = E[pairs[k][1]];
+      int shared = 0;
+      for (int a : A)
+        for (int b : B) shared += a == b;
+      if (shared) continue;
+      const std::array<Vec3, 3> PA = {M.points[A[0]], M.points[A[1]], M.points[A[2]]};
+      const std::array<Vec3, 3> PB = {M.points[B[0]], M.points[B[1]], M.points[B[2]]};
+      if (triangles_intersect(PA, PB))
+        parts[part].push_back({bases_of(base, A.data(), 3), bases_of(base, B.data(), 3)});
     }
   });
   for (auto& p : parts) out.insert(out.end(), p.begin(), p.end());
