@@ -5,8 +5,10 @@
 # counts and seconds beside the paper's, peak memory, per-stage times, and TetGen alone: the run
 # saves TetGen's input (tetgen_fill.save_input) and Debian's tetgen program (the same TetGen 1.5)
 # meshes it right after, in a process of its own, with the same switches; its own "Total running
-# seconds" (no file reading or writing) is the time of TetGen alone. FILL_SCALE=s passes
-# tetgen_fill.size_scale=s (smaller: a finer inviscid fill, e.g. 0.6 for the paper's tet counts).
+# seconds" (no file reading or writing) is the time of TetGen alone. Within the run TetGen works
+# in a worker process started before the collision stage, so part of the layer work hides behind
+# it. FILL_SCALE=s passes tetgen_fill.size_scale=s (smaller: a finer inviscid fill, e.g. 0.6 for
+# the paper's tet counts).
 # usage: bench/family.sh [members="0 1 2"]
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -34,7 +36,6 @@ for i in $members; do
     "${fill[@]}" >/dev/null 2>"$work/hc$i.log"
   sw=$(python3 -c "import json; print(json.load(open('$work/hc$i.json'))['fill']['switches'])")
   tetgen "-${sw}zVNEF" "$work/in$i.poly" | awk '/Total running seconds/ {print $4}' > "$work/hc$i.alone"
-  grep "Maximum resident" "$work/hc$i.log" | awk '{print $6}' > "$work/hc$i.rss"
   grep "Elapsed (wall clock)" "$work/hc$i.log" | awk '{print $NF}' > "$work/hc$i.wall"
 done
 python3 - "$work" "$members" <<'PY'
@@ -48,7 +49,9 @@ print(f"{'mesh':6s}" + "".join(f"{c:>15s}" for c in cols) + f"{'peak_MB':>10s}{'
 for m in members:
     r = json.load(open(f"{work}/hc{m}.json"))
     c = r["counts"]
-    rss = int(open(f"{work}/hc{m}.rss").read()) / 1024
+    # TetGen runs in a worker process beside the run: the peak is the run's own high-water mark
+    # plus the worker's (an upper bound of what both held at once).
+    rss = max(r["peak_rss_mb"].values()) + r["fill"]["worker_peak_mb"]
     clock = [float(x) for x in open(f"{work}/hc{m}.wall").read().strip().split(":")]
     alone = float(open(f"{work}/hc{m}.alone").read())  # TetGen alone on the same input
     wall = clock[-1] + 60 * clock[-2] + (3600 * clock[-3] if len(clock) > 2 else 0)
@@ -60,8 +63,10 @@ for m in members:
         print(f"{m + ' pap':6s}" + "".join(f"{v:15.2f}" if isinstance(v, float) else f"{v:15d}"
                                           for v in paper[int(m)]))
     t = r["timings_s"]
-    tetgen = r["fill"]["tetgen_s"]  # TetGen's call within the run (the layer check beside it)
-    layer = wall - tetgen
+    f = r["fill"]
+    tetgen = f["tetgen_s"]  # TetGen's own seconds in its worker within the run
+    layer = wall - tetgen  # the time not hidden behind TetGen
+    busy = wall - f["waited_s"]  # the run's own work: everything but waiting for TetGen
     peak = r["peak_rss_mb"]
     first = next(k for k, v in peak.items() if v == max(peak.values()))
     print(f"       per stage: " + " ".join(f"{k} {v:.2f}" for k, v in t.items() if k != "total")
@@ -69,5 +74,8 @@ for m in members:
     print(f"       TetGen alone {alone:.2f} s, in the run {tetgen:.2f} s; whole run (wall) / "
           f"TetGen alone {wall / alone:.2f}; everything but TetGen {layer:.2f} s = "
           f"{(c['elements'] - c['inviscid_tets']) / layer / 1e6:.2f} M layer elements/s; "
-          f"{wall / c['elements'] * 1e6:.2f} us per element; peak reached in {first}")
+          f"the run's own work {busy:.2f} s (waited for TetGen {f['waited_s']:.2f} s, "
+          f"started ahead: {f['started_ahead']}); "
+          f"{wall / c['elements'] * 1e6:.2f} us per element; peak reached in {first}, "
+          f"TetGen's worker {f['worker_peak_mb']:.0f} MB")
 PY

@@ -19,6 +19,12 @@
 
 namespace prismesh {
 
+struct FarfieldBox {
+  std::vector<Vec3> points;
+  std::vector<std::array<int, 3>> triangles;  // into `points`, wound into the domain
+  double target = 0;                          // TetGen's target length at its points
+};
+
 struct Context {
   // read_surface
   std::string input_path;
@@ -38,10 +44,8 @@ struct Context {
   long layer_points = 0;  // points of the curves; Steiner points follow
   std::vector<std::array<int, 3>> envelope;  // outer boundary of the layers, wound outward
   std::vector<Vec3> holes;                   // one point inside each envelope
-  // farfield
-  std::vector<std::array<int, 3>> farfield;  // wound into the domain
-  std::vector<double> target_size;           // per mesh point; set on envelope and farfield
-  int farfield_tag = 0;
+  // farfield: the box, apart from the mesh (tetgen_fill appends it)
+  FarfieldBox farfield;
   // tetgen_fill: the cells before TetGen's, checked on another core while TetGen ran; write
   // finishes the check (check_rest)
   CheckPart checked;

@@ -11,19 +11,19 @@
 
 namespace prismesh {
 namespace {
-thread_local bool serial = false;
+std::atomic<int> reserved{0};
 }  // namespace
 
-SerialScope::SerialScope() : saved_(serial) { serial = true; }
-SerialScope::~SerialScope() { serial = saved_; }
+CoreReservation::CoreReservation() { ++reserved; }
+CoreReservation::~CoreReservation() { --reserved; }
 
 int thread_count() {
-  if (serial) return 1;
+  int n = static_cast<int>(std::thread::hardware_concurrency());
   if (const char* s = std::getenv("PRISMESH_THREADS")) {
-    const int n = std::atoi(s);
-    if (n >= 1) return n;
+    const int t = std::atoi(s);
+    if (t >= 1) n = t;
   }
-  return std::max(1u, std::thread::hardware_concurrency());
+  return std::max(1, n - reserved.load());
 }
 
 void parallel_for(size_t n, const std::function<void(size_t)>& fn) {

@@ -7,20 +7,17 @@
 
 namespace prismesh {
 
-// Threads used: PRISMESH_THREADS if set (>= 1), else the hardware's count; 1 within a
-// SerialScope.
+// Threads used: PRISMESH_THREADS if set (>= 1), else the hardware's count; less the cores that
+// CoreReservations hold (at least 1).
 int thread_count();
-// While one exists, the parallel loops started on its thread run on that thread alone (for work
-// done beside a single-threaded call that keeps the other cores busy).
-class SerialScope {
+// While one exists, a core is kept for work outside this process's loops (TetGen's worker
+// process): the parallel loops use one thread fewer, so that work is not time-sliced.
+class CoreReservation {
  public:
-  SerialScope();
-  ~SerialScope();
-  SerialScope(const SerialScope&) = delete;
-  SerialScope& operator=(const SerialScope&) = delete;
-
- private:
-  bool saved_;
+  CoreReservation();
+  ~CoreReservation();
+  CoreReservation(const CoreReservation&) = delete;
+  CoreReservation& operator=(const CoreReservation&) = delete;
 };
 // Runs fn(i) for every i in [0, n), on up to thread_count() threads; each call must write only
 // its own results. The first exception thrown is rethrown once all threads have stopped.

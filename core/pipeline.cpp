@@ -113,27 +113,49 @@ std::vector<std::string> Pipeline::stage_names() const {
   return v;
 }
 
+namespace {
+
+// A stage's errors, named by the stage.
+template <class F>
+void guarded(const std::string& stage, F&& f) {
+  try {
+    f();
+  } catch (const StageError&) {
+    throw;
+  } catch (const InputError&) {
+    throw;
+  } catch (const Error& e) {
+    throw StageError(stage, e.what());
+  } catch (const std::bad_alloc&) {
+    throw StageError(stage, "out of memory");
+  }
+}
+
+}  // namespace
+
 void Pipeline::run(Context& ctx) const {
   using clock = std::chrono::steady_clock;
   ctx.report["timings_s"] = Json::object();  // re-looked up below: members may move
   ctx.report["peak_rss_mb"] = Json::object();
   ctx.started = clock::now();
+  std::vector<bool> offered(steps_.size(), false);
+  auto ready = [&](const Step& s) {
+    for (const auto& n : s.stage->needs())
+      if (!ctx.has.count(n)) return false;
+    return true;
+  };
   int i = 0;
   for (const auto& s : steps_) {
     ++i;
+    for (size_t j = i; j < steps_.size(); ++j)
+      if (!offered[j] && ready(steps_[j])) {
+        offered[j] = true;
+        guarded(steps_[j].name, [&] { steps_[j].stage->ahead(ctx); });
+      }
+    offered[i - 1] = true;
     ctx.out() << "[" << i << "/" << steps_.size() << "] " << s.name << "\n";
     const auto t0 = clock::now();
-    try {
-      s.stage->run(ctx);
-    } catch (const StageError&) {
-      throw;
-    } catch (const InputError&) {
-      throw;
-    } catch (const Error& e) {
-      throw StageError(s.name, e.what());
-    } catch (const std::bad_alloc&) {
-      throw StageError(s.name, "out of memory");
-    }
+    guarded(s.name, [&] { s.stage->run(ctx); });
     const double dt = std::chrono::duration<double>(clock::now() - t0).count();
     ctx.report["timings_s"][s.name] = Json(dt);
     // The process's high-water mark so far: the stage where it rises holds the peak.

@@ -15,6 +15,11 @@ class Stage {
  public:
   virtual ~Stage() = default;
   virtual void run(Context& ctx) = 0;
+  // Called once, before the first stage after which everything this stage needs is present
+  // (when that is not the stage just before it), to start work that need not wait for the
+  // stages in between: tetgen_fill starts TetGen there. run() must give the same result either
+  // way, discarding what was started on data that changed since.
+  virtual void ahead(Context&) {}
   // Named data this stage needs on the context, and what it provides (checked at load time).
   virtual std::vector<std::string> needs() const { return {}; }
   virtual std::vector<std::string> provides() const { return {}; }

@@ -3,6 +3,10 @@
 stages:
   - read_surface:
       input: share/geometry/default.stl   # --input replaces it
+  - farfield:
+      D: 20                               # chords from the wall's bounding box (the box needs
+                                          # only the wall: TetGen can start before collisions)
+      L: auto                             # D chord / 8
   - classify:
       ridge_angle: 30                     # degrees; convex edges turning more are ridges
   - normals:
@@ -16,9 +20,6 @@ stages:
   - blends: {}
   - outer_split: {}
   - collisions: {}                        # folds smoothed; fronts that meet reduced, a gap kept
-  - farfield:
-      D: 20                               # chords from the wall's bounding box
-      L: auto                             # D chord / 8
   - tetgen_fill: {}
   - write:
       output: mesh.lb8.ugrid              # --output replaces it

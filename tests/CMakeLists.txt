@@ -8,10 +8,13 @@ target_link_libraries(prismesh_fixtures PUBLIC prismesh_core GTest::gtest)
 add_executable(unit_tests
   core/node_class_test.cpp core/growth_test.cpp core/pipeline_test.cpp core/mesh_check_test.cpp
   core/mesh_file_test.cpp core/intersect_test.cpp core/shapes_test.cpp core/surface_file_test.cpp
+  core/parallel_test.cpp
   plugins/classify_test.cpp plugins/normals_test.cpp plugins/growth_params_test.cpp
   plugins/surface_checks_test.cpp plugins/tetgen_call_test.cpp plugins/tetgen_fill_test.cpp
+  plugins/tetgen_job_test.cpp
   plugins/blend_templates_test.cpp plugins/collisions_fold_test.cpp)
 target_link_libraries(unit_tests PRIVATE prismesh_plugins prismesh_fixtures GTest::gtest_main)
+add_dependencies(unit_tests prismesh-tetgen)  # the fill runs TetGen in it
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
 
 # End-to-end tests run the real executable. The independent validator and the OpenFOAM tools

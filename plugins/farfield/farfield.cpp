@@ -1,6 +1,7 @@
 // prismesh — stage farfield: the wall's bounding box grown by D chords, each face tiled with a
 // uniform grid of right triangles of edge about L (paper Sec. II-F); its vertices get target
-// length L for the fill.
+// length L for the fill. It needs only the wall, and keeps the box apart from the mesh (the fill
+// merges it), so it may run before the layers change: the fill can then start TetGen ahead.
 #include <cmath>
 #include <cstdio>
 
@@ -16,7 +17,7 @@ class Farfield : public Stage {
     d_ = p.number("D", 20, "distance from the wall's bounding box, in chords", Range::positive());
     l_ = p.number_or_auto("L", "farfield edge length; auto = D chord / 8", Range::positive());
   }
-  std::vector<std::string> needs() const override { return {"envelope"}; }
+  std::vector<std::string> needs() const override { return {"surface"}; }
   std::vector<std::string> provides() const override { return {"farfield"}; }
 
   void run(Context& ctx) override {
@@ -31,8 +32,8 @@ class Farfield : public Stage {
     if (cells > 20000000)
       throw InputError("farfield", "L is too small for the box: " + std::to_string(2 * cells) +
                                        " farfield quads");
-    VolumeMesh& M = ctx.mesh;
-    const int first = static_cast<int>(M.points.size());
+    FarfieldBox& F = ctx.farfield;
+    F = FarfieldBox{};
     // Lattice points on the box surface only.
     auto lid = [&](int i, int j, int k) {
       return (static_cast<long>(k) * (n[1] + 1) + j) * (n[0] + 1) + i;
@@ -41,14 +42,12 @@ class Farfield : public Stage {
     auto vertex = [&](int i, int j, int k) {
       int& v = id[lid(i, j, k)];
       if (v < 0) {
-        v = static_cast<int>(M.points.size());
-        M.points.emplace_back(lo.x() + size.x() * i / n[0], lo.y() + size.y() * j / n[1],
+        v = static_cast<int>(F.points.size());
+        F.points.emplace_back(lo.x() + size.x() * i / n[0], lo.y() + size.y() * j / n[1],
                               lo.z() + size.z() * k / n[2]);
       }
       return v;
     };
-    const int tag = static_cast<int>(ctx.patch_names.size()) + 1;
-    ctx.farfield.clear();
     const Vec3 centre = 0.5 * (lo + hi);
     for (int axis = 0; axis < 3; ++axis) {
       const int u = (axis + 1) % 3, w = (axis + 2) % 3;
@@ -66,31 +65,24 @@ class Farfield : public Stage {
             }
             std::array<int, 3> t1 = {q[0], q[1], q[2]}, t2 = {q[0], q[2], q[3]};
             // Wind into the domain (toward the box centre).
-            const Vec3 nrm = triangle_normal(M.points[q[0]], M.points[q[1]], M.points[q[2]]);
-            if (nrm.dot(centre - M.points[q[0]]) < 0) {
+            const Vec3 nrm = triangle_normal(F.points[q[0]], F.points[q[1]], F.points[q[2]]);
+            if (nrm.dot(centre - F.points[q[0]]) < 0) {
               std::swap(t1[1], t1[2]);
               std::swap(t2[1], t2[2]);
             }
-            ctx.farfield.push_back(t1);
-            ctx.farfield.push_back(t2);
+            F.triangles.push_back(t1);
+            F.triangles.push_back(t2);
           }
       }
     }
-    for (const auto& t : ctx.farfield) {
-      M.tris.push_back(t);
-      M.tri_tags.push_back(tag);
-    }
-    M.tags.push_back({tag, "farfield", BoundaryKind::farfield});
-    ctx.farfield_tag = tag;
-    ctx.target_size.resize(M.points.size(), 0.0);
-    for (size_t v = first; v < M.points.size(); ++v) ctx.target_size[v] = L;
+    F.target = L;
     Json& r = ctx.report["farfield"];
     r["D"] = Json(d_);
     r["L"] = Json(L);
-    r["triangles"] = Json(static_cast<long>(ctx.farfield.size()));
+    r["triangles"] = Json(static_cast<long>(F.triangles.size()));
     char buf[160];
     std::snprintf(buf, sizeof buf, "box %.4g x %.4g x %.4g, L = %.4g%s, %zu triangles", size.x(),
-                  size.y(), size.z(), L, l_ ? "" : " (D chord / 8)", ctx.farfield.size());
+                  size.y(), size.z(), L, l_ ? "" : " (D chord / 8)", F.triangles.size());
     ctx.out() << "      " << buf << "\n";
   }
 

@@ -1,19 +1,22 @@
 // prismesh — stage tetgen_fill: the inviscid region between the layer envelope and the farfield,
 // filled by TetGen with boundary preservation (-Y: no Steiner points on the envelope, so the
 // fill conforms to the layers), a quality bound and per-vertex target lengths (-m), TetGen
-// interpolating them for grading (paper Sec. II-F, ALGORITHM.md Sec. 7).
+// interpolating them for grading (paper Sec. II-F, ALGORITHM.md Sec. 7). TetGen works in a
+// worker process (tetgen_job.h), started ahead of the stages that only seldom change the
+// envelope (collisions) and restarted if they did change it: TetGen is most of the run and
+// single-threaded, so the layer work goes on beside it.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <future>
+#include <memory>
 #include <sstream>
 
 #include "core/errors.h"
 #include "core/mesh_check.h"
 #include "core/parallel.h"
 #include "core/stage.h"
-#include "plugins/tetgen_fill/tetgen_call.h"
+#include "plugins/tetgen_fill/tetgen_job.h"
 
 namespace prismesh {
 namespace {
@@ -52,57 +55,53 @@ class TetgenFill : public Stage {
   std::vector<std::string> needs() const override { return {"envelope", "farfield"}; }
   std::vector<std::string> provides() const override { return {"volume"}; }
 
+  // TetGen starts here when the envelope and the farfield are ready before the stages between
+  // (collisions): those mostly leave the envelope as it is, and TetGen is most of the run.
+  void ahead(Context& ctx) override {
+    ahead_input_ = input(ctx, nullptr);
+    job_ = std::make_unique<TetgenJob>(ahead_input_);
+  }
+
   void run(Context& ctx) override {
     VolumeMesh& M = ctx.mesh;
-    ctx.target_size.resize(M.points.size(), 0.0);
-    // Envelope target: mean length of the incident envelope edges (Sec. II-F).
-    std::vector<double> sum(M.points.size(), 0.0);
-    std::vector<int> cnt(M.points.size(), 0);
-    for (const auto& t : ctx.envelope)
-      for (int k = 0; k < 3; ++k) {
-        int a = t[k], b = t[(k + 1) % 3];
-        double l = (M.points[a] - M.points[b]).norm();
-        sum[a] += l, sum[b] += l;
-        cnt[a]++, cnt[b]++;
-      }
-    for (size_t v = 0; v < sum.size(); ++v)
-      if (cnt[v]) ctx.target_size[v] = size_scale_ * sum[v] / cnt[v];
-
-    TetgenInput in;
-    std::vector<int> local(M.points.size(), -1), global;
-    auto use = [&](int v) {
-      if (local[v] < 0) {
-        local[v] = static_cast<int>(global.size());
-        global.push_back(v);
-        in.points.push_back(M.points[v]);
-        in.target.push_back(ctx.target_size[v]);
-      }
-      return local[v];
-    };
-    for (const auto* list : {&ctx.envelope, &ctx.farfield})
-      for (const auto& t : *list) in.triangles.push_back({use(t[0]), use(t[1]), use(t[2])});
-    in.holes = ctx.holes;
-    char sw[64];
-    std::snprintf(sw, sizeof sw, "pYq%.4g/%.4gm", ratio_, angle_);
-    in.switches = sw;
-    ctx.out() << "      TetGen -" << sw << " on " << in.points.size() << " points, "
-              << in.triangles.size() << " boundary triangles\n";
+    std::vector<int> global;
+    TetgenInput in = input(ctx, &global);
+    const bool ahead = job_ != nullptr, reused = ahead && same(in, ahead_input_);
+    if (!reused) job_.reset(), job_ = std::make_unique<TetgenJob>(in);
+    ahead_input_ = TetgenInput{};
+    // The farfield box joins the mesh after its points, as `input` numbered it.
+    const FarfieldBox& F = ctx.farfield;
+    const int box = static_cast<int>(M.points.size());
+    M.points.insert(M.points.end(), F.points.begin(), F.points.end());
+    const int tag = static_cast<int>(ctx.patch_names.size()) + 1;
+    for (const auto& t : F.triangles) {
+      M.tris.push_back({box + t[0], box + t[1], box + t[2]});
+      M.tri_tags.push_back(tag);
+    }
+    M.tags.push_back({tag, "farfield", BoundaryKind::farfield});
+    ctx.out() << "      TetGen -" << in.switches << " on " << in.points.size() << " points, "
+              << in.triangles.size() << " boundary triangles"
+              << (reused  ? " (started ahead)"
+                  : ahead ? " (restarted: the envelope changed after it started ahead)"
+                          : "")
+              << "\n";
     if (!save_input_.empty()) save_tetgen_input(in, save_input_);
-    // The cells so far are final and TetGen runs on one core: check them on another meanwhile
-    // (write finishes the check). TetGen attaches only at its input points.
-    std::vector<char> open(M.points.size(), 0);
-    for (int v : global) open[v] = 1;
-    auto checking = std::async(std::launch::async, [&M, open = std::move(open)]() mutable {
-      SerialScope serial;
-      return check_first(M, std::move(open));
-    });
+    // The cells so far are final and TetGen runs in its worker on a core of its own: check them
+    // on the others meanwhile (write finishes the check). TetGen attaches only at its input
+    // points.
     const auto t0 = std::chrono::steady_clock::now();
-    TetgenOutput out = run_tetgen(in);
-    const double tetgen_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    ctx.checked = checking.get();
+    {
+      std::vector<char> open(M.points.size(), 0);
+      for (int v : global) open[v] = 1;
+      ctx.checked = check_first(M, std::move(open));
+    }
+    const auto t1 = std::chrono::steady_clock::now();
+    TetgenOutput out = job_->finish();
+    const double tetgen_s = job_->tetgen_seconds(), worker_mb = job_->worker_peak_mb();
+    job_.reset();
     const double waited_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - tetgen_s;
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    const double check_s = std::chrono::duration<double>(t1 - t0).count();
 
     for (const auto& p : out.new_points) {
       global.push_back(static_cast<int>(M.points.size()));
@@ -135,9 +134,12 @@ class TetgenFill : public Stage {
     long below = 0;
     for (const Quality& q : parts) worst = std::min(worst, q.worst), below += q.below;
     Json& r = ctx.report["fill"];
-    r["switches"] = std::string(sw);
-    r["tetgen_s"] = Json(tetgen_s);      // TetGen's own call, without our conversions
-    r["check_wait_s"] = Json(waited_s);  // for the check of the layer cells, after TetGen
+    r["switches"] = in.switches;
+    r["started_ahead"] = Json(reused);
+    r["tetgen_s"] = Json(tetgen_s);  // TetGen's own call in its worker, without our conversions
+    r["check_beside_s"] = Json(check_s);    // the layer cells' check while TetGen ran
+    r["waited_s"] = Json(waited_s);         // for TetGen, after that check
+    r["worker_peak_mb"] = Json(worker_mb);  // the worker's own high-water mark
     r["inviscid_tets"] = Json(static_cast<long>(out.tets.size()));
     r["steiner_points"] = Json(static_cast<long>(out.new_points.size()));
     r["min_dihedral_deg"] = Json(worst);
@@ -150,8 +152,60 @@ class TetgenFill : public Stage {
   }
 
  private:
+  // TetGen's input: the envelope then the farfield box, points numbered in order of first use;
+  // `global` (if given) gets each input point's mesh id, the farfield's counted from the end of
+  // the mesh's points. Targets: the mean length of the incident envelope edges (Sec. II-F),
+  // scaled, and the farfield's own.
+  TetgenInput input(const Context& ctx, std::vector<int>* global) const {
+    const VolumeMesh& M = ctx.mesh;
+    const FarfieldBox& F = ctx.farfield;
+    const int first = static_cast<int>(M.points.size());
+    TetgenInput in;
+    std::vector<int> local(M.points.size(), -1), box(F.points.size(), -1);
+    auto use = [&](std::vector<int>& ids, int v, const Vec3& x, int mesh_id) {
+      if (ids[v] < 0) {
+        ids[v] = static_cast<int>(in.points.size());
+        in.points.push_back(x);
+        if (global) global->push_back(mesh_id);
+      }
+      return ids[v];
+    };
+    for (const auto& t : ctx.envelope) {
+      std::array<int, 3> l;
+      for (int k = 0; k < 3; ++k) l[k] = use(local, t[k], M.points[t[k]], t[k]);
+      in.triangles.push_back(l);
+    }
+    std::vector<double> sum(in.points.size(), 0.0);
+    std::vector<int> count(in.points.size(), 0);
+    for (const auto& t : in.triangles)
+      for (int k = 0; k < 3; ++k) {
+        const int a = t[k], b = t[(k + 1) % 3];
+        const double l = (in.points[a] - in.points[b]).norm();
+        sum[a] += l, sum[b] += l;
+        count[a]++, count[b]++;
+      }
+    for (size_t v = 0; v < sum.size(); ++v) in.target.push_back(size_scale_ * sum[v] / count[v]);
+    for (const auto& t : F.triangles) {
+      std::array<int, 3> l;
+      for (int k = 0; k < 3; ++k) l[k] = use(box, t[k], F.points[t[k]], first + t[k]);
+      in.triangles.push_back(l);
+    }
+    in.target.resize(in.points.size(), F.target);
+    in.holes = ctx.holes;
+    char sw[64];
+    std::snprintf(sw, sizeof sw, "pYq%.4g/%.4gm", ratio_, angle_);
+    in.switches = sw;
+    return in;
+  }
+  static bool same(const TetgenInput& a, const TetgenInput& b) {
+    return a.points == b.points && a.target == b.target && a.triangles == b.triangles &&
+           a.holes == b.holes && a.switches == b.switches;
+  }
+
   double ratio_, angle_, size_scale_;
   std::string save_input_;
+  std::unique_ptr<TetgenJob> job_;  // TetGen started ahead, on ahead_input_
+  TetgenInput ahead_input_;
 };
 
 }  // namespace

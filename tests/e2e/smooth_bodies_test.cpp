@@ -58,6 +58,11 @@ TEST_P(SmoothBody, DefaultPipelineGivesValidLayeredGradedMesh) {
   EXPECT_EQ(rep["counts"]["prisms"].as<long>(), N * wall);
   EXPECT_EQ(rep["layers"]["coverage"].as<double>(), 1.0);
   EXPECT_GE(N, 5);
+  // The default pipeline starts TetGen before the collision stage; a smooth body leaves the
+  // envelope as it was, so that start is the fill.
+  EXPECT_TRUE(rep["fill"]["started_ahead"].as<bool>());
+  EXPECT_NE(r.err.find("(started ahead)"), std::string::npos) << r.err;
+  EXPECT_GT(rep["fill"]["worker_peak_mb"].as<double>(), 0.0);
 
   VolumeMesh m = read_mesh(mesh);
   EXPECT_EQ(static_cast<long>(m.prisms.size()), N * wall);

@@ -1,6 +1,7 @@
 // prismesh tests — the fill stage with the layer cells checked beside TetGen: on a cube of six
 // tets inside a farfield box, the check finished over TetGen's cells agrees with a whole check;
-// an envelope TetGen rejects is a clean error while the check is still running.
+// an envelope TetGen rejects is a clean error while the check is still running; TetGen started
+// ahead gives the same mesh as started in run(), and is started again when the envelope changed.
 #include <gtest/gtest.h>
 
 #include <map>
@@ -83,6 +84,53 @@ TEST(TetgenFill, RejectedEnvelopeIsACleanErrorWhileTheCheckRuns) {
   } catch (const GeometryError& e) {
     EXPECT_NE(std::string(e.what()).find("TetGen failed"), std::string::npos) << e.what();
   }
+}
+
+namespace {
+
+// The cube shrunk about its centre: the same envelope faces on moved points.
+void shrink(Context& ctx) {
+  for (auto& p : ctx.mesh.points) p = Vec3::Constant(0.5) + 0.9 * (p - Vec3::Constant(0.5));
+}
+
+void expect_same_mesh(const Context& a, const Context& b) {
+  EXPECT_EQ(a.mesh.points, b.mesh.points);
+  EXPECT_EQ(a.mesh.tets, b.mesh.tets);
+  EXPECT_EQ(a.mesh.tris, b.mesh.tris);
+}
+
+}  // namespace
+
+TEST(TetgenFill, StartedAheadGivesTheSameMesh) {
+  Context plain = cube_in_box(), ahead = cube_in_box();
+  std::ostringstream log;
+  plain.log = ahead.log = &log;
+  make("tetgen_fill", "{}")->run(plain);
+  auto stage = make("tetgen_fill", "{}");
+  stage->ahead(ahead);
+  stage->run(ahead);
+  EXPECT_NE(log.str().find("(started ahead)"), std::string::npos) << log.str();
+  EXPECT_EQ(ahead.report["fill"]["started_ahead"].dump(), "true");
+  EXPECT_GT(ahead.mesh.tets.size(), 6u);
+  expect_same_mesh(ahead, plain);
+}
+
+TEST(TetgenFill, AnEnvelopeChangedAfterTheStartIsFilledAgain) {
+  Context plain = cube_in_box(), ahead = cube_in_box();
+  std::ostringstream log;
+  plain.log = ahead.log = &log;
+  shrink(plain);
+  make("tetgen_fill", "{}")->run(plain);
+  auto stage = make("tetgen_fill", "{}");
+  stage->ahead(ahead);
+  shrink(ahead);
+  stage->run(ahead);
+  EXPECT_NE(log.str().find("(restarted: the envelope changed"), std::string::npos) << log.str();
+  EXPECT_EQ(ahead.report["fill"]["started_ahead"].dump(), "false");
+  expect_same_mesh(ahead, plain);
+  const CheckResult whole = check_mesh(ahead.mesh);
+  ASSERT_TRUE(whole.ok) << whole.failures[0];
+  EXPECT_NEAR(whole.cell_volume, 27.0, 1e-9);
 }
 
 }  // namespace prismesh

@@ -1,0 +1,236 @@
+// prismesh — the TetGen worker process and what passes between it and the fill: the input and
+// the output each in an anonymous memory file (memfd), so neither side can block the other; the
+// worker is the same build on the same machine, so values pass in native layout.
+#include "plugins/tetgen_fill/tetgen_job.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/mman.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <vector>
+
+#include "core/errors.h"
+
+extern char** environ;
+
+namespace prismesh {
+namespace {
+
+constexpr char input_magic[8] = "pmtgin1";
+constexpr char output_magic[8] = "pmtgout";
+
+class Writer {
+ public:
+  void bytes(const void* p, size_t n) {
+    const char* c = static_cast<const char*>(p);
+    b_.insert(b_.end(), c, c + n);
+  }
+  template <class T>
+  void put(const T& x) {
+    bytes(&x, sizeof x);
+  }
+  template <class T>
+  void array(const std::vector<T>& v) {
+    put<std::uint64_t>(v.size());
+    bytes(v.data(), v.size() * sizeof(T));
+  }
+  void to(int fd) const {
+    size_t done = 0;
+    while (done < b_.size()) {
+      const ssize_t n = ::write(fd, b_.data() + done, b_.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0)
+        throw GeometryError(std::string("TetGen worker: cannot write: ") + strerror(errno));
+      done += static_cast<size_t>(n);
+    }
+  }
+
+ private:
+  std::vector<char> b_;
+};
+
+class Reader {
+ public:
+  explicit Reader(int fd) {
+    struct stat st;
+    if (::fstat(fd, &st) != 0) throw GeometryError("TetGen worker: cannot read its data");
+    b_.resize(static_cast<size_t>(st.st_size));
+    size_t done = 0;
+    while (done < b_.size()) {
+      const ssize_t n = ::pread(fd, b_.data() + done, b_.size() - done, static_cast<off_t>(done));
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) throw GeometryError("TetGen worker: cannot read its data");
+      done += static_cast<size_t>(n);
+    }
+  }
+  void bytes(void* p, size_t n) {
+    if (n > b_.size() - at_) throw GeometryError("TetGen worker: its data is cut short");
+    std::memcpy(p, b_.data() + at_, n);
+    at_ += n;
+  }
+  template <class T>
+  T get() {
+    T x;
+    bytes(&x, sizeof x);
+    return x;
+  }
+  template <class T>
+  void array(std::vector<T>& v) {
+    const auto n = get<std::uint64_t>();
+    if (n > (b_.size() - at_) / sizeof(T))
+      throw GeometryError("TetGen worker: its data is cut short");
+    v.resize(n);
+    bytes(v.data(), n * sizeof(T));
+  }
+  void magic(const char (&m)[8]) {
+    char got[8];
+    bytes(got, 8);
+    if (std::memcmp(got, m, 8) != 0) throw GeometryError("TetGen worker: unexpected data");
+  }
+
+ private:
+  std::vector<char> b_;
+  size_t at_ = 0;
+};
+
+int memory_file(const char* name) {
+  const int fd = ::memfd_create(name, MFD_CLOEXEC);
+  if (fd < 0) throw GeometryError(std::string("cannot create a memory file: ") + strerror(errno));
+  return fd;
+}
+
+// prismesh-tetgen beside the running executable (all of build/bin).
+std::string worker_path() {
+  std::vector<char> buf(4096);
+  const ssize_t n = ::readlink("/proc/self/exe", buf.data(), buf.size() - 1);
+  if (n <= 0) throw GeometryError("cannot locate the running executable to find prismesh-tetgen");
+  std::string exe(buf.data(), static_cast<size_t>(n));
+  const std::string path = exe.substr(0, exe.rfind('/') + 1) + "prismesh-tetgen";
+  if (::access(path.c_str(), X_OK) != 0)
+    throw GeometryError("TetGen's worker " + path + " is missing (it is built beside " + exe + ")");
+  return path;
+}
+
+}  // namespace
+
+TetgenJob::TetgenJob(const TetgenInput& in) {
+  Writer w;
+  w.bytes(input_magic, 8);
+  w.array(in.points);
+  w.array(in.target);
+  w.array(in.triangles);
+  w.array(in.holes);
+  w.array(std::vector<char>(in.switches.begin(), in.switches.end()));
+  const int in_fd = memory_file("prismesh-tetgen-input");
+  try {
+    w.to(in_fd);
+    out_fd_ = memory_file("prismesh-tetgen-output");
+  } catch (...) {
+    ::close(in_fd);
+    throw;
+  }
+  const std::string path = worker_path();
+  const std::string parent = std::to_string(::getpid());
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_adddup2(&fa, in_fd, 0);
+  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_adddup2(&fa, out_fd_, 3);
+  char* argv[] = {const_cast<char*>(path.c_str()), const_cast<char*>(parent.c_str()), nullptr};
+  const int e = ::posix_spawn(&pid_, path.c_str(), &fa, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&fa);
+  ::close(in_fd);
+  if (e != 0) {
+    pid_ = -1;
+    throw GeometryError("cannot start TetGen's worker " + path + ": " + strerror(e));
+  }
+  core_ = std::make_unique<CoreReservation>();
+}
+
+TetgenJob::~TetgenJob() {
+  if (pid_ > 0) {
+    ::kill(pid_, SIGKILL);
+    while (::waitpid(pid_, nullptr, 0) < 0 && errno == EINTR) {
+    }
+  }
+  if (out_fd_ >= 0) ::close(out_fd_);
+}
+
+TetgenOutput TetgenJob::finish() {
+  if (pid_ <= 0) throw GeometryError("TetGen's worker was already waited for");
+  int status = 0;
+  rusage use{};
+  while (::wait4(pid_, &status, 0, &use) < 0)
+    if (errno != EINTR) throw GeometryError("cannot wait for TetGen's worker");
+  pid_ = -1;
+  core_.reset();
+  peak_mb_ = static_cast<double>(use.ru_maxrss) / 1024;
+  if (WIFSIGNALED(status))
+    throw GeometryError("TetGen failed: its worker died of signal " +
+                        std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) +
+                        ")");
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw GeometryError("TetGen failed: its worker exited with code " +
+                        std::to_string(WEXITSTATUS(status)));
+  Reader r(out_fd_);
+  r.magic(output_magic);
+  const auto ok = r.get<std::int32_t>();
+  tetgen_s_ = r.get<double>();
+  if (!ok) {
+    std::vector<char> why;
+    r.array(why);
+    throw GeometryError(std::string(why.begin(), why.end()));
+  }
+  TetgenOutput out;
+  r.array(out.new_points);
+  r.array(out.tets);
+  return out;
+}
+
+int tetgen_worker(int in, int out) {
+  Writer w;
+  w.bytes(output_magic, 8);
+  try {
+    Reader r(in);
+    r.magic(input_magic);
+    TetgenInput input;
+    r.array(input.points);
+    r.array(input.target);
+    r.array(input.triangles);
+    r.array(input.holes);
+    std::vector<char> sw;
+    r.array(sw);
+    input.switches.assign(sw.begin(), sw.end());
+    const auto t0 = std::chrono::steady_clock::now();
+    TetgenOutput mesh = run_tetgen(input);
+    w.put<std::int32_t>(1);
+    w.put(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    w.array(mesh.new_points);
+    w.array(mesh.tets);
+  } catch (const std::exception& e) {
+    const std::string why =
+        dynamic_cast<const std::bad_alloc*>(&e) ? "TetGen failed: out of memory" : e.what();
+    w = Writer{};
+    w.bytes(output_magic, 8);
+    w.put<std::int32_t>(0);
+    w.put(0.0);
+    w.array(std::vector<char>(why.begin(), why.end()));
+  }
+  try {
+    w.to(out);
+  } catch (const Error&) {
+    return 2;
+  }
+  return 0;
+}
+
+}  // namespace prismesh
