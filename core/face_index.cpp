@@ -45,25 +45,54 @@ FaceIndex::FaceIndex(const VolumeMesh& m, const FaceSelection& sel) : m_(m) {
       if (c[k] < 0 || c[k] >= np || (only && !(*only)[c[k]])) return false;
     return true;
   };
-  // Calls fn(cycle, ref) for every face of the cells in [g0, g1) (global order).
-  auto cells = [&](long g0, long g1, auto fn) {
-    for (int t = 0; t < cell_type_count; ++t) {
-      const CellType ct = static_cast<CellType>(t);
-      const auto& fs = faces(ct);
-      const long from = first_[t] + static_cast<long>(sel.from[t]);
-      for (long g = std::max(g0, from); g < std::min(g1, first_[t + 1]); ++g) {
-        const int* v = m.cell(ct, static_cast<size_t>(g - first_[t]));
-        if (only) {  // no face of a cell with fewer than three kept vertices is kept
+  // With `only`, the cells with three kept vertices or more, found once (no face of the others
+  // is kept): the two passes below then visit those only (the outer split keeps the faces of
+  // one layer in N).
+  std::vector<std::uint32_t> some;
+  const long total = first_[cell_type_count];
+  if (only) {
+    constexpr size_t chunk = 1 << 16;
+    std::vector<std::vector<std::uint32_t>> parts(range_count(static_cast<size_t>(total), chunk));
+    parallel_ranges(static_cast<size_t>(total), chunk, [&](size_t k, size_t b, size_t e) {
+      for (int t = 0; t < cell_type_count; ++t) {
+        const CellType ct = static_cast<CellType>(t);
+        const long from = first_[t] + static_cast<long>(sel.from[t]);
+        for (long g = std::max(static_cast<long>(b), from);
+             g < std::min(static_cast<long>(e), first_[t + 1]); ++g) {
+          const int* v = m.cell(ct, static_cast<size_t>(g - first_[t]));
           int n = 0;
-          for (int k = 0; k < cell_nodes(ct); ++k) n += v[k] >= 0 && v[k] < np && (*only)[v[k]];
-          if (n < 3) continue;
-        }
-        for (size_t f = 0; f < fs.size(); ++f) {
-          const auto& F = fs[f];
-          fn(std::array<int, 4>{v[F[0]], v[F[1]], v[F[2]], F[3] < 0 ? -1 : v[F[3]]},
-             Ref{static_cast<std::int32_t>(g), static_cast<std::int32_t>(f)});
+          for (int j = 0; j < cell_nodes(ct); ++j) n += v[j] >= 0 && v[j] < np && (*only)[v[j]];
+          if (n >= 3) parts[k].push_back(static_cast<std::uint32_t>(g));
         }
       }
+    });
+    for (const auto& q : parts) some.insert(some.end(), q.begin(), q.end());
+  }
+  const long items = only ? static_cast<long>(some.size()) : total;
+  // Calls fn(cycle, ref) for every face of the cells [k0, k1) of the visited ones (global order).
+  auto cells = [&](long k0, long k1, auto fn) {
+    auto one = [&](long g, int t) {
+      const CellType ct = static_cast<CellType>(t);
+      const auto& fs = faces(ct);
+      const int* v = m.cell(ct, static_cast<size_t>(g - first_[t]));
+      for (size_t f = 0; f < fs.size(); ++f) {
+        const auto& F = fs[f];
+        fn(std::array<int, 4>{v[F[0]], v[F[1]], v[F[2]], F[3] < 0 ? -1 : v[F[3]]},
+           Ref{static_cast<std::int32_t>(g), static_cast<std::int32_t>(f)});
+      }
+    };
+    if (only) {
+      for (long k = k0; k < k1; ++k) {
+        const long g = some[static_cast<size_t>(k)];
+        int t = 0;
+        while (g >= first_[t + 1]) ++t;
+        one(g, t);
+      }
+      return;
+    }
+    for (int t = 0; t < cell_type_count; ++t) {
+      const long from = first_[t] + static_cast<long>(sel.from[t]);
+      for (long g = std::max(k0, from); g < std::min(k1, first_[t + 1]); ++g) one(g, t);
     }
   };
   // The listed faces, then the extra ones.
@@ -88,9 +117,9 @@ FaceIndex::FaceIndex(const VolumeMesh& m, const FaceSelection& sel) : m_(m) {
   if (slots >= (size_t{1} << 29))
     throw GeometryError("mesh too large for the face index (2^29 cells and listed faces)");
   if (thread_count() > 1)
-    fill<std::atomic<std::uint32_t>>(np, cells, listed_faces, kept);
+    fill<std::atomic<std::uint32_t>>(np, items, cells, listed_faces, kept);
   else
-    fill<std::uint32_t>(np, cells, listed_faces, kept);
+    fill<std::uint32_t>(np, items, cells, listed_faces, kept);
 }
 
 FaceIndex::Packed FaceIndex::pack(const Ref& r) const {
@@ -114,9 +143,10 @@ std::uint32_t bump(std::atomic<std::uint32_t>& c) {
 }  // namespace
 
 template <class Count, class Cells, class Listed, class Kept>
-void FaceIndex::fill(long np, const Cells& cells, const Listed& listed_faces, const Kept& kept) {
+void FaceIndex::fill(long np, long items, const Cells& cells, const Listed& listed_faces,
+                     const Kept& kept) {
   constexpr size_t chunk = 1 << 16;
-  const size_t total = static_cast<size_t>(first_[cell_type_count]);
+  const size_t total = static_cast<size_t>(items);
   std::vector<Count> count(np + 1);
   auto counted = [&](const std::array<int, 4>& c, Ref) {
     if (kept(c)) bump(count[smallest(c) + 1]);
@@ -157,8 +187,10 @@ FaceRec FaceIndex::rec(const Ref& r) const {
     }
     return {m_.quads[i - m_.tris.size()], r.id, 0};
   }
-  const auto [ct, i] = cell_of(m_, r.id);
-  const int* v = m_.cell(ct, i);
+  int t = 0;  // the cell's type, by the first global index of each (rec runs for every face)
+  while (r.id >= first_[t + 1]) ++t;
+  const CellType ct = static_cast<CellType>(t);
+  const int* v = m_.cell(ct, static_cast<size_t>(r.id - first_[t]));
   const auto& F = faces(ct)[r.face];
   return {{v[F[0]], v[F[1]], v[F[2]], F[3] < 0 ? -1 : v[F[3]]}, r.id, r.face};
 }

@@ -85,9 +85,9 @@ class FaceIndex {
     return a[0] == b[0] && a[1] == b[1] && a[2] == b[2] && a[3] == b[3];
   }
   // Counts the kept faces per bucket and places their references (Count: the counters, atomic
-  // or plain, reused as each bucket's next free place).
+  // or plain, reused as each bucket's next free place); `cells` visits `items` cells.
   template <class Count, class Cells, class Listed, class Kept>
-  void fill(long np, const Cells& cells, const Listed& listed, const Kept& kept);
+  void fill(long np, long items, const Cells& cells, const Listed& listed, const Kept& kept);
   // The faces of bucket b into s.recs, sorted by key (s.keys), cells first in index order.
   void expand(size_t b, Scratch& s) const;
   FaceRec rec(const Ref& r) const;

@@ -2,7 +2,9 @@
 // half-written file under the real name (the temporary is removed if commit() is not reached).
 #pragma once
 #include <fstream>
+#include <memory>
 #include <string>
+#include <vector>
 
 namespace prismesh {
 
@@ -13,12 +15,24 @@ class AtomicFile {
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
   std::ofstream& stream() { return out_; }
-  void commit();  // flushes, checks for write errors, renames
+  void commit();  // close(), then renames
+  void close();   // flushes, checks for write errors, closes (the temporary stays until commit)
 
  private:
   std::string path_, tmp_;
   std::ofstream out_;
-  bool done_ = false;
+  bool closed_ = false, done_ = false;
+};
+
+// Files written together and renamed together: none appears under its real name unless every
+// one was written (and the caller may write them while it decides whether to keep them).
+class StagedFiles {
+ public:
+  AtomicFile& add(const std::string& path);
+  void commit();  // closes all (any write error throws, nothing renamed), then renames all
+
+ private:
+  std::vector<std::unique_ptr<AtomicFile>> files_;
 };
 
 }  // namespace prismesh

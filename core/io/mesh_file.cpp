@@ -57,17 +57,16 @@ class BinOut {
   size_t n_ = 0;
 };
 
-void write_mapbc(const VolumeMesh& m, const std::string& path) {
-  AtomicFile f(path);
+void write_mapbc(const VolumeMesh& m, const std::string& path, StagedFiles& files) {
+  AtomicFile& f = files.add(path);
   auto& os = f.stream();
   os << m.tags.size() << "\n";
   for (const auto& t : m.tags)  // AFLR3/FUN3D codes: 4000 viscous wall, 5000 farfield
     os << t.id << " " << (t.kind == BoundaryKind::wall ? 4000 : 5000) << " " << t.name << "\n";
-  f.commit();
 }
 
-void write_ugrid(const VolumeMesh& m, const std::string& path, MeshFormat fmt) {
-  AtomicFile f(path);
+void write_ugrid(const VolumeMesh& m, const std::string& path, MeshFormat fmt, StagedFiles& files) {
+  AtomicFile& f = files.add(path);
   auto& os = f.stream();
   if (fmt == MeshFormat::ugrid_ascii) {
     char buf[128];
@@ -108,12 +107,11 @@ void write_ugrid(const VolumeMesh& m, const std::string& path, MeshFormat fmt) {
     for (const auto& c : m.hexes) row(c.data(), 8);
     b.flush();
   }
-  write_mapbc(m, mapbc_path(path));
-  f.commit();
+  write_mapbc(m, mapbc_path(path), files);
 }
 
-void write_msh(const VolumeMesh& m, const std::string& path) {
-  AtomicFile f(path);
+void write_msh(const VolumeMesh& m, const std::string& path, StagedFiles& files) {
+  AtomicFile& f = files.add(path);
   auto& os = f.stream();
   const int volume_tag = m.tags.empty() ? 1 : m.tags.back().id + 1;
   os << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$PhysicalNames\n" << m.tags.size() + 1 << "\n";
@@ -139,11 +137,10 @@ void write_msh(const VolumeMesh& m, const std::string& path) {
   for (const auto& c : m.prisms) elem(6, volume_tag, c.data(), 6);
   for (const auto& c : m.hexes) elem(5, volume_tag, c.data(), 8);
   os << "$EndElements\n";
-  f.commit();
 }
 
-void write_vtu(const VolumeMesh& m, const std::string& path) {
-  AtomicFile f(path);
+void write_vtu(const VolumeMesh& m, const std::string& path, StagedFiles& files) {
+  AtomicFile& f = files.add(path);
   auto& os = f.stream();
   const size_t nc = m.cell_count();
   size_t nconn =
@@ -229,7 +226,6 @@ void write_vtu(const VolumeMesh& m, const std::string& path) {
   per_cell([&](int t, size_t i) { return inf(t, i).node_class; });
   b.flush();
   os << "\n</AppendedData>\n</VTKFile>\n";
-  f.commit();
 }
 
 // Whitespace-separated text scanner.
@@ -459,21 +455,27 @@ MeshFormat mesh_format(const std::string& path) {
   throw InputError(path, "unknown mesh format (use .ugrid, .lb8.ugrid, .b8.ugrid, .msh or .vtu)");
 }
 
-void write_mesh(const VolumeMesh& m, const std::string& path) {
+void write_mesh(const VolumeMesh& m, const std::string& path, StagedFiles& files) {
   MeshFormat f = mesh_format(path);
   switch (f) {
     case MeshFormat::ugrid_ascii:
     case MeshFormat::ugrid_lb8:
     case MeshFormat::ugrid_b8:
-      write_ugrid(m, path, f);
+      write_ugrid(m, path, f, files);
       break;
     case MeshFormat::msh:
-      write_msh(m, path);
+      write_msh(m, path, files);
       break;
     case MeshFormat::vtu:
-      write_vtu(m, path);
+      write_vtu(m, path, files);
       break;
   }
+}
+
+void write_mesh(const VolumeMesh& m, const std::string& path) {
+  StagedFiles files;
+  write_mesh(m, path, files);
+  files.commit();
 }
 
 VolumeMesh read_mesh(const std::string& path) {

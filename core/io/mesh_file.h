@@ -7,6 +7,7 @@
 #pragma once
 #include <string>
 
+#include "core/io/atomic_file.h"
 #include "core/volume_mesh.h"
 
 namespace prismesh {
@@ -15,6 +16,8 @@ enum class MeshFormat { ugrid_ascii, ugrid_lb8, ugrid_b8, msh, vtu };
 // Throws InputError for an unknown extension.
 MeshFormat mesh_format(const std::string& path);
 void write_mesh(const VolumeMesh& m, const std::string& path);
+// The same into temporaries added to `files`, renamed into place by files.commit().
+void write_mesh(const VolumeMesh& m, const std::string& path, StagedFiles& files);
 // Reads .ugrid (any of the three, with its .mapbc if present) and .msh.
 VolumeMesh read_mesh(const std::string& path);
 

@@ -21,23 +21,24 @@
 namespace prismesh {
 namespace {
 
-// Smallest dihedral angle of a tet, degrees.
-double min_dihedral(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+// Cosine of a tet's smallest dihedral angle: the interior angle at the edge between the faces
+// opposite vertices k and l has cosine -n_k . n_l for their outward unit normals. Cosines only
+// (one acos for the whole mesh): this runs for every tet after TetGen, on the critical path.
+double smallest_dihedral_cos(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
   const Vec3 p[4] = {a, b, c, d};
-  double best = 180;
-  for (int i = 0; i < 4; ++i)
-    for (int j = i + 1; j < 4; ++j) {
-      int o[2], n = 0;
-      for (int m = 0; m < 4; ++m)
-        if (m != i && m != j) o[n++] = m;
-      const Vec3 e = (p[j] - p[i]).normalized();
-      Vec3 u = p[o[0]] - p[i], v = p[o[1]] - p[i];
-      u -= e * e.dot(u);
-      v -= e * e.dot(v);
-      double cosang = u.dot(v) / (u.norm() * v.norm());
-      best = std::min(best, std::acos(std::clamp(cosang, -1.0, 1.0)) * 180 / M_PI);
-    }
-  return best;
+  Vec3 n[4];
+  for (int k = 0; k < 4; ++k) {
+    const Vec3 &q0 = p[(k + 1) % 4], &q1 = p[(k + 2) % 4], &q2 = p[(k + 3) % 4];
+    n[k] = (q1 - q0).cross(q2 - q0);
+    if (n[k].dot(p[k] - q0) > 0) n[k] = -n[k];
+    const double len = n[k].norm();
+    if (!(len > 0)) return 1;  // a flat tet: angle 0
+    n[k] /= len;
+  }
+  double worst = -1;
+  for (int k = 0; k < 4; ++k)
+    for (int l = k + 1; l < 4; ++l) worst = std::max(worst, -n[k].dot(n[l]));
+  return std::min(worst, 1.0);
 }
 
 class TetgenFill : public Stage {
@@ -114,9 +115,10 @@ class TetgenFill : public Stage {
     M.info[static_cast<int>(CellType::tet)].resize(first + n, CellInfo{0, CellKind::inviscid, -1});
     constexpr size_t chunk = 1 << 15;
     struct Quality {
-      double worst = 180;
+      double worst_cos = -1;  // of the smallest dihedral angle
       long below = 0;
     };
+    const double bound_cos = std::cos(angle_ * M_PI / 180);
     std::vector<Quality> parts(range_count(n, chunk));
     parallel_ranges(n, chunk, [&](size_t k, size_t b, size_t e) {
       for (size_t i = b; i < e; ++i) {
@@ -125,14 +127,15 @@ class TetgenFill : public Stage {
         const auto& P = M.points;
         if (orient3d(P[g[0]], P[g[1]], P[g[2]], P[g[3]]) < 0) std::swap(g[2], g[3]);
         M.tets[first + i] = g;
-        const double d = min_dihedral(P[g[0]], P[g[1]], P[g[2]], P[g[3]]);
-        parts[k].worst = std::min(parts[k].worst, d);
-        parts[k].below += d < angle_;
+        const double cos_d = smallest_dihedral_cos(P[g[0]], P[g[1]], P[g[2]], P[g[3]]);
+        parts[k].worst_cos = std::max(parts[k].worst_cos, cos_d);
+        parts[k].below += cos_d > bound_cos;
       }
     });
-    double worst = 180;
+    double worst_cos = -1;
     long below = 0;
-    for (const Quality& q : parts) worst = std::min(worst, q.worst), below += q.below;
+    for (const Quality& q : parts) worst_cos = std::max(worst_cos, q.worst_cos), below += q.below;
+    const double worst = n ? std::acos(worst_cos) * 180 / M_PI : 180;
     Json& r = ctx.report["fill"];
     r["switches"] = in.switches;
     r["started_ahead"] = Json(reused);

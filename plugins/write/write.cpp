@@ -1,9 +1,13 @@
 // prismesh — stage write: validates the mesh (the same checks as `prismesh check`, plus wall =
 // input surface) and writes it; nothing is written unless the mesh is valid, and every file is
-// written under a temporary name and renamed.
+// written under a temporary name and renamed. The files are written beside the check (both read
+// the finished mesh only) and renamed only when it passed: the write of a large binary mesh is
+// as long as half the check, and both come after TetGen, where nothing else can overlap them.
 #include <chrono>
 #include <cstdio>
+#include <exception>
 #include <sstream>
+#include <thread>
 
 #include "core/errors.h"
 #include "core/io/mesh_file.h"
@@ -39,12 +43,29 @@ class Write : public Stage {
     }
     CheckOptions opt;
     opt.surface = &wall;
+    StagedFiles staged;
+    std::exception_ptr write_error;
+    std::thread writer([&] {
+      try {
+        for (const auto& o : outputs_) write_mesh(ctx.mesh, o, staged);
+      } catch (...) {
+        write_error = std::current_exception();
+      }
+    });
+    struct Join {  // the writer is joined however the check ends
+      std::thread& t;
+      ~Join() { t.join(); }
+    };
     const auto t0 = std::chrono::steady_clock::now();
-    CheckResult r = check_rest(ctx.mesh, std::move(ctx.checked), opt);
+    CheckResult r;
+    double check_s = 0;
+    {
+      Join join{writer};
+      r = check_rest(ctx.mesh, std::move(ctx.checked), opt);
+      check_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
     ctx.checked = CheckPart{};
     ctx.check = r;
-    const double check_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     Json& j = ctx.report["check"];
     j["valid"] = Json(r.ok);
     j["min_scaled_jacobian"] = Json(r.min_scaled_jacobian);
@@ -62,10 +83,9 @@ class Write : public Stage {
                   "valid: min scaled Jacobian %.4f, volume %.10g (checked in %.2f s)",
                   r.min_scaled_jacobian, r.cell_volume, check_s);
     ctx.out() << "      " << buf << "\n";
-    for (const auto& o : outputs_) {
-      write_mesh(ctx.mesh, o);
-      ctx.out() << "      wrote " << o << "\n";
-    }
+    if (write_error) std::rethrow_exception(write_error);
+    staged.commit();
+    for (const auto& o : outputs_) ctx.out() << "      wrote " << o << "\n";
     Json files = Json::array();
     for (const auto& o : outputs_) files.push_back(o);
     ctx.report["outputs"] = files;

@@ -134,6 +134,26 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"bad_value_type", "--set farfield.D: farfield.D must be a number, got 'far'"}),
     [](const auto& info) { return info.param.name; });
 
+// Files are written beside the final check and renamed together: an output that cannot be
+// written leaves none of the others behind, nor any temporary.
+TEST(Cli, AnUnwritableOutputWritesNoneOfTheOutputs) {
+  const std::string dir = testing::temp_dir("bad_unwritable_output");
+  const std::string input = dir + "/in.stl";
+  Triangulation s = make_shape("sphere", {{"spacing", 0.12}});
+  write_stl_ascii(input, s.points, s.tris, "body");
+  const std::string good = dir + "/a.msh", bad = dir + "/missing_dir/b.lb8.ugrid";
+  testing::Run r = run_command(testing::prismesh_bin() + " run " + testing::source_dir() +
+                               "/pipelines/default.yaml --input " + input +
+                               " --set write.output=[" + good + "," + bad + "]");
+  EXPECT_FALSE(r.crashed) << r.err;
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("prismesh: error: " + bad + ": cannot open for writing"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(testing::file_exists(good));
+  const testing::Run ls = run_command("ls -A " + dir);
+  EXPECT_EQ(ls.out, "in.stl\n");
+}
+
 TEST(Cli, ListHelpVersionAndUnknownCommand) {
   testing::Run l = run_command(testing::prismesh_bin() + " list");
   EXPECT_EQ(l.exit_code, 0);

@@ -1,9 +1,11 @@
 // prismesh tests — the fill stage with the layer cells checked beside TetGen: on a cube of six
 // tets inside a farfield box, the check finished over TetGen's cells agrees with a whole check;
 // an envelope TetGen rejects is a clean error while the check is still running; TetGen started
-// ahead gives the same mesh as started in run(), and is started again when the envelope changed.
+// ahead gives the same mesh as started in run(), and is started again when the envelope changed;
+// the reported smallest dihedral angle is that of the tets.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <sstream>
 
@@ -71,6 +73,40 @@ TEST(TetgenFill, CheckBesideTetgenAgreesWithAWholeCheck) {
   EXPECT_EQ(two.exposed_faces, whole.exposed_faces);
   EXPECT_NEAR(two.cell_volume, 27.0, 1e-9);  // the box [-1, 2]^3
   EXPECT_NEAR(two.boundary_volume, 27.0, 1e-9);
+}
+
+// A tet's smallest dihedral angle in degrees, edge by edge: the angle between the two other
+// vertices projected off the edge.
+double smallest_dihedral(const std::vector<Vec3>& P, const std::array<int, 4>& t) {
+  double best = 180;
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j) {
+      std::vector<int> o;
+      for (int m = 0; m < 4; ++m)
+        if (m != i && m != j) o.push_back(m);
+      const Vec3 e = (P[t[j]] - P[t[i]]).normalized();
+      Vec3 u = P[t[o[0]]] - P[t[i]], v = P[t[o[1]]] - P[t[i]];
+      u -= e * e.dot(u), v -= e * e.dot(v);
+      best = std::min(best, std::acos(u.dot(v) / (u.norm() * v.norm())) * 180 / M_PI);
+    }
+  return best;
+}
+
+TEST(TetgenFill, ReportsTheSmallestDihedralAngleOfItsTets) {
+  Context ctx = cube_in_box();
+  std::ostringstream log;
+  ctx.log = &log;
+  make("tetgen_fill", "{min_dihedral: 20}")->run(ctx);
+  double worst = 180;
+  long below = 0;
+  for (size_t i = 6; i < ctx.mesh.tets.size(); ++i) {  // after the cube's own six
+    const double d = smallest_dihedral(ctx.mesh.points, ctx.mesh.tets[i]);
+    worst = std::min(worst, d), below += d < 20;
+  }
+  EXPECT_LT(worst, 60.0);
+  EXPECT_NEAR(std::stod(ctx.report["fill"]["min_dihedral_deg"].dump()), worst, 1e-6);
+  EXPECT_NE(log.str().find("(" + std::to_string(below) + " below 20"), std::string::npos)
+      << log.str();
 }
 
 TEST(TetgenFill, RejectedEnvelopeIsACleanErrorWhileTheCheckRuns) {
