@@ -266,6 +266,61 @@ std::vector<FaceRef> renumbered(const VolumeMesh& m, const CheckPart& part) {
   return out;
 }
 
+// The faces of the tets appended after the part that part.tet_neighbours pairs, verified; the
+// rest (no neighbour claimed) are added to `unpaired` to be judged with the boundary. False when
+// the claims do not fit (cells of other types appended too, or a claim that fails).
+bool pair_by_neighbours(const VolumeMesh& m, const CheckPart& part, std::vector<FaceRef>& unpaired,
+                        size_t& pairs) {
+  const size_t first = part.cells[0], n = m.tets.size() - std::min(first, m.tets.size());
+  const auto& nb = part.tet_neighbours;
+  if (n == 0 || nb.size() != n) return false;
+  for (int t = 1; t < cell_type_count; ++t)
+    if (m.count(static_cast<CellType>(t)) != part.cells[t]) return false;
+  // The local face of a tet opposite each corner.
+  const auto& F = faces(CellType::tet);
+  std::array<int, 4> across{};
+  for (int f = 0; f < 4; ++f) across[6 - F[f][0] - F[f][1] - F[f][2]] = f;
+  auto cycle = [&](size_t i, int f) {
+    const auto& v = m.tets[first + i];
+    return std::array<int, 4>{v[F[f][0]], v[F[f][1]], v[F[f][2]], -1};
+  };
+  struct Part {
+    std::vector<FaceRef> unpaired;
+    size_t pairs = 0;
+    bool ok = true;
+  };
+  std::vector<Part> parts(range_count(n, chunk));
+  parallel_ranges(n, chunk, [&](size_t c, size_t b, size_t e) {
+    Part& P = parts[c];
+    for (size_t i = b; i < e && P.ok; ++i)
+      for (int k = 0; k < 4; ++k) {
+        const int j = nb[i][k];
+        if (j < 0) {
+          P.unpaired.push_back(
+              {static_cast<std::int32_t>(first + i), static_cast<std::int32_t>(across[k])});
+          continue;
+        }
+        int back = -1, claims = 0;
+        if (static_cast<size_t>(j) < n && static_cast<size_t>(j) != i)
+          for (int q = 0; q < 4; ++q)
+            if (nb[j][q] == static_cast<int>(i)) back = q, ++claims;
+        if (claims != 1 || !opposite(cycle(i, across[k]), cycle(j, across[back]))) {
+          P.ok = false;
+          break;
+        }
+        ++P.pairs;
+      }
+  });
+  size_t sides = 0;
+  for (const Part& P : parts) {
+    if (!P.ok) return false;
+    sides += P.pairs;
+  }
+  for (const Part& P : parts) unpaired.insert(unpaired.end(), P.unpaired.begin(), P.unpaired.end());
+  pairs = sides / 2;  // each pair was seen from both sides
+  return true;
+}
+
 }  // namespace
 
 CheckPart check_first(const VolumeMesh& m, std::vector<char> open) {
@@ -326,11 +381,17 @@ CheckResult check_rest(const VolumeMesh& m, CheckPart part, const CheckOptions& 
   if (!r.ok) return r;
   judge_listed(m, part.tris, part.quads, r);
   if (!r.ok) return r;
-  const std::vector<FaceRef> handed_on = renumbered(m, part);
+  std::vector<FaceRef> extra = renumbered(m, part);
   FaceSelection sel;
   sel.from = part.cells, sel.from_tri = part.tris, sel.from_quad = part.quads;
-  sel.extra = &handed_on;
+  size_t pairs = 0;
+  const bool paired = part.started && pair_by_neighbours(m, part, extra, pairs);
+  if (paired)  // the appended cells' faces are paired or among the extra ones
+    for (int t = 0; t < cell_type_count; ++t) sel.from[t] = m.count(static_cast<CellType>(t));
+  sel.extra = &extra;
   judge_faces(m, FaceIndex(m, sel), ref, nullptr, part);
+  r.interior_faces += pairs;
+  r.neighbour_pairs = pairs;
 
   // An exposed quad against two exposed triangles is the non-conformal interface of Fig. 3.
   auto& tri_keys = part.exposed_tri_keys;
@@ -350,6 +411,9 @@ CheckResult check_rest(const VolumeMesh& m, CheckPart part, const CheckOptions& 
   if (!(std::abs(r.cell_volume - r.boundary_volume) <= opt.volume_tolerance * scale))
     r.fail("cell volumes sum to " + std::to_string(r.cell_volume) + " but the boundary encloses " +
            std::to_string(r.boundary_volume));
+  // A fault where the neighbour claims were used: judged again as a whole, for the same messages
+  // as check_mesh (the claims only save work, they never decide).
+  if (paired && !r.ok) return check_rest(m, CheckPart{}, opt);
 
   // 5. Wall faces equal the input triangles (after welding within the tolerance).
   if (opt.surface) {

@@ -26,6 +26,7 @@ struct CheckResult {
   double boundary_volume = 0;
   size_t exposed_faces = 0;
   size_t interior_faces = 0;
+  size_t neighbour_pairs = 0;  // interior faces paired by verified neighbour claims (check_rest)
   void fail(const std::string& s) {
     ok = false;
     if (failures.size() < 20) failures.push_back(s);
@@ -54,6 +55,11 @@ struct CheckPart {
   std::vector<FaceRef> handed_on;  // in the part's numbering
   CheckResult result;              // sums and failures so far
   std::vector<std::array<int, 4>> exposed_quads, exposed_tri_keys;
+  // Optional claims about the tets appended after the part (TetGen's -n): per tet, the appended
+  // tet opposite each corner (index among the appended ones) or -1. check_rest verifies each
+  // claim (the same three vertices, wound the other way, claimed back) and then needs no face
+  // index for those faces; where any claim fails it judges the whole mesh without them.
+  std::vector<std::array<int, 4>> tet_neighbours;
 };
 CheckPart check_first(const VolumeMesh& m, std::vector<char> open);
 CheckResult check_rest(const VolumeMesh& m, CheckPart part, const CheckOptions& opt = {});

@@ -90,7 +90,7 @@ TetgenOutput run_tetgen(const TetgenInput& in) {
   for (size_t h = 0; h < in.holes.size(); ++h)
     for (int d = 0; d < 3; ++d) tin.holelist[3 * h + d] = in.holes[h][d];
 
-  std::string sw = in.switches + "Qz";
+  std::string sw = in.switches + "nQz";
   std::vector<char> buf(sw.begin(), sw.end());
   buf.push_back(0);
   tetgenbehavior b;
@@ -117,6 +117,10 @@ TetgenOutput run_tetgen(const TetgenInput& in) {
                                 tout.pointlist[3 * i + 2]);
   out.tets.resize(tout.numberoftetrahedra);
   std::memcpy(out.tets.data(), tout.tetrahedronlist, sizeof(int) * 4 * out.tets.size());
+  if (tout.neighborlist) {
+    out.neighbours.resize(out.tets.size());
+    std::memcpy(out.neighbours.data(), tout.neighborlist, sizeof(int) * 4 * out.tets.size());
+  }
   return out;
 }
 

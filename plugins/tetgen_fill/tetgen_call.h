@@ -14,12 +14,15 @@ struct TetgenInput {
   std::vector<double> target;  // per point (-m)
   std::vector<std::array<int, 3>> triangles;
   std::vector<Vec3> holes;
-  std::string switches;  // e.g. "pYq1.2/18m"; Q and z are added
+  std::string switches;  // e.g. "pYq1.2/18m"; n, Q and z are added
 };
 
 struct TetgenOutput {
   std::vector<Vec3> new_points;          // points TetGen added, after the input ones
   std::vector<std::array<int, 4>> tets;  // indices: input points first, then new_points
+  // Per tet, the tet opposite each corner, -1 on the boundary (TetGen's -n): claims for the
+  // validator to verify (CheckPart::tet_neighbours), never trusted as they are.
+  std::vector<std::array<int, 4>> neighbours;
 };
 
 TetgenOutput run_tetgen(const TetgenInput& in);

@@ -120,18 +120,24 @@ class TetgenFill : public Stage {
     };
     const double bound_cos = std::cos(angle_ * M_PI / 180);
     std::vector<Quality> parts(range_count(n, chunk));
+    const bool claims = out.neighbours.size() == n;
     parallel_ranges(n, chunk, [&](size_t k, size_t b, size_t e) {
       for (size_t i = b; i < e; ++i) {
         const auto& t = out.tets[i];
         std::array<int, 4> g = {global[t[0]], global[t[1]], global[t[2]], global[t[3]]};
         const auto& P = M.points;
-        if (orient3d(P[g[0]], P[g[1]], P[g[2]], P[g[3]]) < 0) std::swap(g[2], g[3]);
+        if (orient3d(P[g[0]], P[g[1]], P[g[2]], P[g[3]]) < 0) {
+          std::swap(g[2], g[3]);
+          if (claims) std::swap(out.neighbours[i][2], out.neighbours[i][3]);  // by corner
+        }
         M.tets[first + i] = g;
         const double cos_d = smallest_dihedral_cos(P[g[0]], P[g[1]], P[g[2]], P[g[3]]);
         parts[k].worst_cos = std::max(parts[k].worst_cos, cos_d);
         parts[k].below += cos_d > bound_cos;
       }
     });
+    // TetGen's neighbours spare the final check a face index over its tets (verified there).
+    if (claims) ctx.checked.tet_neighbours = std::move(out.neighbours);
     double worst_cos = -1;
     long below = 0;
     for (const Quality& q : parts) worst_cos = std::max(worst_cos, q.worst_cos), below += q.below;

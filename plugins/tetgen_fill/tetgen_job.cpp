@@ -193,6 +193,7 @@ TetgenOutput TetgenJob::finish() {
   TetgenOutput out;
   r.array(out.new_points);
   r.array(out.tets);
+  r.array(out.neighbours);
   return out;
 }
 
@@ -216,6 +217,7 @@ int tetgen_worker(int in, int out) {
     w.put(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     w.array(mesh.new_points);
     w.array(mesh.tets);
+    w.array(mesh.neighbours);
   } catch (const std::exception& e) {
     const std::string why =
         dynamic_cast<const std::bad_alloc*>(&e) ? "TetGen failed: out of memory" : e.what();

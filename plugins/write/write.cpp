@@ -72,6 +72,7 @@ class Write : public Stage {
     j["cell_volume"] = Json(r.cell_volume);
     j["boundary_volume"] = Json(r.boundary_volume);
     j["seconds"] = Json(check_s);
+    j["neighbour_pairs"] = Json(static_cast<long>(r.neighbour_pairs));  // faces paired by claims
     if (!r.ok) {
       std::ostringstream s;
       s << "mesh failed validation, nothing written: " << r.failures.front();

@@ -2,7 +2,8 @@
 // tets inside a farfield box, the check finished over TetGen's cells agrees with a whole check;
 // an envelope TetGen rejects is a clean error while the check is still running; TetGen started
 // ahead gives the same mesh as started in run(), and is started again when the envelope changed;
-// the reported smallest dihedral angle is that of the tets.
+// the reported smallest dihedral angle is that of the tets; TetGen's neighbour claims pair faces
+// in the final check but never decide its verdict.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -73,6 +74,70 @@ TEST(TetgenFill, CheckBesideTetgenAgreesWithAWholeCheck) {
   EXPECT_EQ(two.exposed_faces, whole.exposed_faces);
   EXPECT_NEAR(two.cell_volume, 27.0, 1e-9);  // the box [-1, 2]^3
   EXPECT_NEAR(two.boundary_volume, 27.0, 1e-9);
+  EXPECT_GT(two.neighbour_pairs, 0u);                  // TetGen's neighbours paired its faces
+  EXPECT_LT(two.neighbour_pairs, two.interior_faces);  // the envelope's faces were indexed
+}
+
+// TetGen's neighbour claims only save the final check work: claims that are wrong, or a mesh
+// they no longer fit, give check_mesh's verdict and messages.
+TEST(TetgenFill, NeighbourClaimsNeverDecideTheVerdict) {
+  Context ctx = cube_in_box();
+  std::ostringstream log;
+  ctx.log = &log;
+  make("tetgen_fill", "{}")->run(ctx);
+  const CheckResult whole = check_mesh(ctx.mesh);
+  ASSERT_TRUE(whole.ok);
+  const CheckPart part = ctx.checked;
+  auto& nb0 = part.tet_neighbours;
+  ASSERT_EQ(nb0.size(), ctx.mesh.tets.size() - 6);
+  // A pair of tets (i, corner k) and (j, its corner facing i).
+  size_t i = 0;
+  int k = 0;
+  while (nb0[i][k] < 0) k = (k + 1) % 4, i += k == 0;
+  const int j = nb0[i][k];
+  int back = 0;
+  while (nb0[j][back] != static_cast<int>(i)) ++back;
+
+  {  // a claim pointing at the wrong tet: no pairing at all, the same verdict and counts
+    CheckPart wrong = part;
+    wrong.tet_neighbours[i][k] = (j + 1) % static_cast<int>(nb0.size());
+    const CheckResult r = check_rest(ctx.mesh, wrong);
+    EXPECT_TRUE(r.ok) << r.failures[0];
+    EXPECT_EQ(r.neighbour_pairs, 0u);
+    EXPECT_EQ(r.interior_faces, whole.interior_faces);
+  }
+  {  // a shared face claimed by neither side: judged with the boundary faces, still interior
+    CheckPart unclaimed = part;
+    unclaimed.tet_neighbours[i][k] = -1, unclaimed.tet_neighbours[j][back] = -1;
+    const CheckResult r = check_rest(ctx.mesh, unclaimed);
+    EXPECT_TRUE(r.ok) << r.failures[0];
+    EXPECT_GT(r.neighbour_pairs, 0u);
+    EXPECT_EQ(r.interior_faces, whole.interior_faces);
+    EXPECT_EQ(r.exposed_faces, whole.exposed_faces);
+  }
+  {  // claims that fit, and an interior face they pair listed as boundary: check_mesh's failure
+    VolumeMesh open = ctx.mesh;
+    const auto& t = open.tets[6 + i];
+    std::array<int, 3> face;
+    for (int c = 0, n = 0; c < 4; ++c)
+      if (c != k) face[n++] = t[c];
+    open.tris.push_back(face), open.tri_tags.push_back(open.tri_tags.back());
+    const CheckResult r = check_rest(open, part), w = check_mesh(open);
+    ASSERT_FALSE(w.ok);
+    ASSERT_FALSE(r.ok);
+    EXPECT_EQ(r.failures, w.failures);
+  }
+  {  // a tet taken away after the claims were made: check_mesh's failure, word for word
+    VolumeMesh broken = ctx.mesh;
+    broken.tets.erase(broken.tets.begin() + 6 + static_cast<long>(j));
+    broken.info[static_cast<int>(CellType::tet)].pop_back();
+    CheckPart stale = part;
+    stale.tet_neighbours.pop_back();
+    const CheckResult r = check_rest(broken, stale), w = check_mesh(broken);
+    ASSERT_FALSE(w.ok);
+    ASSERT_FALSE(r.ok);
+    EXPECT_EQ(r.failures, w.failures);
+  }
 }
 
 // A tet's smallest dihedral angle in degrees, edge by edge: the angle between the two other
