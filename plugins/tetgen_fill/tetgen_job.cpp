@@ -25,7 +25,7 @@ namespace prismesh {
 namespace {
 
 constexpr char input_magic[8] = "pmtgin1";
-constexpr char output_magic[8] = "pmtgout";
+constexpr char output_magic[8] = "pmtgou2";  // 2: with the neighbours
 
 class Writer {
  public:
