@@ -116,10 +116,12 @@ FaceIndex::FaceIndex(const VolumeMesh& m, const FaceSelection& sel) : m_(m) {
       static_cast<size_t>(first_[cell_type_count]) + m.tris.size() + m.quads.size();
   if (slots >= (size_t{1} << 29))
     throw GeometryError("mesh too large for the face index (2^29 cells and listed faces)");
+  const bool wrap = sel.buckets > 0 && static_cast<long>(sel.buckets) < np;
+  const long nb = wrap ? static_cast<long>(sel.buckets) : np;
   if (thread_count() > 1)
-    fill<std::atomic<std::uint32_t>>(np, items, cells, listed_faces, kept);
+    fill<std::atomic<std::uint32_t>>(nb, wrap, items, cells, listed_faces, kept);
   else
-    fill<std::uint32_t>(np, items, cells, listed_faces, kept);
+    fill<std::uint32_t>(nb, wrap, items, cells, listed_faces, kept);
 }
 
 FaceIndex::Packed FaceIndex::pack(const Ref& r) const {
@@ -143,25 +145,29 @@ std::uint32_t bump(std::atomic<std::uint32_t>& c) {
 }  // namespace
 
 template <class Count, class Cells, class Listed, class Kept>
-void FaceIndex::fill(long np, long items, const Cells& cells, const Listed& listed_faces,
+void FaceIndex::fill(long nb, bool wrap, long items, const Cells& cells, const Listed& listed_faces,
                      const Kept& kept) {
   constexpr size_t chunk = 1 << 16;
   const size_t total = static_cast<size_t>(items);
-  std::vector<Count> count(np + 1);
+  auto bucket = [&](const std::array<int, 4>& c) {
+    const long v = smallest(c);
+    return wrap ? v % nb : v;
+  };
+  std::vector<Count> count(nb + 1);
   auto counted = [&](const std::array<int, 4>& c, Ref) {
-    if (kept(c)) bump(count[smallest(c) + 1]);
+    if (kept(c)) bump(count[bucket(c) + 1]);
   };
   parallel_ranges(total, chunk, [&](size_t, size_t b, size_t e) {
     cells(static_cast<long>(b), static_cast<long>(e), counted);
   });
   listed_faces(counted);
-  start_.assign(np + 1, 0);
-  for (long i = 0; i < np; ++i) start_[i + 1] = start_[i] + count[i + 1];
-  refs_.reset(new Packed[start_[np]]);
+  start_.assign(nb + 1, 0);
+  for (long i = 0; i < nb; ++i) start_[i + 1] = start_[i] + count[i + 1];
+  refs_.reset(new Packed[start_[nb]]);
   // The counters, reused as each bucket's next free place.
-  for (long i = 0; i < np; ++i) count[i] = start_[i];
+  for (long i = 0; i < nb; ++i) count[i] = start_[i];
   auto placed = [&](const std::array<int, 4>& c, Ref r) {
-    if (kept(c)) refs_[bump(count[smallest(c)])] = pack(r);
+    if (kept(c)) refs_[bump(count[bucket(c)])] = pack(r);
   };
   parallel_ranges(total, chunk, [&](size_t, size_t b, size_t e) {
     cells(static_cast<long>(b), static_cast<long>(e), placed);

@@ -33,6 +33,10 @@ struct FaceSelection {
   std::array<size_t, cell_type_count> from{};   // cells of each type from this index on
   size_t from_tri = 0, from_quad = 0;           // listed faces from these on
   const std::vector<FaceRef>* extra = nullptr;  // and these (not among the above)
+  // Buckets by smallest vertex modulo this (0: one per point). For an index of few faces in a
+  // large mesh, where per-point arrays would be most of its work; the groups come in another
+  // (still deterministic) order.
+  size_t buckets = 0;
 };
 
 class FaceIndex {
@@ -49,7 +53,8 @@ class FaceIndex {
     for_each_group(fn, 0, buckets());
   }
   // The same for the groups of buckets [b0, b1) only (a bucket holds the faces whose smallest
-  // vertex is its index); calls on disjoint ranges may run on different threads.
+  // vertex is its index, modulo FaceSelection::buckets if set); calls on disjoint ranges may run
+  // on different threads.
   template <class Fn>
   void for_each_group(Fn fn, size_t b0, size_t b1) const {
     Scratch s;
@@ -85,9 +90,11 @@ class FaceIndex {
     return a[0] == b[0] && a[1] == b[1] && a[2] == b[2] && a[3] == b[3];
   }
   // Counts the kept faces per bucket and places their references (Count: the counters, atomic
-  // or plain, reused as each bucket's next free place); `cells` visits `items` cells.
+  // or plain, reused as each bucket's next free place) in `nb` buckets (smallest vertex modulo
+  // nb when `wrap`); `cells` visits `items` cells.
   template <class Count, class Cells, class Listed, class Kept>
-  void fill(long np, long items, const Cells& cells, const Listed& listed, const Kept& kept);
+  void fill(long nb, bool wrap, long items, const Cells& cells, const Listed& listed,
+            const Kept& kept);
   // The faces of bucket b into s.recs, sorted by key (s.keys), cells first in index order.
   void expand(size_t b, Scratch& s) const;
   FaceRec rec(const Ref& r) const;

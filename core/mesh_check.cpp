@@ -29,18 +29,27 @@ std::string face_name(const std::array<int, 4>& c) {
   return s.str();
 }
 
-// FNV-1a over 8-byte words of the first n elements of v.
+// FNV-1a over 8-byte words of the first n elements of v, in blocks of fixed size hashed on
+// threads and then combined in order (the same value for any thread count).
 template <class T>
 void hash_into(std::uint64_t& h, const std::vector<T>& v, size_t n) {
   const auto* b = reinterpret_cast<const unsigned char*>(v.data());
   const size_t bytes = n * sizeof(T);
-  size_t k = 0;
-  for (; k + 8 <= bytes; k += 8) {
-    std::uint64_t w;
-    std::memcpy(&w, b + k, 8);
-    h = (h ^ w) * 0x100000001b3ull;
-  }
-  for (; k < bytes; ++k) h = (h ^ b[k]) * 0x100000001b3ull;
+  constexpr size_t block = size_t{1} << 20;
+  std::vector<std::uint64_t> part(range_count(bytes, block), 0xcbf29ce484222325ull);
+  parallel_ranges(bytes, block, [&](size_t k, size_t from, size_t to) {
+    std::uint64_t x = part[k];
+    size_t i = from;
+    for (; i + 8 <= to; i += 8) {
+      std::uint64_t w;
+      std::memcpy(&w, b + i, 8);
+      x = (x ^ w) * 0x100000001b3ull;
+    }
+    for (; i < to; ++i) x = (x ^ b[i]) * 0x100000001b3ull;
+    part[k] = x;
+  });
+  h = (h ^ bytes) * 0x100000001b3ull;
+  for (std::uint64_t x : part) h = (h ^ x) * 0x100000001b3ull;
 }
 
 // The earlier part of m as the part saw it: points, cells and listed faces.
@@ -284,9 +293,13 @@ bool pair_by_neighbours(const VolumeMesh& m, const CheckPart& part, std::vector<
     const auto& v = m.tets[first + i];
     return std::array<int, 4>{v[F[f][0]], v[F[f][1]], v[F[f][2]], -1};
   };
+  // A claim of tet i on j > i ("up") is verified here, with j's one claim back; a claim on j < i
+  // ("down") only counted. A tet claims each neighbour once, so distinct up claims have distinct
+  // claims back: as many down claims as verified up ones means every down claim is one of them
+  // (each neighbour's data is read once per pair, the reads that miss the cache).
   struct Part {
     std::vector<FaceRef> unpaired;
-    size_t pairs = 0;
+    size_t up = 0, down = 0;
     bool ok = true;
   };
   std::vector<Part> parts(range_count(n, chunk));
@@ -300,24 +313,34 @@ bool pair_by_neighbours(const VolumeMesh& m, const CheckPart& part, std::vector<
               {static_cast<std::int32_t>(first + i), static_cast<std::int32_t>(across[k])});
           continue;
         }
+        bool again = false;
+        for (int q = 0; q < k; ++q) again |= nb[i][q] == j;
+        if (again || static_cast<size_t>(j) >= n || static_cast<size_t>(j) == i) {
+          P.ok = false;
+          break;
+        }
+        if (static_cast<size_t>(j) < i) {
+          ++P.down;
+          continue;
+        }
         int back = -1, claims = 0;
-        if (static_cast<size_t>(j) < n && static_cast<size_t>(j) != i)
-          for (int q = 0; q < 4; ++q)
-            if (nb[j][q] == static_cast<int>(i)) back = q, ++claims;
+        for (int q = 0; q < 4; ++q)
+          if (nb[j][q] == static_cast<int>(i)) back = q, ++claims;
         if (claims != 1 || !opposite(cycle(i, across[k]), cycle(j, across[back]))) {
           P.ok = false;
           break;
         }
-        ++P.pairs;
+        ++P.up;
       }
   });
-  size_t sides = 0;
+  size_t up = 0, down = 0;
   for (const Part& P : parts) {
     if (!P.ok) return false;
-    sides += P.pairs;
+    up += P.up, down += P.down;
   }
+  if (up != down) return false;
   for (const Part& P : parts) unpaired.insert(unpaired.end(), P.unpaired.begin(), P.unpaired.end());
-  pairs = sides / 2;  // each pair was seen from both sides
+  pairs = up;
   return true;
 }
 
@@ -386,8 +409,10 @@ CheckResult check_rest(const VolumeMesh& m, CheckPart part, const CheckOptions& 
   sel.from = part.cells, sel.from_tri = part.tris, sel.from_quad = part.quads;
   size_t pairs = 0;
   const bool paired = part.started && pair_by_neighbours(m, part, extra, pairs);
-  if (paired)  // the appended cells' faces are paired or among the extra ones
+  if (paired) {  // the appended cells' faces are paired or among the extra ones
     for (int t = 0; t < cell_type_count; ++t) sel.from[t] = m.count(static_cast<CellType>(t));
+    sel.buckets = extra.size() + 1;
+  }
   sel.extra = &extra;
   judge_faces(m, FaceIndex(m, sel), ref, nullptr, part);
   r.interior_faces += pairs;
