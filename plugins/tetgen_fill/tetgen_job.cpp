@@ -7,7 +7,6 @@
 #include <signal.h>
 #include <spawn.h>
 #include <sys/mman.h>
-#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -15,6 +14,8 @@
 #include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <fstream>
+#include <string>
 #include <vector>
 
 #include "core/errors.h"
@@ -25,7 +26,7 @@ namespace prismesh {
 namespace {
 
 constexpr char input_magic[8] = "pmtgin1";
-constexpr char output_magic[8] = "pmtgou2";  // 2: with the neighbours
+constexpr char output_magic[8] = "pmtgou3";  // 3: with the neighbours and the peak
 
 class Writer {
  public:
@@ -101,6 +102,17 @@ class Reader {
   size_t at_ = 0;
 };
 
+// This process's own high-water mark, MiB (VmHWM). Not the rusage of its end: a child started
+// by posix_spawn runs on its parent's memory until it execs, and the kernel keeps that larger
+// mark as the child's ru_maxrss.
+double own_peak_mb() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024;  // kB
+  return 0;
+}
+
 int memory_file(const char* name) {
   const int fd = ::memfd_create(name, MFD_CLOEXEC);
   if (fd < 0) throw GeometryError(std::string("cannot create a memory file: ") + strerror(errno));
@@ -168,12 +180,10 @@ TetgenJob::~TetgenJob() {
 TetgenOutput TetgenJob::finish() {
   if (pid_ <= 0) throw GeometryError("TetGen's worker was already waited for");
   int status = 0;
-  rusage use{};
-  while (::wait4(pid_, &status, 0, &use) < 0)
+  while (::waitpid(pid_, &status, 0) < 0)
     if (errno != EINTR) throw GeometryError("cannot wait for TetGen's worker");
   pid_ = -1;
   core_.reset();
-  peak_mb_ = static_cast<double>(use.ru_maxrss) / 1024;
   if (WIFSIGNALED(status))
     throw GeometryError("TetGen failed: its worker died of signal " +
                         std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) +
@@ -185,6 +195,7 @@ TetgenOutput TetgenJob::finish() {
   r.magic(output_magic);
   const auto ok = r.get<std::int32_t>();
   tetgen_s_ = r.get<double>();
+  peak_mb_ = r.get<double>();
   if (!ok) {
     std::vector<char> why;
     r.array(why);
@@ -215,6 +226,7 @@ int tetgen_worker(int in, int out) {
     TetgenOutput mesh = run_tetgen(input);
     w.put<std::int32_t>(1);
     w.put(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    w.put(own_peak_mb());
     w.array(mesh.new_points);
     w.array(mesh.tets);
     w.array(mesh.neighbours);
@@ -225,6 +237,7 @@ int tetgen_worker(int in, int out) {
     w.bytes(output_magic, 8);
     w.put<std::int32_t>(0);
     w.put(0.0);
+    w.put(own_peak_mb());
     w.array(std::vector<char>(why.begin(), why.end()));
   }
   try {

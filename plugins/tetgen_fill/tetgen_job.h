@@ -24,8 +24,8 @@ class TetgenJob {
   // Waits for the worker: its mesh, or GeometryError with TetGen's reason (or the worker's end).
   TetgenOutput finish();
   double tetgen_seconds() const { return tetgen_s_; }  // TetGen's own call, in the worker
-  double worker_peak_mb() const { return peak_mb_; }
-  pid_t worker() const { return pid_; }  // until finished
+  double worker_peak_mb() const { return peak_mb_; }   // its own high-water mark (VmHWM)
+  pid_t worker() const { return pid_; }                // until finished
 
  private:
   pid_t pid_ = -1;
