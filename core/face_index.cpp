@@ -84,9 +84,7 @@ FaceIndex::FaceIndex(const VolumeMesh& m, const FaceSelection& sel) : m_(m) {
     if (only) {
       for (long k = k0; k < k1; ++k) {
         const long g = some[static_cast<size_t>(k)];
-        int t = 0;
-        while (g >= first_[t + 1]) ++t;
-        one(g, t);
+        one(g, type_of(g));
       }
       return;
     }
@@ -193,8 +191,7 @@ FaceRec FaceIndex::rec(const Ref& r) const {
     }
     return {m_.quads[i - m_.tris.size()], r.id, 0};
   }
-  int t = 0;  // the cell's type, by the first global index of each (rec runs for every face)
-  while (r.id >= first_[t + 1]) ++t;
+  const int t = type_of(r.id);
   const CellType ct = static_cast<CellType>(t);
   const int* v = m_.cell(ct, static_cast<size_t>(r.id - first_[t]));
   const auto& F = faces(ct)[r.face];

@@ -98,6 +98,13 @@ class FaceIndex {
   // The faces of bucket b into s.recs, sorted by key (s.keys), cells first in index order.
   void expand(size_t b, Scratch& s) const;
   FaceRec rec(const Ref& r) const;
+  // The type of global cell g, by the first global index of each (runs for every face: cell_of
+  // would count the arrays each time).
+  int type_of(long g) const {
+    int t = 0;
+    while (g >= first_[t + 1]) ++t;
+    return t;
+  }
   const VolumeMesh& m_;
   std::array<long, cell_type_count + 1> first_;  // global index of each type's first cell
   std::vector<std::uint32_t> start_;
