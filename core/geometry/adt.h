@@ -1,8 +1,10 @@
 // prismesh — alternating digital tree (Bonet & Peraire; paper Sec. II-E, Fig. 15): axis-aligned
-// boxes stored as 6-D points (lo, hi); level k of the tree halves its region along coordinate
-// k mod 6. A box query is the 6-D region lo' <= q.hi, hi' >= q.lo, visited in O(log n + hits)
-// for well-spread data. Each node also keeps the extent of its subtree's boxes, so subtrees far
-// from the query are skipped whole (the 6-D regions alone prune one side per level only).
+// boxes stored as 6-D points (lo, hi); level k of the tree splits its boxes along coordinate
+// k mod 6. The set is known when the tree is built (every user builds once, then queries), so
+// each level splits at the median box rather than at the midpoint of its region: the tree is
+// balanced (depth log2 n), where bisection runs ~65 levels deep at a graded surface's finest
+// spacing. Each node keeps the extent of its subtree's boxes, and a query skips every subtree
+// whose extent misses it, so the answer does not depend on where the splits fall.
 #pragma once
 #include <array>
 #include <vector>
@@ -13,23 +15,23 @@ namespace prismesh {
 
 class AlternatingDigitalTree {
  public:
-  // The region all boxes lie in (a box outside it is clamped when descending).
-  explicit AlternatingDigitalTree(const Box& bounds);
-  void insert(const Box& b, int id);
+  // Box i is stored under ids[i] (under i if ids is empty).
+  explicit AlternatingDigitalTree(const std::vector<Box>& boxes, const std::vector<int>& ids = {});
   // Ids of the stored boxes that overlap q (closed boxes), in no particular order.
   void query(const Box& q, std::vector<int>& out) const;
   size_t size() const { return nodes_.size(); }
 
  private:
   struct Node {
-    std::array<double, 6> x;    // normalised lo, hi
-    std::array<double, 6> sub;  // the extent (lo, hi) of all boxes in this subtree
+    Box box;  // the stored box
+    Box sub;  // the extent of all boxes in this subtree
     int id;
-    int child[2] = {-1, -1};
+    int right = -1;  // the left child, if any, is the next node (preorder)
+    bool left = false;
   };
-  std::array<double, 6> normalise(const Box& b) const;
+  int build(const std::vector<Box>& boxes, const std::vector<int>& ids, int* first, int* last,
+            int level);
   std::vector<Node> nodes_;
-  Vec3 lo_, scale_;
 };
 
 // All pairs (i < j) of boxes that overlap (closed boxes), each once, sorted: every box queried

@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -26,12 +27,18 @@ std::string extension(const std::string& path) {
   return lower(path.substr(dot + 1));
 }
 
+// The whole file in one read into a string of its size (a stringstream copies it twice).
 std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw InputError(path, "not a surface file (a directory or a device)");
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw InputError(path, "cannot open surface file (missing or unreadable)");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  const std::streamoff size = in.tellg();
+  std::string data(static_cast<size_t>(std::max<std::streamoff>(size, 0)), '\0');
+  in.seekg(0);
+  if (size < 0 || !in.read(data.data(), size)) throw InputError(path, "cannot read surface file");
+  return data;
 }
 
 // Tokenizer over text with line numbers.
@@ -123,6 +130,9 @@ void read_stl_binary(RawSurface& r, const std::string& data, const std::string& 
   r.binary = true;
   int patch = patch_id(r, stem);
   r.points.reserve(3ull * n);
+  r.tris.reserve(n);
+  r.patch.reserve(n);
+  r.source.reserve(n);
   for (std::uint32_t t = 0; t < n; ++t) {
     const char* rec = data.data() + 84 + 50ull * t + 12;
     int base = static_cast<int>(r.points.size());

@@ -107,12 +107,11 @@ void find_crossings(const Context& ctx, const std::vector<int>& base, double gap
   const GrowthCurves& C = ctx.curves;
   const int nodes = static_cast<int>(m.n_vertices());
   const CellGroups groups(M, base, nodes);
-  Box all = Box::empty();
+  std::vector<Box> boxes;
+  std::vector<int> ids;
   for (int g = 0; g < nodes; ++g)
-    if (groups.start[g + 1] > groups.start[g]) all.extend(groups.box[g]);
-  AlternatingDigitalTree adt(all);
-  for (int g = 0; g < nodes; ++g)
-    if (groups.start[g + 1] > groups.start[g]) adt.insert(groups.box[g], g);
+    if (groups.start[g + 1] > groups.start[g]) boxes.push_back(groups.box[g]), ids.push_back(g);
+  const AlternatingDigitalTree adt(boxes, ids);
   const double outer = ctx.law.height(ctx.law.n) - ctx.law.height(ctx.law.n - 1);
   // Threads over fixed ranges of curves; their faults are joined in curve order.
   constexpr size_t chunk = 2048;

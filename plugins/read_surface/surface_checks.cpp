@@ -9,20 +9,28 @@
 #include "core/errors.h"
 #include "core/geometry/adt.h"
 #include "core/geometry/intersect.h"
+#include "core/parallel.h"
 #include "core/union_find.h"
 
 namespace prismesh {
 namespace {
 
-// Welds points closer than tol (hash grid of cell tol, first occurrence wins: deterministic).
-// A point's own cell is searched first: repeated vertices (every STL vertex comes once per
-// triangle) are found there at once.
+// Welds points closer than tol: a hash grid of cells 4 tol wide, a point searched for in the
+// cells its tol-ball meets (mostly one to four), its own cell first, each cell's points in
+// the order they came (first occurrence wins: deterministic). Repeated vertices (every STL
+// vertex comes once per triangle) are found in the own cell at once.
 std::vector<int> weld(const std::vector<Vec3>& pts, double tol, std::vector<Vec3>& out) {
   std::vector<int> map(pts.size());
-  std::unordered_map<long long, std::vector<int>> grid;
-  grid.reserve(pts.size());
-  out.reserve(pts.size());
-  auto cell = [&](double x) { return static_cast<long long>(std::floor(x / tol)); };
+  struct Cell {
+    int first, last;  // the cell's points, linked by `next`
+  };
+  std::unordered_map<long long, Cell> grid;
+  std::vector<int> next;
+  grid.reserve(pts.size() / 2);
+  out.reserve(pts.size() / 2);
+  next.reserve(pts.size() / 2);
+  const double size = 4 * tol;
+  auto cell = [&](double x) { return static_cast<long long>(std::floor(x / size)); };
   auto key = [](long long i, long long j, long long k) {
     return (i * 73856093LL) ^ (j * 19349663LL) ^ (k * 83492791LL);
   };
@@ -33,26 +41,40 @@ std::vector<int> weld(const std::vector<Vec3>& pts, double tol, std::vector<Vec3
     auto search = [&](long long i, long long j, long long k) {
       auto it = grid.find(key(i, j, k));
       if (it == grid.end()) return;
-      for (int q : it->second)
+      for (int q = it->second.first; q >= 0; q = next[q])
         if ((out[q] - p).norm() <= tol) {
           found = q;
           return;
         }
     };
     search(ci, cj, ck);
-    for (long long i = ci - 1; i <= ci + 1 && found < 0; ++i)
-      for (long long j = cj - 1; j <= cj + 1 && found < 0; ++j)
-        for (long long k = ck - 1; k <= ck + 1 && found < 0; ++k)
+    for (long long i = cell(p.x() - tol); i <= cell(p.x() + tol) && found < 0; ++i)
+      for (long long j = cell(p.y() - tol); j <= cell(p.y() + tol) && found < 0; ++j)
+        for (long long k = cell(p.z() - tol); k <= cell(p.z() + tol) && found < 0; ++k)
           if (i != ci || j != cj || k != ck) search(i, j, k);
     if (found < 0) {
       found = static_cast<int>(out.size());
       out.push_back(p);
-      grid[key(ci, cj, ck)].push_back(found);
+      next.push_back(-1);
+      auto [it, fresh] = grid.try_emplace(key(ci, cj, ck), Cell{found, found});
+      if (!fresh) next[it->second.last] = found, it->second.last = found;
     }
     map[n] = found;
   }
   return map;
 }
+
+// Compressed rows: row r holds the items i with row_of(i) == r, in the order of i.
+struct Rows {
+  std::vector<int> start, item;
+  template <class RowOf>
+  Rows(int rows, int items, RowOf row_of) : start(rows + 1, 0), item(items) {
+    for (int i = 0; i < items; ++i) ++start[row_of(i) + 1];
+    for (int r = 0; r < rows; ++r) start[r + 1] += start[r];
+    std::vector<int> at(start.begin(), start.end() - 1);
+    for (int i = 0; i < items; ++i) item[at[row_of(i)]++] = i;
+  }
+};
 
 // Winding number of closed triangle set about point x (1 inside, 0 outside), by solid angles.
 double winding(const std::vector<Vec3>& P, const std::vector<std::array<int, 3>>& T,
@@ -111,21 +133,32 @@ CheckedSurface check_surface(const RawSurface& raw, const SurfaceCheckOptions& o
   const int nv = static_cast<int>(S.points.size());
   const int nt = static_cast<int>(tris.size());
 
-  // Edges: each must be used by exactly two triangles, in opposite directions.
+  // Edges: each must be used by exactly two triangles, in opposite directions. Uses are
+  // visited by (smaller vertex, larger vertex, triangle): rows by the smaller vertex, each row
+  // (a vertex's few edges) sorted.
   struct EdgeUse {
     int a, b, tri;
     bool forward;
   };
-  std::vector<EdgeUse> uses;
-  uses.reserve(3 * nt);
+  std::vector<EdgeUse> uses(3 * static_cast<size_t>(nt));
   for (int t = 0; t < nt; ++t)
     for (int k = 0; k < 3; ++k) {
       int a = tris[t][k], b = tris[t][(k + 1) % 3];
-      uses.push_back({std::min(a, b), std::max(a, b), t, a < b});
+      uses[3 * t + k] = {std::min(a, b), std::max(a, b), t, a < b};
     }
-  std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
-    return x.a != y.a ? x.a < y.a : (x.b != y.b ? x.b < y.b : x.tri < y.tri);
-  });
+  {
+    const Rows rows(nv, 3 * nt, [&](int u) { return uses[u].a; });
+    std::vector<EdgeUse> sorted;
+    sorted.reserve(uses.size());
+    for (int v = 0; v < nv; ++v) {
+      const size_t from = sorted.size();
+      for (int r = rows.start[v]; r < rows.start[v + 1]; ++r) sorted.push_back(uses[rows.item[r]]);
+      std::sort(sorted.begin() + from, sorted.end(), [](const EdgeUse& x, const EdgeUse& y) {
+        return x.b != y.b ? x.b < y.b : x.tri < y.tri;
+      });
+    }
+    uses = std::move(sorted);
+  }
   UnionFind uf(nt);
   long open = 0;
   size_t first_open = 0;
@@ -156,12 +189,14 @@ CheckedSurface check_surface(const RawSurface& raw, const SurfaceCheckOptions& o
   }
   // Vertices: the link of each vertex must be one cycle (one fan of triangles).
   {
-    std::vector<std::vector<std::array<int, 2>>> link(nv);
-    for (int t = 0; t < nt; ++t)
-      for (int k = 0; k < 3; ++k)
-        link[tris[t][k]].push_back({tris[t][(k + 1) % 3], tris[t][(k + 2) % 3]});
+    const Rows corners(nv, 3 * nt, [&](int c) { return tris[c / 3][c % 3]; });
+    std::vector<std::array<int, 2>> L;
     for (int v = 0; v < nv; ++v) {
-      auto& L = link[v];
+      L.clear();
+      for (int r = corners.start[v]; r < corners.start[v + 1]; ++r) {
+        const int t = corners.item[r] / 3, k = corners.item[r] % 3;
+        L.push_back({tris[t][(k + 1) % 3], tris[t][(k + 2) % 3]});
+      }
       std::sort(L.begin(), L.end());
       size_t steps = 0;
       int cur = L[0][0];
@@ -197,29 +232,41 @@ CheckedSurface check_surface(const RawSurface& raw, const SurfaceCheckOptions& o
       for (int t : shell_tris[s]) std::swap(tris[t][1], tris[t][2]);
     }
   }
-  // Self-intersections, within and between shells.
+  // Self-intersections, within and between shells: the pairs tested on threads over fixed
+  // ranges, the first crossing pair (in pair order) reported.
   if (opt.self_intersection) {
     std::vector<Box> boxes(nt);
     for (int t = 0; t < nt; ++t)
       boxes[t] = Box::of(S.points[tris[t][0]], S.points[tris[t][1]], S.points[tris[t][2]]);
-    for (const auto& pr : overlapping_pairs(boxes)) {
-      const auto& A = tris[pr[0]];
-      const auto& B = tris[pr[1]];
-      int sa = -1, sb = -1, shared = 0;
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-          if (A[i] == B[j]) sa = i, sb = j, ++shared;
-      if (shared >= 2) continue;
-      std::array<Vec3, 3> PA = {S.points[A[0]], S.points[A[1]], S.points[A[2]]};
-      std::array<Vec3, 3> PB = {S.points[B[0]], S.points[B[1]], S.points[B[2]]};
-      if (triangles_intersect(PA, PB, sa, sb)) {
-        std::string what = S.shell[pr[0]] == S.shell[pr[1]]
-                               ? "self-intersecting surface"
-                               : "shells " + std::to_string(S.shell[pr[0]] + 1) + " and " +
-                                     std::to_string(S.shell[pr[1]] + 1) + " intersect";
-        throw InputError(raw.where(pr[0]), what + ": this triangle crosses the one at " +
-                                               raw.where(pr[1]) + " near " + to_string(PA[0]));
+    const auto pairs = overlapping_pairs(boxes);
+    constexpr size_t chunk = 8192;
+    std::vector<size_t> crossing(range_count(pairs.size(), chunk), pairs.size());
+    parallel_ranges(pairs.size(), chunk, [&](size_t part, size_t b, size_t e) {
+      for (size_t i = b; i < e; ++i) {
+        const auto& A = tris[pairs[i][0]];
+        const auto& B = tris[pairs[i][1]];
+        int sa = -1, sb = -1, shared = 0;
+        for (int u = 0; u < 3; ++u)
+          for (int w = 0; w < 3; ++w)
+            if (A[u] == B[w]) sa = u, sb = w, ++shared;
+        if (shared >= 2) continue;
+        if (triangles_intersect({S.points[A[0]], S.points[A[1]], S.points[A[2]]},
+                                {S.points[B[0]], S.points[B[1]], S.points[B[2]]}, sa, sb)) {
+          crossing[part] = i;
+          return;
+        }
       }
+    });
+    for (size_t i : crossing) {
+      if (i == pairs.size()) continue;
+      const auto& pr = pairs[i];
+      std::string what = S.shell[pr[0]] == S.shell[pr[1]]
+                             ? "self-intersecting surface"
+                             : "shells " + std::to_string(S.shell[pr[0]] + 1) + " and " +
+                                   std::to_string(S.shell[pr[1]] + 1) + " intersect";
+      throw InputError(raw.where(pr[0]), what + ": this triangle crosses the one at " +
+                                             raw.where(pr[1]) + " near " +
+                                             to_string(S.points[tris[pr[0]][0]]));
     }
   }
   // Nested shells: the flow domain is outside every shell.

@@ -61,26 +61,35 @@ TEST(AlternatingDigitalTree, SameAnswersAsBruteForceOnRandomBoxes) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(0, 10), s(0, 0.8);
   std::vector<Box> boxes;
-  for (int i = 0; i < 3000; ++i) {
+  for (int i = 0; i < 2500; ++i) {
     Vec3 lo(u(rng), u(rng), u(rng));
     boxes.push_back({lo, lo + Vec3(s(rng), s(rng), s(rng))});
   }
-  AlternatingDigitalTree adt({Vec3(0, 0, 0), Vec3(10.8, 10.8, 10.8)});
-  for (int i = 0; i < 3000; ++i) adt.insert(boxes[i], i);
+  // Graded and repeated boxes too: a cluster a thousandth of the region wide (where bisection
+  // goes deep) and one box stored 100 times (every split ties).
+  for (int i = 0; i < 400; ++i) {
+    Vec3 lo = Vec3(5, 5, 5) + 0.01 * Vec3(u(rng), u(rng), u(rng));
+    boxes.push_back({lo, lo + 1e-4 * Vec3(s(rng), s(rng), s(rng))});
+  }
+  for (int i = 0; i < 100; ++i) boxes.push_back({Vec3(2, 3, 4), Vec3(2.5, 3.5, 4.5)});
+  std::vector<int> ids;  // stored under ids of their own, to see they come back
+  for (int i = 0; i < 3000; ++i) ids.push_back(7 * i + 3);
+  const AlternatingDigitalTree adt(boxes, ids);
   EXPECT_EQ(adt.size(), 3000u);
-  for (int k = 0; k < 300; ++k) {
+  for (int k = 0; k < 400; ++k) {
     Vec3 lo(u(rng) - 1, u(rng) - 1, u(rng) - 1);
-    Box q{lo, lo + Vec3(2 * s(rng), 2 * s(rng), 2 * s(rng))};
+    if (k % 4 == 0) lo = Vec3(5, 5, 5) + 0.01 * Vec3(u(rng), u(rng), u(rng)) / 10;
+    Box q{lo, lo + (k % 4 ? 2.0 : 1e-3) * Vec3(s(rng), s(rng), s(rng))};
     std::vector<int> got, want;
     adt.query(q, got);
     for (int i = 0; i < 3000; ++i)
-      if (boxes[i].overlaps(q)) want.push_back(i);
+      if (boxes[i].overlaps(q)) want.push_back(7 * i + 3);
     std::sort(got.begin(), got.end());
     EXPECT_EQ(got, want);
   }
-  // A query box outside the tree's region still finds boxes that reach it.
-  std::vector<int> none;
+  std::vector<int> none;  // far from every box, and in an empty tree
   adt.query({Vec3(20, 20, 20), Vec3(21, 21, 21)}, none);
+  AlternatingDigitalTree({}).query(boxes[0], none);
   EXPECT_TRUE(none.empty());
 }
 
