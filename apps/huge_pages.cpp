@@ -1,19 +1,24 @@
-// prismesh — the executable's allocation functions: blocks of 4 MiB and more (the layer mesh's
-// arrays, the face index, TetGen's output) are asked to be backed by transparent huge pages
-// (madvise; the kernel's default mode here). Each first touch of a 4 KiB page is a fault, and
-// under a hypervisor a costly one: on the hemisphere-cylinder's mesh 2 the layer stages spent a
-// fifth of their time in faults (bench/family.sh; layers 0.55 -> 0.35 s). Blocks of 32 MiB and
-// more are also faulted in at once, on the threads the parallel loops may use: where the host
-// has not backed the memory yet (a VM after a pause), a first touch costs about 2 ms per MiB on
-// one thread and half that on two, and a vector's value-initialisation would make every first
-// touch on one thread. Memory comes from malloc and goes back to free as with the default
-// functions.
-#include <sys/mman.h>
+// prismesh — the executable's memory on transparent huge pages. Under this VM's hypervisor every
+// 4 KiB page fault traps, about 10 us each: a first touch costs 2.6 ms per MiB, freshly mapped
+// or reused alike, against 0.06-0.25 ms per MiB on 2 MiB pages (measured with a touch loop over
+// 256 MiB; the kernel's THP mode here is madvise). So malloc's heap and blocks go on huge pages
+// (exec_with_huge_page_malloc); on the hemisphere-cylinder's mesh 2 that took the run's faults
+// from 85k to 34k, TetGen's worker's from 63k to 25k.
+// Blocks of 32 MiB and more are also faulted in at once, on the threads the parallel loops may
+// use: where the host has not backed the memory yet (a VM after a pause), a first touch of a
+// huge page costs about 1.7-2 ms per MiB on one thread and half that on two, and a vector's
+// value-initialisation would make every first touch on one thread. Memory comes from malloc and
+// goes back to free as with the default functions.
+#include "apps/huge_pages.h"
+
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <new>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -45,17 +50,20 @@ void fault_in(void* p, std::size_t n) {
 void* allocate(std::size_t n) {
   void* p = std::malloc(n ? n : 1);
   if (!p) throw std::bad_alloc();
-  if (n >= 2 * huge_page) {
-    const auto at = reinterpret_cast<std::uintptr_t>(p);
-    const std::uintptr_t b = (at + huge_page - 1) & ~(huge_page - 1),
-                         e = (at + n) & ~(huge_page - 1);
-    if (e > b) madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);  // a hint: may fail
-  }
   if (n >= fault_in_from) fault_in(p, n);
   return p;
 }
 
 }  // namespace
+
+void exec_with_huge_page_malloc(char** argv) {
+  const char* now = std::getenv("GLIBC_TUNABLES");
+  if (now && std::strstr(now, "glibc.malloc.hugetlb")) return;
+  const std::string set = now && *now ? std::string(now) + ":glibc.malloc.hugetlb=1"
+                                      : std::string("glibc.malloc.hugetlb=1");
+  if (::setenv("GLIBC_TUNABLES", set.c_str(), 1) != 0) return;
+  ::execv("/proc/self/exe", argv);  // returns only if it failed
+}
 
 void* operator new(std::size_t n) { return allocate(n); }
 void* operator new[](std::size_t n) { return allocate(n); }

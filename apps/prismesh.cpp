@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/huge_pages.h"
 #include "core/blend_template.h"
 #include "core/errors.h"
 #include "core/io/mesh_file.h"
@@ -194,6 +195,7 @@ int cmd_shape(int argc, char** argv) {
 }  // namespace prismesh
 
 int main(int argc, char** argv) {
+  exec_with_huge_page_malloc(argv);
   using namespace prismesh;
   if (argc < 2) {
     std::fputs(kUsage, stderr);

@@ -36,6 +36,9 @@ for i in $members; do
     "${fill[@]}" >/dev/null 2>"$work/hc$i.log"
   sw=$(python3 -c "import json; print(json.load(open('$work/hc$i.json'))['fill']['switches'])")
   tetgen "-${sw}zVNEF" "$work/in$i.poly" | awk '/Total running seconds/ {print $4}' > "$work/hc$i.alone"
+  # The same with malloc on huge pages, as prismesh runs its worker (apps/huge_pages.cpp).
+  GLIBC_TUNABLES=glibc.malloc.hugetlb=1 tetgen "-${sw}zVNEF" "$work/in$i.poly" |
+    awk '/Total running seconds/ {print $4}' > "$work/hc$i.alone_thp"
   grep "Elapsed (wall clock)" "$work/hc$i.log" | awk '{print $NF}' > "$work/hc$i.wall"
 done
 python3 - "$work" "$members" <<'PY'
@@ -54,6 +57,7 @@ for m in members:
     rss = max(r["peak_rss_mb"].values()) + r["fill"]["worker_peak_mb"]
     clock = [float(x) for x in open(f"{work}/hc{m}.wall").read().strip().split(":")]
     alone = float(open(f"{work}/hc{m}.alone").read())  # TetGen alone on the same input
+    alone_thp = float(open(f"{work}/hc{m}.alone_thp").read())
     wall = clock[-1] + 60 * clock[-2] + (3600 * clock[-3] if len(clock) > 2 else 0)
     ours = (r["surface"]["vertices"], c["vertices"], c["elements"], c["prisms"], c["hexes"],
             c["pyramids"], c["layer_tets"], c["inviscid_tets"], wall)
@@ -71,8 +75,9 @@ for m in members:
     first = next(k for k, v in peak.items() if v == max(peak.values()))
     print(f"       per stage: " + " ".join(f"{k} {v:.2f}" for k, v in t.items() if k != "total")
           + f"; check after TetGen {r['check']['seconds']:.2f}")
-    print(f"       TetGen alone {alone:.2f} s, in the run {tetgen:.2f} s; whole run (wall) / "
-          f"TetGen alone {wall / alone:.2f}; everything but TetGen {layer:.2f} s = "
+    print(f"       TetGen alone {alone:.2f} s (malloc on huge pages {alone_thp:.2f} s), in the "
+          f"run {tetgen:.2f} s; whole run (wall) / TetGen alone {wall / alone:.2f} "
+          f"({wall / alone_thp:.2f}); everything but TetGen {layer:.2f} s = "
           f"{(c['elements'] - c['inviscid_tets']) / layer / 1e6:.2f} M layer elements/s; "
           f"the run's own work {busy:.2f} s (waited for TetGen {f['waited_s']:.2f} s, "
           f"started ahead: {f['started_ahead']}); "

@@ -119,26 +119,32 @@ INSTANTIATE_TEST_SUITE_P(
                       Body{"catalog_08_sphere", "", catalog("08_sphere.stl")}),
     [](const auto& info) { return info.param.name; });
 
-// Two runs, on 1 and on 2 threads: the same bytes in every format.
+// Runs on 1 and on 2 threads, and with malloc off huge pages (the user's GLIBC_TUNABLES is
+// kept: apps/huge_pages.h): the same bytes in every format.
 TEST(Determinism, RunsOnOneAndTwoThreadsGiveIdenticalFiles) {
   const std::string dir = testing::temp_dir("determinism");
   const std::string stl = dir + "/capsule.stl";
   ASSERT_EQ(run_command(testing::prismesh_bin() + " shape capsule spacing=0.08 --output " + stl)
                 .exit_code,
             0);
-  for (const char* run : {"a", "b"}) {
-    const std::string threads = std::string("PRISMESH_THREADS=") + (run[0] == 'a' ? "1 " : "2 ");
+  for (const char* run : {"a", "b", "c"}) {
+    const std::string env = run[0] == 'a' ? "PRISMESH_THREADS=1 "
+                            : run[0] == 'b'
+                                ? "PRISMESH_THREADS=2 "
+                                : "PRISMESH_THREADS=2 GLIBC_TUNABLES=glibc.malloc.hugetlb=0 ";
     testing::Run r =
-        run_command(threads + testing::prismesh_bin() + " run " + testing::source_dir() +
+        run_command(env + testing::prismesh_bin() + " run " + testing::source_dir() +
                     "/pipelines/default.yaml --input " + stl + " --set write.output=[" + dir + "/" +
                     run + ".lb8.ugrid," + dir + "/" + run + ".msh," + dir + "/" + run + ".vtu]");
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
   for (const char* ext : {".lb8.ugrid", ".mapbc", ".msh", ".vtu"}) {
     const std::string a = testing::read_file(dir + "/a" + ext),
-                      b = testing::read_file(dir + "/b" + ext);
+                      b = testing::read_file(dir + "/b" + ext),
+                      c = testing::read_file(dir + "/c" + ext);
     EXPECT_FALSE(a.empty()) << ext;
-    EXPECT_TRUE(a == b) << ext << " differs between runs";
+    EXPECT_TRUE(a == b) << ext << " differs between 1 and 2 threads";
+    EXPECT_TRUE(b == c) << ext << " differs with malloc off huge pages";
   }
   testing::Run c =
       run_command(testing::prismesh_bin() + " check " + dir + "/a.msh --surface " + stl);
