@@ -40,17 +40,25 @@ FaceIndex::FaceIndex(const VolumeMesh& m, const FaceSelection& sel) : m_(m) {
   for (int t = 0; t < cell_type_count; ++t)
     first_[t + 1] = first_[t] + static_cast<long>(m.count(static_cast<CellType>(t)));
   const long np = static_cast<long>(m.points.size());
+  const long lo = std::max(0L, sel.lowest[0]), hi = std::min(np, sel.lowest[1]);
+  const bool slab = lo > 0 || hi < np;
   auto kept = [&](const std::array<int, 4>& c) {
     for (int k = 0; k < (c[3] < 0 ? 3 : 4); ++k)
       if (c[k] < 0 || c[k] >= np || (only && !(*only)[c[k]])) return false;
+    if (slab) {
+      const long v = smallest(c);
+      return v >= lo && v < hi;
+    }
     return true;
   };
-  // With `only`, the cells with three kept vertices or more, found once (no face of the others
-  // is kept): the two passes below then visit those only (the outer split keeps the faces of
-  // one layer in N).
+  // With `only` or a slab, the cells that can have a kept face are found once: those with three
+  // kept vertices or more (the outer split keeps the faces of one layer in N), and vertices
+  // on both sides of the slab's start and end (a face's smallest vertex lies between its cell's
+  // smallest and largest). The two passes below then visit those only.
   std::vector<std::uint32_t> some;
   const long total = first_[cell_type_count];
-  if (only) {
+  const bool select = only || slab;
+  if (select) {
     constexpr size_t chunk = 1 << 16;
     std::vector<std::vector<std::uint32_t>> parts(range_count(static_cast<size_t>(total), chunk));
     parallel_ranges(static_cast<size_t>(total), chunk, [&](size_t k, size_t b, size_t e) {
@@ -60,15 +68,19 @@ FaceIndex::FaceIndex(const VolumeMesh& m, const FaceSelection& sel) : m_(m) {
         for (long g = std::max(static_cast<long>(b), from);
              g < std::min(static_cast<long>(e), first_[t + 1]); ++g) {
           const int* v = m.cell(ct, static_cast<size_t>(g - first_[t]));
-          int n = 0;
-          for (int j = 0; j < cell_nodes(ct); ++j) n += v[j] >= 0 && v[j] < np && (*only)[v[j]];
-          if (n >= 3) parts[k].push_back(static_cast<std::uint32_t>(g));
+          int n = 0, least = v[0], most = v[0];
+          for (int j = 0; j < cell_nodes(ct); ++j) {
+            n += !only || (v[j] >= 0 && v[j] < np && (*only)[v[j]]);
+            least = std::min(least, v[j]), most = std::max(most, v[j]);
+          }
+          if (n >= 3 && (!slab || (least < hi && most >= lo)))
+            parts[k].push_back(static_cast<std::uint32_t>(g));
         }
       }
     });
     for (const auto& q : parts) some.insert(some.end(), q.begin(), q.end());
   }
-  const long items = only ? static_cast<long>(some.size()) : total;
+  const long items = select ? static_cast<long>(some.size()) : total;
   // Calls fn(cycle, ref) for every face of the cells [k0, k1) of the visited ones (global order).
   auto cells = [&](long k0, long k1, auto fn) {
     auto one = [&](long g, int t) {
@@ -81,7 +93,7 @@ FaceIndex::FaceIndex(const VolumeMesh& m, const FaceSelection& sel) : m_(m) {
            Ref{static_cast<std::int32_t>(g), static_cast<std::int32_t>(f)});
       }
     };
-    if (only) {
+    if (select) {
       for (long k = k0; k < k1; ++k) {
         const long g = some[static_cast<size_t>(k)];
         one(g, type_of(g));
@@ -114,12 +126,13 @@ FaceIndex::FaceIndex(const VolumeMesh& m, const FaceSelection& sel) : m_(m) {
       static_cast<size_t>(first_[cell_type_count]) + m.tris.size() + m.quads.size();
   if (slots >= (size_t{1} << 29))
     throw GeometryError("mesh too large for the face index (2^29 cells and listed faces)");
-  const bool wrap = sel.buckets > 0 && static_cast<long>(sel.buckets) < np;
-  const long nb = wrap ? static_cast<long>(sel.buckets) : np;
+  const long span = std::max(0L, hi - lo);
+  const bool wrap = sel.buckets > 0 && static_cast<long>(sel.buckets) < span;
+  const long nb = wrap ? static_cast<long>(sel.buckets) : span;
   if (thread_count() > 1)
-    fill<std::atomic<std::uint32_t>>(nb, wrap, items, cells, listed_faces, kept);
+    fill<std::atomic<std::uint32_t>>(lo, nb, wrap, items, cells, listed_faces, kept);
   else
-    fill<std::uint32_t>(nb, wrap, items, cells, listed_faces, kept);
+    fill<std::uint32_t>(lo, nb, wrap, items, cells, listed_faces, kept);
 }
 
 FaceIndex::Packed FaceIndex::pack(const Ref& r) const {
@@ -143,12 +156,12 @@ std::uint32_t bump(std::atomic<std::uint32_t>& c) {
 }  // namespace
 
 template <class Count, class Cells, class Listed, class Kept>
-void FaceIndex::fill(long nb, bool wrap, long items, const Cells& cells, const Listed& listed_faces,
-                     const Kept& kept) {
+void FaceIndex::fill(long lo, long nb, bool wrap, long items, const Cells& cells,
+                     const Listed& listed_faces, const Kept& kept) {
   constexpr size_t chunk = 1 << 16;
   const size_t total = static_cast<size_t>(items);
   auto bucket = [&](const std::array<int, 4>& c) {
-    const long v = smallest(c);
+    const long v = smallest(c) - lo;
     return wrap ? v % nb : v;
   };
   std::vector<Count> count(nb + 1);

@@ -5,6 +5,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -37,6 +38,10 @@ struct FaceSelection {
   // large mesh, where per-point arrays would be most of its work; the groups come in another
   // (still deterministic) order.
   size_t buckets = 0;
+  // Just faces whose smallest vertex is in [lowest[0], lowest[1]): an index of a slab of the
+  // vertex ids holds whole groups (a group's faces share their smallest vertex), so slabs one
+  // after another visit the groups of one index, in the same order, on a fraction of its memory.
+  std::array<long, 2> lowest{0, std::numeric_limits<long>::max()};
 };
 
 class FaceIndex {
@@ -90,10 +95,10 @@ class FaceIndex {
     return a[0] == b[0] && a[1] == b[1] && a[2] == b[2] && a[3] == b[3];
   }
   // Counts the kept faces per bucket and places their references (Count: the counters, atomic
-  // or plain, reused as each bucket's next free place) in `nb` buckets (smallest vertex modulo
-  // nb when `wrap`); `cells` visits `items` cells.
+  // or plain, reused as each bucket's next free place) in `nb` buckets (smallest vertex - lo,
+  // modulo nb when `wrap`); `cells` visits `items` cells.
   template <class Count, class Cells, class Listed, class Kept>
-  void fill(long nb, bool wrap, long items, const Cells& cells, const Listed& listed,
+  void fill(long lo, long nb, bool wrap, long items, const Cells& cells, const Listed& listed,
             const Kept& kept);
   // The faces of bucket b into s.recs, sorted by key (s.keys), cells first in index order.
   void expand(size_t b, Scratch& s) const;

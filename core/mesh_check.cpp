@@ -12,6 +12,7 @@ namespace prismesh {
 namespace {
 
 constexpr size_t chunk = 1 << 16;
+constexpr int first_slabs = 4;  // check_first's face index, a quarter at a time
 
 std::string cell_name(CellType t, size_t i) {
   return std::string(name(t)) + " " + std::to_string(i);
@@ -374,7 +375,14 @@ CheckPart check_first(const VolumeMesh& m, std::vector<char> open) {
   if (!r.ok) return part;
   judge_listed(m, 0, 0, r);
   if (!r.ok) return part;
-  judge_faces(m, FaceIndex(m, true), part.ref, &part.open, part);
+  // The index in slabs of the vertex ids: this runs beside TetGen, where a pass more is hidden
+  // and the index's memory (4 bytes a face, 8 a point) adds to TetGen's.
+  const long np = static_cast<long>(part.points);
+  for (int s = 0; s < first_slabs; ++s) {
+    FaceSelection sel;
+    sel.lowest = {np * s / first_slabs, np * (s + 1) / first_slabs};
+    judge_faces(m, FaceIndex(m, sel), part.ref, &part.open, part);
+  }
   return part;
 }
 

@@ -8,7 +8,7 @@ target_link_libraries(prismesh_fixtures PUBLIC prismesh_core GTest::gtest)
 add_executable(unit_tests
   core/node_class_test.cpp core/growth_test.cpp core/pipeline_test.cpp core/mesh_check_test.cpp
   core/mesh_file_test.cpp core/intersect_test.cpp core/shapes_test.cpp core/surface_file_test.cpp
-  core/parallel_test.cpp
+  core/parallel_test.cpp core/face_index_test.cpp
   plugins/classify_test.cpp plugins/normals_test.cpp plugins/growth_params_test.cpp
   plugins/surface_checks_test.cpp plugins/tetgen_call_test.cpp plugins/tetgen_fill_test.cpp
   plugins/tetgen_job_test.cpp
