@@ -52,9 +52,9 @@ FaceIndex::FaceIndex(const VolumeMesh& m, const FaceSelection& sel) : m_(m) {
     return true;
   };
   // With `only` or a slab, the cells that can have a kept face are found once: those with three
-  // kept vertices or more (the outer split keeps the faces of one layer in N), and vertices
-  // on both sides of the slab's start and end (a face's smallest vertex lies between its cell's
-  // smallest and largest). The two passes below then visit those only.
+  // kept vertices or more (the outer split keeps the faces of one layer in N), and whose vertex
+  // ids reach into the slab (a face's smallest vertex lies between its cell's smallest and
+  // largest). The two passes below then visit those only.
   std::vector<std::uint32_t> some;
   const long total = first_[cell_type_count];
   const bool select = only || slab;
@@ -64,17 +64,24 @@ FaceIndex::FaceIndex(const VolumeMesh& m, const FaceSelection& sel) : m_(m) {
     parallel_ranges(static_cast<size_t>(total), chunk, [&](size_t k, size_t b, size_t e) {
       for (int t = 0; t < cell_type_count; ++t) {
         const CellType ct = static_cast<CellType>(t);
+        const int nodes = cell_nodes(ct);
         const long from = first_[t] + static_cast<long>(sel.from[t]);
+        // A type's cells are one array of `nodes` ints each.
+        const int* cells_of_type = first_[t + 1] > first_[t] ? m.cell(ct, 0) : nullptr;
         for (long g = std::max(static_cast<long>(b), from);
              g < std::min(static_cast<long>(e), first_[t + 1]); ++g) {
-          const int* v = m.cell(ct, static_cast<size_t>(g - first_[t]));
-          int n = 0, least = v[0], most = v[0];
-          for (int j = 0; j < cell_nodes(ct); ++j) {
-            n += !only || (v[j] >= 0 && v[j] < np && (*only)[v[j]]);
-            least = std::min(least, v[j]), most = std::max(most, v[j]);
+          const int* v = cells_of_type + (g - first_[t]) * nodes;
+          if (only) {  // most cells keep no vertex: stop once three can no longer be kept
+            int n = 0;
+            for (int j = 0; j < nodes && n + nodes - j >= 3; ++j)
+              n += v[j] >= 0 && v[j] < np && (*only)[v[j]];
+            if (n < 3) continue;
           }
-          if (n >= 3 && (!slab || (least < hi && most >= lo)))
-            parts[k].push_back(static_cast<std::uint32_t>(g));
+          if (slab) {
+            const auto [least, most] = std::minmax_element(v, v + nodes);
+            if (*least >= hi || *most < lo) continue;
+          }
+          parts[k].push_back(static_cast<std::uint32_t>(g));
         }
       }
     });

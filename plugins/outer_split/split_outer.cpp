@@ -11,20 +11,31 @@ namespace prismesh {
 namespace {
 
 // The envelope faces: those used by exactly one cell among the faces made only of outer
-// points (the last point of each curve), in a deterministic order. The layer region's boundary
-// is the wall plus such faces, so only they are indexed, not every face of every layer cell.
+// points (the last point of each curve), in the order of their vertex sets. The layer region's
+// boundary is the wall plus such faces, so only they are indexed, not every face of every layer
+// cell, in about as many buckets as there are outer points (per-point arrays over all points
+// were most of the index's time: 0.05-0.09 of 0.09-0.14 s on mesh 2).
 std::vector<FaceRec> exposed_faces(const Context& ctx) {
   const VolumeMesh& M = ctx.mesh;
   const GrowthCurves& C = ctx.curves;
   std::vector<char> outer(M.points.size(), 0);
   for (int j = 0; j < C.size(); ++j) outer[C.vertex(j, C.points[j])] = 1;
-  std::vector<FaceRec> out;
-  FaceIndex(M, false, &outer).for_each_group([&](const FaceRec* f, int n) {
+  FaceSelection sel;
+  sel.listed = false;
+  sel.only = &outer;
+  sel.buckets = static_cast<size_t>(C.size());
+  std::vector<std::pair<std::array<int, 4>, FaceRec>> found;
+  FaceIndex(M, sel).for_each_group([&](const FaceRec* f, int n) {
     if (n == 1)
-      out.push_back(f[0]);
+      found.push_back({face_key(f[0].cycle), f[0]});
     else if (n > 2)
       throw GeometryError("a layer face is shared by " + std::to_string(n) + " cells");
   });
+  std::sort(found.begin(), found.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<FaceRec> out;
+  out.reserve(found.size());
+  for (const auto& f : found) out.push_back(f.second);
   return out;
 }
 
