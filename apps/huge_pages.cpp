@@ -61,8 +61,13 @@ void exec_with_huge_page_malloc(char** argv) {
   if (now && std::strstr(now, "glibc.malloc.hugetlb")) return;
   const std::string set = now && *now ? std::string(now) + ":glibc.malloc.hugetlb=1"
                                       : std::string("glibc.malloc.hugetlb=1");
+  // The executable by its own path, not /proc/self/exe: the process keeps its name (ps, top).
+  char self[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
+  if (n <= 0) return;
+  self[n] = '\0';
   if (::setenv("GLIBC_TUNABLES", set.c_str(), 1) != 0) return;
-  ::execv("/proc/self/exe", argv);  // returns only if it failed
+  ::execv(self, argv);  // returns only if it failed
 }
 
 void* operator new(std::size_t n) { return allocate(n); }
