@@ -7,7 +7,9 @@
 # meshes it right after, in a process of its own, with the same switches; its own "Total running
 # seconds" (no file reading or writing) is the time of TetGen alone. Within the run TetGen works
 # in a worker process started before the collision stage, so part of the layer work hides behind
-# it. FILL_SCALE=s passes tetgen_fill.size_scale=s (smaller: a finer inviscid fill, e.g. 0.6 for
+# it. TetGen's time in separate processes varies by up to half on this VM, so the ratio to
+# TetGen's own seconds within the run is printed too (that TetGen shares the machine with the
+# layer work, so it is not "alone"). FILL_SCALE=s passes tetgen_fill.size_scale=s (smaller: a finer inviscid fill, e.g. 0.6 for
 # the paper's tet counts).
 # usage: bench/family.sh [members="0 1 2"]
 set -euo pipefail
@@ -77,7 +79,7 @@ for m in members:
           + f"; check after TetGen {r['check']['seconds']:.2f}")
     print(f"       TetGen alone {alone:.2f} s (malloc on huge pages {alone_thp:.2f} s), in the "
           f"run {tetgen:.2f} s; whole run (wall) / TetGen alone {wall / alone:.2f} "
-          f"({wall / alone_thp:.2f}); everything but TetGen {layer:.2f} s = "
+          f"({wall / alone_thp:.2f}; / TetGen in the run {wall / tetgen:.2f}); everything but TetGen {layer:.2f} s = "
           f"{(c['elements'] - c['inviscid_tets']) / layer / 1e6:.2f} M layer elements/s; "
           f"the run's own work {busy:.2f} s (waited for TetGen {f['waited_s']:.2f} s, "
           f"started ahead: {f['started_ahead']}); "

@@ -29,7 +29,7 @@ std::vector<int> weld(const std::vector<Vec3>& pts, double tol, std::vector<Vec3
   grid.reserve(pts.size() / 2);
   out.reserve(pts.size() / 2);
   next.reserve(pts.size() / 2);
-  const double size = 4 * tol;
+  const double size = tol > 0 ? 4 * tol : 1.0;  // with tol 0, exact repeats only (any size)
   auto cell = [&](double x) { return static_cast<long long>(std::floor(x / size)); };
   auto key = [](long long i, long long j, long long k) {
     return (i * 73856093LL) ^ (j * 19349663LL) ^ (k * 83492791LL);

@@ -38,6 +38,31 @@ TEST(SurfaceChecks, GoodSphere) {
   EXPECT_EQ(s.tris.size(), r.tris.size());
 }
 
+// As an STL stores it (every triangle its own three points), with points moved by less than
+// the tolerance: welded back to the sphere, and with tolerance 0 only the exact repeats are.
+TEST(SurfaceChecks, WeldsWithinTheTolerance) {
+  const RawSurface r = sphere_raw();
+  RawSurface soup = r;
+  soup.points.clear();
+  for (auto& t : soup.tris)
+    for (int& v : t) {
+      soup.points.push_back(r.points[v] + Vec3(1e-11, -1e-11, 0) * (soup.points.size() % 3));
+      v = static_cast<int>(soup.points.size()) - 1;
+    }
+  EXPECT_EQ(check_surface(soup, {}).points.size(), r.points.size());
+  SurfaceCheckOptions exact;
+  exact.weld_tolerance = 0;
+  try {
+    check_surface(soup, exact);
+    ADD_FAILURE() << "points 1e-11 apart were welded with tolerance 0";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("open"), std::string::npos) << e.what();
+  }
+  for (auto& t : soup.tris)
+    for (int& v : t) soup.points[v] = r.points[r.tris[&t - soup.tris.data()][&v - t.data()]];
+  EXPECT_EQ(check_surface(soup, exact).points.size(), r.points.size());
+}
+
 TEST(SurfaceChecks, InvertedShellIsFlipped) {
   RawSurface r = sphere_raw();
   for (auto& t : r.tris) std::swap(t[1], t[2]);
