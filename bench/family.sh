@@ -10,7 +10,9 @@
 # it. TetGen's time in separate processes varies by up to half on this VM, so the ratio to
 # TetGen's own seconds within the run is printed too (that TetGen shares the machine with the
 # layer work, so it is not "alone"). FILL_SCALE=s passes tetgen_fill.size_scale=s (smaller: a finer inviscid fill, e.g. 0.6 for
-# the paper's tet counts).
+# the paper's tet counts). SCALE_FARFIELD=1 scales the farfield edge length with the family too
+# (farfield.L = 6.25 chords, D / 8, times 2^(-i/3)): a family refined everywhere, where by default
+# the farfield's spacing, and with it much of the inviscid fill, is the same for every member.
 # usage: bench/family.sh [members="0 1 2"]
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -28,6 +30,8 @@ trap 'rm -rf "$work"' EXIT
 for i in $members; do
   s=$(python3 -c "print(2 ** (-$i / 3))")
   n=$(python3 -c "print(round(45 * 2 ** ($i / 3)))")
+  far=()
+  [ "${SCALE_FARFIELD:-0}" = 1 ] && far=(--set farfield.L="$(python3 -c "print(6.25 * $s)")")
   "$bin" shape hemisphere_cylinder radius=0.5 length=10 \
     spacing="$(python3 -c "print(0.155 * $s)")" nose="$(python3 -c "print(0.0098 * $s)")" \
     growth="$(python3 -c "print(0.0204 * $s)")" --output "$work/hc$i.stl" 2>/dev/null
@@ -35,7 +39,7 @@ for i in $members; do
     --output "$work/hc$i.lb8.ugrid" --report "$work/hc$i.json" \
     --set read_surface.chord=1 --set farfield.D=50 --set layers.N="$n" --set layers.H=0.05 \
     --set layers.h1="$(python3 -c "print(2e-5 * $s)")" --set tetgen_fill.save_input="$work/in$i" \
-    "${fill[@]}" >/dev/null 2>"$work/hc$i.log"
+    "${fill[@]}" "${far[@]}" >/dev/null 2>"$work/hc$i.log"
   sw=$(python3 -c "import json; print(json.load(open('$work/hc$i.json'))['fill']['switches'])")
   tetgen "-${sw}zVNEF" "$work/in$i.poly" | awk '/Total running seconds/ {print $4}' > "$work/hc$i.alone"
   # The same with malloc on huge pages, as prismesh runs its worker (apps/huge_pages.cpp).
