@@ -11,6 +11,7 @@
 // goes back to free as with the default functions.
 #include "apps/huge_pages.h"
 
+#include <sys/auxv.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -57,6 +58,8 @@ void* allocate(std::size_t n) {
 }  // namespace
 
 void exec_with_huge_page_malloc(char** argv) {
+  // A set-user-id (secure) program has GLIBC_TUNABLES removed by glibc: it would exec for ever.
+  if (::getauxval(AT_SECURE)) return;
   const char* now = std::getenv("GLIBC_TUNABLES");
   if (now && std::strstr(now, "glibc.malloc.hugetlb")) return;
   const std::string set = now && *now ? std::string(now) + ":glibc.malloc.hugetlb=1"
