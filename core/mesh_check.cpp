@@ -375,8 +375,8 @@ CheckPart check_first(const VolumeMesh& m, std::vector<char> open) {
   if (!r.ok) return part;
   judge_listed(m, 0, 0, r);
   if (!r.ok) return part;
-  // The index in slabs of the vertex ids: this runs beside TetGen, where a pass more is hidden
-  // and the index's memory (4 bytes a face, 8 a point) adds to TetGen's.
+  // The index in slabs of the vertex ids: this runs beside TetGen, where the slabs' extra passes
+  // over the cells are hidden and the index's memory (4 bytes a face, 8 a point) adds to TetGen's.
   const long np = static_cast<long>(part.points);
   for (int s = 0; s < first_slabs; ++s) {
     FaceSelection sel;

@@ -27,13 +27,20 @@ std::string extension(const std::string& path) {
   return lower(path.substr(dot + 1));
 }
 
-// The whole file in one read into a string of its size (a stringstream copies it twice).
+// A regular file in one read into a string of its size (a stringstream copies it twice); a pipe
+// as a stream.
 std::string slurp(const std::string& path) {
   std::error_code ec;
-  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
-    throw InputError(path, "not a surface file (a directory or a device)");
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path, "is a directory, not a surface file");
+  const bool regular = std::filesystem::is_regular_file(path, ec);
+  std::ifstream in(path, std::ios::binary | (regular ? std::ios::ate : std::ios::in));
   if (!in) throw InputError(path, "cannot open surface file (missing or unreadable)");
+  if (!regular) {
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  }
   const std::streamoff size = in.tellg();
   std::string data(static_cast<size_t>(std::max<std::streamoff>(size, 0)), '\0');
   in.seekg(0);

@@ -3,9 +3,12 @@
 #include "core/io/surface_file.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "core/errors.h"
 #include "core/shapes/shapes.h"
@@ -120,6 +123,28 @@ TEST(SurfaceFile, UnknownExtensionAndMalformedText) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("bad.obj:1: malformed OBJ vertex"), std::string::npos);
   }
+}
+
+// A regular file is read in one piece, a pipe as a stream; a directory is named as one.
+TEST(SurfaceFile, DirectoryIsNamedAndPipeIsRead) {
+  std::filesystem::create_directories(path("dir.stl"));
+  try {
+    read_surface_file(path("dir.stl"));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a directory"), std::string::npos) << e.what();
+  }
+  const std::string pipe = path("pipe.stl");
+  std::filesystem::remove(pipe);
+  ASSERT_EQ(::mkfifo(pipe.c_str(), 0600), 0);
+  write_stl_ascii(path("plain.stl"), body().points, body().tris, "wall");
+  std::thread feed([&] {
+    std::ifstream from(path("plain.stl"), std::ios::binary);
+    std::ofstream(pipe, std::ios::binary) << from.rdbuf();
+  });
+  const RawSurface r = read_surface_file(pipe);
+  feed.join();
+  expect_same(r);
 }
 
 }  // namespace prismesh
