@@ -3,7 +3,7 @@
 // or reused alike, against 0.06-0.25 ms per MiB on 2 MiB pages (measured with a touch loop over
 // 256 MiB; the kernel's THP mode here is madvise). So malloc's heap and blocks go on huge pages
 // (exec_with_huge_page_malloc); on the hemisphere-cylinder's mesh 2 that took the run's faults
-// from 85k to 34k, TetGen's worker's from 63k to 25k.
+// from 85k to 4k, TetGen's worker's from 63k to under 1k.
 // Blocks of 32 MiB and more are also faulted in at once, on the threads the parallel loops may
 // use: where the host has not backed the memory yet (a VM after a pause), a first touch of a
 // huge page costs about 1.7-2 ms per MiB on one thread and half that on two, and a vector's
@@ -62,8 +62,13 @@ void exec_with_huge_page_malloc(char** argv) {
   if (::getauxval(AT_SECURE)) return;
   const char* now = std::getenv("GLIBC_TUNABLES");
   if (now && std::strstr(now, "glibc.malloc.hugetlb")) return;
-  const std::string set = now && *now ? std::string(now) + ":glibc.malloc.hugetlb=1"
-                                      : std::string("glibc.malloc.hugetlb=1");
+  std::string set = now && *now ? std::string(now) + ":" : std::string();
+  set += "glibc.malloc.hugetlb=1";
+  // Blocks under 32 MiB from the heap, which grows in huge pages, not each mapped on its own
+  // (too small for a huge page: TetGen's pools of 0.8 MB blocks made 24k of its worker's 25k
+  // faults on mesh 2, 0.6-0.9k with this; TetGen alone 6.79 -> 6.57 s, medians of 4 pairs).
+  if (!now || !std::strstr(now, "glibc.malloc.mmap_threshold"))
+    set += ":glibc.malloc.mmap_threshold=33554432";
   // The executable by its own path, not /proc/self/exe: the process keeps its name (ps, top).
   char self[4096];
   const ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);

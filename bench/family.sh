@@ -43,7 +43,8 @@ for i in $members; do
   sw=$(python3 -c "import json; print(json.load(open('$work/hc$i.json'))['fill']['switches'])")
   tetgen "-${sw}zVNEF" "$work/in$i.poly" | awk '/Total running seconds/ {print $4}' > "$work/hc$i.alone"
   # The same with malloc on huge pages, as prismesh runs its worker (apps/huge_pages.cpp).
-  GLIBC_TUNABLES=glibc.malloc.hugetlb=1 tetgen "-${sw}zVNEF" "$work/in$i.poly" |
+  GLIBC_TUNABLES=glibc.malloc.hugetlb=1:glibc.malloc.mmap_threshold=33554432 \
+    tetgen "-${sw}zVNEF" "$work/in$i.poly" |
     awk '/Total running seconds/ {print $4}' > "$work/hc$i.alone_thp"
   grep "Elapsed (wall clock)" "$work/hc$i.log" | awk '{print $NF}' > "$work/hc$i.wall"
 done
