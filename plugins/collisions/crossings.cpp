@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "core/geometry/adt.h"
+#include "core/geometry/crossing_triangles.h"
 #include "core/geometry/intersect.h"
 #include "core/parallel.h"
 #include "plugins/heights/rebuild.h"
@@ -168,29 +169,9 @@ void find_crossings(const Context& ctx, const std::vector<int>& base, double gap
 // Envelope triangles that cross each other without any curve crossing them (folds between
 // curves): TetGen needs a clean envelope.
 void find_folds(const Context& ctx, const std::vector<int>& base, std::vector<Fault>& out) {
-  const VolumeMesh& M = ctx.mesh;
   const auto& E = ctx.envelope;
-  std::vector<Box> boxes(E.size());
-  for (size_t t = 0; t < E.size(); ++t)
-    boxes[t] = Box::of(M.points[E[t][0]], M.points[E[t][1]], M.points[E[t][2]]);
-  const auto pairs = overlapping_pairs(boxes);
-  constexpr size_t chunk = 1 << 14;  // threads over fixed ranges of pairs, joined in order
-  std::vector<std::vector<Fault>> parts(range_count(pairs.size(), chunk));
-  parallel_ranges(pairs.size(), chunk, [&](size_t part, size_t begin, size_t end) {
-    for (size_t k = begin; k < end; ++k) {
-      const auto& A = E[pairs[k][0]];
-      const auto& B = E[pairs[k][1]];
-      int shared = 0;
-      for (int a : A)
-        for (int b : B) shared += a == b;
-      if (shared) continue;
-      const std::array<Vec3, 3> PA = {M.points[A[0]], M.points[A[1]], M.points[A[2]]};
-      const std::array<Vec3, 3> PB = {M.points[B[0]], M.points[B[1]], M.points[B[2]]};
-      if (triangles_intersect(PA, PB))
-        parts[part].push_back({bases_of(base, A.data(), 3), bases_of(base, B.data(), 3)});
-    }
-  });
-  for (auto& p : parts) out.insert(out.end(), p.begin(), p.end());
+  for (const auto& pr : crossing_triangles(ctx.mesh.points, E))
+    out.push_back({bases_of(base, E[pr[0]].data(), 3), bases_of(base, E[pr[1]].data(), 3)});
 }
 
 std::vector<Fault> invalid_cells(const Context& ctx, const std::vector<int>& base) {

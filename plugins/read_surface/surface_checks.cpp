@@ -7,9 +7,8 @@
 #include <unordered_map>
 
 #include "core/errors.h"
-#include "core/geometry/adt.h"
+#include "core/geometry/crossing_triangles.h"
 #include "core/geometry/intersect.h"
-#include "core/parallel.h"
 #include "core/union_find.h"
 
 namespace prismesh {
@@ -232,34 +231,9 @@ CheckedSurface check_surface(const RawSurface& raw, const SurfaceCheckOptions& o
       for (int t : shell_tris[s]) std::swap(tris[t][1], tris[t][2]);
     }
   }
-  // Self-intersections, within and between shells: the pairs tested on threads over fixed
-  // ranges, the first crossing pair (in pair order) reported.
-  if (opt.self_intersection) {
-    std::vector<Box> boxes(nt);
-    for (int t = 0; t < nt; ++t)
-      boxes[t] = Box::of(S.points[tris[t][0]], S.points[tris[t][1]], S.points[tris[t][2]]);
-    const auto pairs = overlapping_pairs(boxes);
-    constexpr size_t chunk = 8192;
-    std::vector<size_t> crossing(range_count(pairs.size(), chunk), pairs.size());
-    parallel_ranges(pairs.size(), chunk, [&](size_t part, size_t b, size_t e) {
-      for (size_t i = b; i < e; ++i) {
-        const auto& A = tris[pairs[i][0]];
-        const auto& B = tris[pairs[i][1]];
-        int sa = -1, sb = -1, shared = 0;
-        for (int u = 0; u < 3; ++u)
-          for (int w = 0; w < 3; ++w)
-            if (A[u] == B[w]) sa = u, sb = w, ++shared;
-        if (shared >= 2) continue;
-        if (triangles_intersect({S.points[A[0]], S.points[A[1]], S.points[A[2]]},
-                                {S.points[B[0]], S.points[B[1]], S.points[B[2]]}, sa, sb)) {
-          crossing[part] = i;
-          return;
-        }
-      }
-    });
-    for (size_t i : crossing) {
-      if (i == pairs.size()) continue;
-      const auto& pr = pairs[i];
+  // Self-intersections, within and between shells: the first crossing pair is reported.
+  if (opt.self_intersection)
+    for (const auto& pr : crossing_triangles(S.points, tris, true)) {
       std::string what = S.shell[pr[0]] == S.shell[pr[1]]
                              ? "self-intersecting surface"
                              : "shells " + std::to_string(S.shell[pr[0]] + 1) + " and " +
@@ -268,7 +242,6 @@ CheckedSurface check_surface(const RawSurface& raw, const SurfaceCheckOptions& o
                                              raw.where(pr[1]) + " near " +
                                              to_string(S.points[tris[pr[0]][0]]));
     }
-  }
   // Nested shells: the flow domain is outside every shell.
   for (int a = 0; a < S.shell_count; ++a)
     for (int b = 0; b < S.shell_count; ++b) {

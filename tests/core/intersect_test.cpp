@@ -6,6 +6,7 @@
 #include <random>
 
 #include "core/geometry/adt.h"
+#include "core/geometry/crossing_triangles.h"
 
 namespace prismesh {
 
@@ -53,10 +54,6 @@ TEST(Intersect, BroadPhaseMatchesBruteForce) {
   EXPECT_EQ(overlapping_pairs(boxes), brute);
 }
 
-}  // namespace prismesh
-
-namespace prismesh {
-
 TEST(AlternatingDigitalTree, SameAnswersAsBruteForceOnRandomBoxes) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(0, 10), s(0, 0.8);
@@ -91,6 +88,24 @@ TEST(AlternatingDigitalTree, SameAnswersAsBruteForceOnRandomBoxes) {
   adt.query({Vec3(20, 20, 20), Vec3(21, 21, 21)}, none);
   AlternatingDigitalTree({}).query(boxes[0], none);
   EXPECT_TRUE(none.empty());
+}
+
+// Triangles sharing an edge never cross; sharing a vertex, they are tested by their other edges;
+// apart, in full. Pairs come in order, and first_only keeps the first.
+TEST(CrossingTriangles, SharedEdgesVerticesAndApart) {
+  const std::vector<Vec3> P = {{0, 0, 0},     {1, 0, 0},       {0, 1, 0}, {1, 1, 0}, {0.2, 0.2, -1},
+                               {0.3, 0.3, 1}, {0.9, 0.1, 0.5}, {5, 5, 5}, {6, 5, 5}, {5, 6, 5}};
+  const std::vector<std::array<int, 3>> T = {
+      {0, 1, 2},   // the base
+      {1, 3, 2},   // shares edge 1-2 with it: never crosses
+      {0, 4, 5},   // shares vertex 0; its edge 4-5 pierces the base
+      {4, 5, 6},   // apart from the base, crosses it
+      {7, 8, 9}};  // far away
+  const auto all = crossing_triangles(P, T);
+  const std::vector<std::array<int, 2>> want = {{0, 2}, {0, 3}};
+  EXPECT_EQ(all, want);
+  const std::vector<std::array<int, 2>> first = {{0, 2}};
+  EXPECT_EQ(crossing_triangles(P, T, true), first);
 }
 
 }  // namespace prismesh
