@@ -54,6 +54,7 @@ work, members = sys.argv[1], sys.argv[2].split()
 paper = {0: (15236, 789889, 1781579, 1371892, 35776, 4160, 1664, 368087, 15.42),
          1: (23300, 1556819, 3621231, 2657298, 72930, 6630, 2652, 881721, 22.86),
          2: (37665, 3150819, 7472505, 5350146, 138000, 10000, 4000, 1970359, 41.77)}
+rate = {}
 cols = "surface_vertices vertices elements prisms hexes pyramids layer_tets inviscid_tets seconds".split()
 print(f"{'mesh':6s}" + "".join(f"{c:>15s}" for c in cols) + f"{'peak_MB':>10s}{'B/elem':>8s}")
 for m in members:
@@ -90,4 +91,14 @@ for m in members:
           f"started ahead: {f['started_ahead']}); "
           f"{wall / c['elements'] * 1e6:.2f} us per element; peak reached in {first}, "
           f"TetGen's worker {f['worker_peak_mb']:.0f} MB")
+    # Growth by part: the whole run's time per element mixes TetGen's (per inviscid tet) with
+    # the layer work's (per layer element), and the family's inviscid share changes.
+    rate[m] = (wall / c["elements"], tetgen / c["inviscid_tets"],
+               busy / (c["elements"] - c["inviscid_tets"]), c["inviscid_tets"] / c["elements"])
+    print(f"       per part: TetGen {rate[m][1] * 1e6:.2f} us per inviscid tet, the run's own work "
+          f"{rate[m][2] * 1e6:.3f} us per layer element; inviscid tets {100 * rate[m][3]:.1f}% of the elements")
+a, b = members[0], members[-1]
+print(f"growth mesh {a} -> {b} (time per unit, last / first): whole run per element "
+      f"{rate[b][0] / rate[a][0]:.2f}, TetGen per inviscid tet {rate[b][1] / rate[a][1]:.2f}, "
+      f"the run's own work per layer element {rate[b][2] / rate[a][2]:.2f}")
 PY
