@@ -164,7 +164,14 @@ class TetgenFill : public Stage {
   // TetGen's input: the envelope then the farfield box, points numbered in order of first use;
   // `global` (if given) gets each input point's mesh id, the farfield's counted from the end of
   // the mesh's points. Targets: the mean length of the incident envelope edges (Sec. II-F),
-  // scaled, and the farfield's own.
+  // scaled, and the farfield's own (its edge length). TetGen interpolates them over the region,
+  // so the box's target sets most of the count, and its time is least near it (family mesh 0:
+  // x0.7 467k tets 4.6 s, x1 267k 4.4 s, x1.5 154k 6.4 s, x3 67k 27.7 s; on mesh 2 TetGen
+  // aborts 57% of its splits: a point within half a target of a vertex, or encroaching a facet -Y
+  // keeps). Measured on mesh 2 and left out: seeding the region with a graded cloud of our own
+  // points halved TetGen's time at the same count but left 2.5-4% of the tets below 15 deg
+  // (min 1.7-3.6) against 0.9% (min 5.2); a background sizing mesh (-m with .b.*) gave far more
+  // tets for the same targets.
   TetgenInput input(const Context& ctx, std::vector<int>* global) const {
     const VolumeMesh& M = ctx.mesh;
     const FarfieldBox& F = ctx.farfield;
