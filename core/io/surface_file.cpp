@@ -134,7 +134,7 @@ void read_stl_ascii(RawSurface& r, const std::string& text) {
 void read_stl_binary(RawSurface& r, const std::string& data, const std::string& stem) {
   std::uint32_t n = 0;
   std::memcpy(&n, data.data() + 80, 4);
-  r.binary = true;
+  r.unit = RawSurface::Unit::record;
   int patch = patch_id(r, stem);
   r.points.reserve(3ull * n);
   r.tris.reserve(n);
@@ -248,6 +248,7 @@ void read_off(RawSurface& r, const std::string& text) {
   long nv = -1, nf = -1, ne = -1;
   if (!(in >> nv >> nf >> ne) || nv < 0 || nf < 0)
     throw InputError(r.path, "bad OFF header counts");
+  r.unit = RawSurface::Unit::face;
   int patch = patch_id(r, "wall");
   for (long i = 0; i < nv; ++i) {
     std::string a, b, c;
@@ -266,7 +267,6 @@ void read_off(RawSurface& r, const std::string& text) {
       if (!(in >> v) || v < 0 || v >= nv)
         throw InputError(r.path, "bad vertex index in OFF face " + std::to_string(i));
       f[k] = static_cast<int>(v);
-      std::string rest;
     }
     std::string rest;
     std::getline(in, rest);  // optional colour
@@ -403,15 +403,22 @@ void read_ply(RawSurface& r, const std::string& data) {
       }
     }
   }
-  r.binary = !ascii;
+  r.unit = RawSurface::Unit::face;
 }
 
 }  // namespace
 
 std::string RawSurface::where(size_t t) const {
   if (t >= source.size()) return path;
-  if (binary) return path + " (triangle record " + std::to_string(source[t]) + ")";
-  return path + ":" + std::to_string(source[t]);
+  const std::string k = std::to_string(source[t]);
+  switch (unit) {
+    case Unit::record:
+      return path + " (triangle record " + k + ")";
+    case Unit::face:
+      return path + " (face " + k + ")";
+    default:
+      return path + ":" + k;
+  }
 }
 
 RawSurface read_surface_file(const std::string& path) {

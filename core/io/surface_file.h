@@ -17,9 +17,12 @@ struct RawSurface {
   std::vector<std::array<int, 3>> tris;
   std::vector<int> patch;  // per triangle
   std::vector<std::string> patch_names;
-  std::vector<long> source;  // per triangle: line (text) or record number (binary)
-  bool binary = false;
-  // "path:line" or "path (triangle record k)" of triangle t, for error messages.
+  // Per triangle, where it came from: a line (STL ASCII, OBJ), a binary STL triangle record, or
+  // a face (OFF, PLY: their faces are counted, not their lines).
+  enum class Unit { line, record, face };
+  std::vector<long> source;
+  Unit unit = Unit::line;
+  // "path:line", "path (triangle record k)" or "path (face k)" of triangle t, for messages.
   std::string where(size_t t) const;
 };
 

@@ -91,12 +91,21 @@ double winding(const std::vector<Vec3>& P, const std::vector<std::array<int, 3>>
 
 }  // namespace
 
+// No physical wall reaches 1e30 in any unit; near 1e100 squared lengths and volumes overflow a
+// double, and the weld and area checks with them (a 1e300 vertex was "zero-area").
+constexpr double max_coordinate = 1e30;
+
 CheckedSurface check_surface(const RawSurface& raw, const SurfaceCheckOptions& opt) {
   const std::string& path = raw.path;
   for (size_t t = 0; t < raw.tris.size(); ++t)
     for (int v : raw.tris[t])
       if (!finite(raw.points[v]))
         throw InputError(raw.where(t), "non-finite (NaN or infinite) vertex coordinate");
+      else if (raw.points[v].cwiseAbs().maxCoeff() > max_coordinate)
+        throw InputError(raw.where(t),
+                         "vertex coordinate beyond 1e30 in magnitude (areas and "
+                         "volumes would overflow): " +
+                             to_string(raw.points[v]));
   Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
   for (const auto& t : raw.tris)
     for (int v : t) {

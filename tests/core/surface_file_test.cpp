@@ -35,10 +35,13 @@ void expect_same(const RawSurface& r) {
 
 TEST(SurfaceFile, StlBinaryAndAsciiWithSolids) {
   write_stl_binary(path("b.stl"), body().points, body().tris);
-  expect_same(read_surface_file(path("b.stl")));
+  const RawSurface b = read_surface_file(path("b.stl"));
+  expect_same(b);
+  EXPECT_EQ(b.where(5), path("b.stl") + " (triangle record 5)");
   write_stl_ascii(path("a.stl"), body().points, body().tris, "hull");
   RawSurface a = read_surface_file(path("a.stl"));
   expect_same(a);
+  EXPECT_EQ(a.where(1), path("a.stl") + ":9");  // "solid", then 7 lines per facet
   EXPECT_EQ(a.patch_names, std::vector<std::string>{"hull"});
   // Two solids: two patches.
   std::string text;
@@ -78,7 +81,10 @@ TEST(SurfaceFile, ObjWithGroupsOffAndPly) {
     for (const auto& p : t.points) o << p.x() << " " << p.y() << " " << p.z() << "\n";
     for (const auto& f : t.tris) o << "3 " << f[0] << " " << f[1] << " " << f[2] << "\n";
   }
-  expect_same(read_surface_file(path("s.off")));
+  // OFF counts faces, not lines: a triangle is named by its face.
+  const RawSurface off = read_surface_file(path("s.off"));
+  expect_same(off);
+  EXPECT_EQ(off.where(3), path("s.off") + " (face 3)");
   for (const char* format : {"ascii", "binary_little_endian", "binary_big_endian"}) {
     std::ofstream o(path("s.ply"), std::ios::binary);
     o << "ply\nformat " << format << " 1.0\nelement vertex " << t.points.size()
@@ -109,7 +115,9 @@ TEST(SurfaceFile, ObjWithGroupsOffAndPly) {
       }
     }
     o.close();
-    expect_same(read_surface_file(path("s.ply")));
+    const RawSurface ply = read_surface_file(path("s.ply"));
+    expect_same(ply);
+    EXPECT_EQ(ply.where(3), path("s.ply") + " (face 3)");
   }
 }
 

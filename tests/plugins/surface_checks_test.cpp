@@ -96,6 +96,12 @@ TEST(SurfaceChecks, EachDefectNamed) {
   RawSurface nan = sphere_raw();
   nan.points[7].y() = std::nan("");
   EXPECT_NE(error_of(nan).find("non-finite"), std::string::npos);
+
+  // Finite but past 1e30: named as such, not as the zero-area triangle its overflow made.
+  RawSurface huge = sphere_raw();
+  huge.points[7].x() = 1e300;
+  e = error_of(huge);
+  EXPECT_NE(e.find("vertex coordinate beyond 1e30 in magnitude"), std::string::npos) << e;
 }
 
 TEST(SurfaceChecks, IntersectingAndNestedShells) {
