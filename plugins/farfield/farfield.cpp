@@ -27,11 +27,17 @@ class Farfield : public Stage {
     const Vec3 size = hi - lo;
     int n[3];
     for (int a = 0; a < 3; ++a) n[a] = std::max(1, static_cast<int>(std::ceil(size[a] / L - 1e-9)));
-    const long cells = static_cast<long>(n[0]) * n[1] + static_cast<long>(n[1]) * n[2] +
-                       static_cast<long>(n[0]) * n[2];
-    if (cells > 20000000)
-      throw InputError("farfield", "L is too small for the box: " + std::to_string(2 * cells) +
-                                       " farfield quads");
+    // TetGen fills the box with tets of about L near it: some five per L^3 cell, at ~300 bytes
+    // each (measured, TetGen 1.5), so 2e7 cells is past 30 GB before the fill near the wall.
+    const double cells = static_cast<double>(n[0]) * n[1] * n[2];
+    if (cells > 2e7) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf,
+                    "L = %.4g is too small for the box (%.4g x %.4g x %.4g): its fill alone "
+                    "would need some %.2g tetrahedra (5 per L^3); raise L",
+                    L, size.x(), size.y(), size.z(), 5 * cells);
+      throw InputError("farfield", buf);
+    }
     FarfieldBox& F = ctx.farfield;
     F = FarfieldBox{};
     // Lattice points on the box surface only.

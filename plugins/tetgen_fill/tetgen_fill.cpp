@@ -47,8 +47,11 @@ class TetgenFill : public Stage {
     ratio_ = p.number("quality", 1.3, "TetGen radius-edge ratio bound (-q)", Range::above(1.0));
     angle_ = p.number("min_dihedral", 15, "TetGen dihedral angle bound, degrees (-q)",
                       Range{0, 30, false, false});
+    // Bounded: below 0.2 the targets fall far under the envelope edges -Y keeps, and TetGen's
+    // count grows as 1/size_scale^3 while its quality falls (default wall: 0.25 -> 481k tets,
+    // min dihedral 2.1 deg; 0.1 -> 2.1M tets in 36 s, 5% below 15 deg; 1e-6 never ends).
     size_scale_ = p.number("size_scale", 1.0, "multiplies the target lengths at the envelope",
-                           Range::positive());
+                           Range::between(0.2, 10));
     save_input_ = p.text("save_input", "",
                          "also write TetGen's input as PATH.node/.poly/.mtr (to inspect a "
                          "failure, or to time TetGen alone: bench/family.sh)");
@@ -201,6 +204,7 @@ class TetgenFill : public Stage {
         count[a]++, count[b]++;
       }
     for (size_t v = 0; v < sum.size(); ++v) in.target.push_back(size_scale_ * sum[v] / count[v]);
+    inside_the_box(in.points, F);
     for (const auto& t : F.triangles) {
       std::array<int, 3> l;
       for (int k = 0; k < 3; ++k) l[k] = use(box, t[k], F.points[t[k]], first + t[k]);
@@ -212,6 +216,17 @@ class TetgenFill : public Stage {
     std::snprintf(sw, sizeof sw, "pYq%.4g/%.4gm", ratio_, angle_);
     in.switches = sw;
     return in;
+  }
+  // Layers taller than the box's distance from the wall reach through the farfield; TetGen would
+  // call that a self-intersecting boundary, so name its cause.
+  static void inside_the_box(const std::vector<Vec3>& envelope, const FarfieldBox& F) {
+    Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300), blo = lo, bhi = hi;
+    for (const Vec3& p : envelope) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    for (const Vec3& p : F.points) blo = blo.cwiseMin(p), bhi = bhi.cwiseMax(p);
+    if ((lo.array() > blo.array()).all() && (hi.array() < bhi.array()).all()) return;
+    throw GeometryError("the layer envelope, " + to_string(lo) + " to " + to_string(hi) +
+                        ", reaches the farfield box, " + to_string(blo) + " to " + to_string(bhi) +
+                        ": raise farfield.D or lower layers.H");
   }
   static bool same(const TetgenInput& a, const TetgenInput& b) {
     return a.points == b.points && a.target == b.target && a.triangles == b.triangles &&

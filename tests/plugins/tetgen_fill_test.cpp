@@ -187,6 +187,38 @@ TEST(TetgenFill, RejectedEnvelopeIsACleanErrorWhileTheCheckRuns) {
   }
 }
 
+// Layers through the farfield are named for what they are, not as TetGen's self-intersection.
+TEST(TetgenFill, AnEnvelopeThroughTheFarfieldIsNamed) {
+  Context ctx = cube_in_box();         // the box is [-1, 2]^3
+  add_cube(ctx, Vec3(1.5, 1.5, 1.5));  // a second cube out through its corner
+  std::ostringstream log;
+  ctx.log = &log;
+  try {
+    make("tetgen_fill", "{}")->run(ctx);
+    FAIL() << "TetGen was given an envelope through the farfield";
+  } catch (const GeometryError& e) {
+    EXPECT_NE(std::string(e.what()).find("reaches the farfield box"), std::string::npos)
+        << e.what();
+  }
+}
+
+// Values that would have TetGen run out of memory or never end are refused up front.
+TEST(TetgenFill, FillsTooFineForTetgenAreRefused) {
+  EXPECT_THROW(make("tetgen_fill", "{size_scale: 0.1}"), InputError);
+  EXPECT_NO_THROW(make("tetgen_fill", "{size_scale: 0.5}"));
+  Context ctx = cube_in_box();
+  std::ostringstream log;
+  ctx.log = &log;
+  try {
+    make("farfield", "{D: 1, L: 0.005}")->run(ctx);  // 600^3 cells of L^3
+    FAIL() << "a farfield this fine was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("L = 0.005 is too small for the box"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_NO_THROW(make("farfield", "{D: 1, L: 0.05}")->run(ctx));  // 60^3
+}
+
 namespace {
 
 // The cube shrunk about its centre: the same envelope faces on moved points.
