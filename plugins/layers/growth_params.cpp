@@ -63,6 +63,12 @@ ResolvedGrowth resolve_growth(const GrowthRequest& q, double chord) {
   }
   if (n < 1 || n > 10000) throw InputError("layers", "N must be between 1 and 10000");
   if (!(r > 0) || !(h1 > 0)) throw InputError("layers", "growth function is not positive");
+  if (!std::isfinite(total(h1, r, n))) {
+    std::ostringstream e;
+    e << "h1 = " << h1 << ", r = " << r << ", N = " << n
+      << " give an infinite total height (r^N overflows): lower N or r";
+    throw InputError("layers", e.str());
+  }
   std::string s = d.str();
   if (s.size() > 2) s.resize(s.size() - 2);
   return {GrowthLaw{h1, r, n}, s};

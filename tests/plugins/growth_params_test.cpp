@@ -38,6 +38,17 @@ TEST(GrowthParams, ContradictionsFail) {
   GrowthRequest thin;
   thin.h1 = 0.1, thin.H = 0.05;
   EXPECT_THROW(resolve_growth(thin, 1), InputError);
+  // r = 1.2 by default and N = 10000: 1.2^10000 overflows, named rather than grown to infinity.
+  GrowthRequest overflow;
+  overflow.n = 10000;
+  try {
+    resolve_growth(overflow, 1);
+    FAIL() << "an infinite total height was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("infinite total height"), std::string::npos) << e.what();
+  }
+  overflow.n = 3000;  // 1.2^3000 = 1e237 is finite: the farfield check is what stops it
+  EXPECT_NO_THROW(resolve_growth(overflow, 1));
 }
 
 }  // namespace prismesh
