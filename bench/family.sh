@@ -27,6 +27,33 @@ if ! command -v tetgen >/dev/null; then
 fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+# The memory the run and TetGen's worker hold at once: their resident sets summed every 50 ms
+# (the processes under the run's /usr/bin/time), the largest sum in MiB.
+cat > "$work/sampler.py" <<'PY'
+import os, sys, time
+root, out = int(sys.argv[1]), sys.argv[2]
+def tree(p):
+    kids = []
+    try:
+        for t in os.listdir(f"/proc/{p}/task"):
+            kids += open(f"/proc/{p}/task/{t}/children").read().split()
+    except OSError:
+        pass
+    return [p] + [q for k in kids for q in tree(int(k))]
+def rss_kb(p):
+    try:
+        for line in open(f"/proc/{p}/status"):
+            if line.startswith("VmRSS:"):
+                return int(line.split()[1])
+    except OSError:
+        pass
+    return 0
+peak = 0
+while os.path.exists(f"/proc/{root}/status"):
+    peak = max(peak, sum(rss_kb(p) for p in tree(root)))
+    time.sleep(0.05)
+open(out, "w").write(str(peak / 1024))
+PY
 for i in $members; do
   s=$(python3 -c "print(2 ** (-$i / 3))")
   n=$(python3 -c "print(round(45 * 2 ** ($i / 3)))")
@@ -39,7 +66,12 @@ for i in $members; do
     --output "$work/hc$i.lb8.ugrid" --report "$work/hc$i.json" \
     --set read_surface.chord=1 --set farfield.D=50 --set layers.N="$n" --set layers.H=0.05 \
     --set layers.h1="$(python3 -c "print(2e-5 * $s)")" --set tetgen_fill.save_input="$work/in$i" \
-    "${fill[@]}" "${far[@]}" >/dev/null 2>"$work/hc$i.log"
+    "${fill[@]}" "${far[@]}" >/dev/null 2>"$work/hc$i.log" &
+  run=$!
+  python3 "$work/sampler.py" "$run" "$work/hc$i.together" &
+  sampler=$!
+  wait "$run"
+  wait "$sampler"
   sw=$(python3 -c "import json; print(json.load(open('$work/hc$i.json'))['fill']['switches'])")
   tetgen "-${sw}zVNEF" "$work/in$i.poly" | awk '/Total running seconds/ {print $4}' > "$work/hc$i.alone"
   # The same with malloc on huge pages, as prismesh runs its worker (apps/huge_pages.cpp).
@@ -63,6 +95,7 @@ for m in members:
     # TetGen runs in a worker process beside the run: the peak is the run's own high-water mark
     # plus the worker's (an upper bound of what both held at once).
     rss = max(r["peak_rss_mb"].values()) + r["fill"]["worker_peak_mb"]
+    together = float(open(f"{work}/hc{m}.together").read())  # sampled, both at once
     clock = [float(x) for x in open(f"{work}/hc{m}.wall").read().strip().split(":")]
     alone = float(open(f"{work}/hc{m}.alone").read())  # TetGen alone on the same input
     alone_thp = float(open(f"{work}/hc{m}.alone_thp").read())
@@ -90,7 +123,8 @@ for m in members:
           f"the run's own work {busy:.2f} s (waited for TetGen {f['waited_s']:.2f} s, "
           f"started ahead: {f['started_ahead']}); "
           f"{wall / c['elements'] * 1e6:.2f} us per element; peak reached in {first}, "
-          f"TetGen's worker {f['worker_peak_mb']:.0f} MB")
+          f"TetGen's worker {f['worker_peak_mb']:.0f} MB; both at once (sampled) {together:.0f} MB = "
+          f"{together * 1048576 / c['elements']:.0f} B/elem")
     # Growth by part: the whole run's time per element mixes TetGen's (per inviscid tet) with
     # the layer work's (per layer element), and the family's inviscid share changes.
     rate[m] = (wall / c["elements"], tetgen / c["inviscid_tets"],
