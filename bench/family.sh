@@ -23,7 +23,8 @@ fill=()
 if ! command -v tetgen >/dev/null; then
   sudo=""
   [ "$(id -u)" -eq 0 ] || sudo=sudo
-  $sudo apt-get install -y -qq --no-install-recommends tetgen >/dev/null
+  $sudo apt-get update -qq  # a fresh machine has no package lists
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends tetgen >/dev/null
 fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
