@@ -1,7 +1,8 @@
 // prismesh — stage tetgen_fill: the inviscid region between the layer envelope and the farfield,
 // filled by TetGen with boundary preservation (-Y: no Steiner points on the envelope, so the
 // fill conforms to the layers), a quality bound and per-vertex target lengths (-m), TetGen
-// interpolating them for grading (paper Sec. II-F, ALGORITHM.md Sec. 7). TetGen works in a
+// interpolating them for grading (paper Sec. II-F, ALGORITHM.md Sec. 7) between the envelope,
+// the sizing shells (sizing_shells.h) and the farfield. TetGen works in a
 // worker process (tetgen_job.h), started ahead of the stages that only seldom change the
 // envelope (collisions) and restarted if they did change it: TetGen is most of the run and
 // single-threaded, so the layer work goes on beside it.
@@ -16,6 +17,7 @@
 #include "core/mesh_check.h"
 #include "core/parallel.h"
 #include "core/stage.h"
+#include "plugins/tetgen_fill/sizing_shells.h"
 #include "plugins/tetgen_fill/tetgen_job.h"
 
 namespace prismesh {
@@ -52,6 +54,11 @@ class TetgenFill : public Stage {
     // min dihedral 2.1 deg; 0.1 -> 2.1M tets in 36 s, 5% below 15 deg; 1e-6 never ends).
     size_scale_ = p.number("size_scale", 1.0, "multiplies the target lengths at the envelope",
                            Range::between(0.2, 10));
+    grading_ = p.number("grading", 0.25,
+                        "edge length per distance from the wall on the sizing shells, boxes at "
+                        "2, 8, 32... chords (sizing_shells.h); 0: none, TetGen's interpolation "
+                        "of the targets alone",
+                        Range::between(0, 1));
     save_input_ = p.text("save_input", "",
                          "also write TetGen's input as PATH.node/.poly/.mtr (to inspect a "
                          "failure, or to time TetGen alone: bench/family.sh)");
@@ -69,7 +76,8 @@ class TetgenFill : public Stage {
   void run(Context& ctx) override {
     VolumeMesh& M = ctx.mesh;
     std::vector<int> global;
-    TetgenInput in = input(ctx, &global);
+    std::vector<Vec3> shells;
+    TetgenInput in = input(ctx, &global, &shells);
     const bool ahead = job_ != nullptr, reused = ahead && same(in, ahead_input_);
     if (!reused) job_.reset(), job_ = std::make_unique<TetgenJob>(in);
     ahead_input_ = TetgenInput{};
@@ -77,6 +85,7 @@ class TetgenFill : public Stage {
     const FarfieldBox& F = ctx.farfield;
     const int box = static_cast<int>(M.points.size());
     M.points.insert(M.points.end(), F.points.begin(), F.points.end());
+    M.points.insert(M.points.end(), shells.begin(), shells.end());
     const int tag = static_cast<int>(ctx.patch_names.size()) + 1;
     for (const auto& t : F.triangles) {
       M.tris.push_back({box + t[0], box + t[1], box + t[2]});
@@ -175,7 +184,8 @@ class TetgenFill : public Stage {
   // points halved TetGen's time at the same count but left 2.5-4% of the tets below 15 deg
   // (min 1.7-3.6) against 0.9% (min 5.2); a background sizing mesh (-m with .b.*) gave far more
   // tets for the same targets.
-  TetgenInput input(const Context& ctx, std::vector<int>* global) const {
+  TetgenInput input(const Context& ctx, std::vector<int>* global,
+                    std::vector<Vec3>* shells = nullptr) const {
     const VolumeMesh& M = ctx.mesh;
     const FarfieldBox& F = ctx.farfield;
     const int first = static_cast<int>(M.points.size());
@@ -204,13 +214,26 @@ class TetgenFill : public Stage {
         count[a]++, count[b]++;
       }
     for (size_t v = 0; v < sum.size(); ++v) in.target.push_back(size_scale_ * sum[v] / count[v]);
-    inside_the_box(in.points, F);
+    Box envelope = Box::empty(), far = Box::empty();
+    for (const Vec3& p : in.points) envelope.extend(p);
+    for (const Vec3& p : F.points) far.extend(p);
+    inside_the_box(envelope, far);
     for (const auto& t : F.triangles) {
       std::array<int, 3> l;
       for (int k = 0; k < 3; ++k) l[k] = use(box, t[k], F.points[t[k]], first + t[k]);
       in.triangles.push_back(l);
     }
     in.target.resize(in.points.size(), F.target);
+    if (grading_ > 0) {
+      // Free points after the box's, numbered so in the mesh too (run appends them there).
+      ShellPoints S =
+          sizing_shells({ctx.bbox_lo, ctx.bbox_hi}, ctx.chord, envelope, far, F.target, grading_);
+      for (size_t k = 0; k < S.points.size(); ++k)
+        if (global) global->push_back(first + static_cast<int>(F.points.size() + k));
+      in.points.insert(in.points.end(), S.points.begin(), S.points.end());
+      in.target.insert(in.target.end(), S.target.begin(), S.target.end());
+      if (shells) *shells = std::move(S.points);
+    }
     in.holes = ctx.holes;
     char sw[64];
     std::snprintf(sw, sizeof sw, "pYq%.4g/%.4gm", ratio_, angle_);
@@ -219,13 +242,13 @@ class TetgenFill : public Stage {
   }
   // Layers taller than the box's distance from the wall reach through the farfield; TetGen would
   // call that a self-intersecting boundary, so name its cause.
-  static void inside_the_box(const std::vector<Vec3>& envelope, const FarfieldBox& F) {
-    Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300), blo = lo, bhi = hi;
-    for (const Vec3& p : envelope) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-    for (const Vec3& p : F.points) blo = blo.cwiseMin(p), bhi = bhi.cwiseMax(p);
-    if ((lo.array() > blo.array()).all() && (hi.array() < bhi.array()).all()) return;
-    throw GeometryError("the layer envelope, " + to_string(lo) + " to " + to_string(hi) +
-                        ", reaches the farfield box, " + to_string(blo) + " to " + to_string(bhi) +
+  static void inside_the_box(const Box& envelope, const Box& far) {
+    if ((envelope.lo.array() > far.lo.array()).all() &&
+        (envelope.hi.array() < far.hi.array()).all())
+      return;
+    throw GeometryError("the layer envelope, " + to_string(envelope.lo) + " to " +
+                        to_string(envelope.hi) + ", reaches the farfield box, " +
+                        to_string(far.lo) + " to " + to_string(far.hi) +
                         ": raise farfield.D or lower layers.H");
   }
   static bool same(const TetgenInput& a, const TetgenInput& b) {
@@ -233,7 +256,7 @@ class TetgenFill : public Stage {
            a.holes == b.holes && a.switches == b.switches;
   }
 
-  double ratio_, angle_, size_scale_;
+  double ratio_, angle_, size_scale_, grading_;
   std::string save_input_;
   std::unique_ptr<TetgenJob> job_;  // TetGen started ahead, on ahead_input_
   TetgenInput ahead_input_;

@@ -6,6 +6,7 @@
 // in the final check but never decide its verdict.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -184,6 +185,26 @@ TEST(TetgenFill, RejectedEnvelopeIsACleanErrorWhileTheCheckRuns) {
     FAIL() << "TetGen filled round crossing cubes";
   } catch (const GeometryError& e) {
     EXPECT_NE(std::string(e.what()).find("TetGen failed"), std::string::npos) << e.what();
+  }
+}
+
+// The sizing shells are mesh points TetGen fills round; without them (grading 0) it fills the
+// same region from the envelope and the box alone. Both are whole, valid meshes of the box.
+TEST(TetgenFill, SizingShellsBecomeMeshPoints) {
+  for (const char* grading : {"0.25", "0"}) {
+    Context ctx;
+    std::ostringstream log;
+    ctx.log = &log;
+    add_cube(ctx, Vec3(0, 0, 0));
+    ctx.chord = 1, ctx.bbox_lo = Vec3(0, 0, 0), ctx.bbox_hi = Vec3(1, 1, 1);
+    make("farfield", "{D: 6, L: 1}")->run(ctx);  // room for the 2-chord shell only
+    make("tetgen_fill", std::string("{grading: ") + grading + "}")->run(ctx);
+    const CheckResult c = check_rest(ctx.mesh, std::move(ctx.checked));
+    ASSERT_TRUE(c.ok) << c.failures[0];
+    EXPECT_NEAR(c.cell_volume, 13.0 * 13 * 13, 1e-6);  // the box [-6, 7]^3
+    const bool corner = std::find(ctx.mesh.points.begin(), ctx.mesh.points.end(),
+                                  Vec3(-2, -2, -2)) != ctx.mesh.points.end();
+    EXPECT_EQ(corner, std::string(grading) != "0") << grading;  // the shell's corner
   }
 }
 

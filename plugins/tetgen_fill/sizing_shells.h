@@ -1,0 +1,24 @@
+// prismesh — sizing shells: a few boxes of points between the wall and the farfield, spaced by
+// a stated grading (edge length per distance from the wall), given to TetGen as free input
+// points with those spacings as their targets.
+#pragma once
+#include <vector>
+
+#include "core/geometry/intersect.h"
+#include "core/vec.h"
+
+namespace prismesh {
+
+struct ShellPoints {
+  std::vector<Vec3> points;
+  std::vector<double> target;  // the shell's spacing, TetGen's -m target there
+};
+
+// Boxes round the wall's bounding box at d = 2, 8, 32, ... chords, each with a lattice of points
+// on its faces spaced h = min(grading d, L) (L: the farfield's edge length and target). A shell is
+// kept only where it clears the envelope's bounding box by h and stays 2 L inside the farfield
+// box, so no point lies in the layers or near a facet TetGen keeps (-Y).
+ShellPoints sizing_shells(const Box& wall, double chord, const Box& envelope, const Box& farfield,
+                          double L, double grading);
+
+}  // namespace prismesh
