@@ -13,6 +13,7 @@
 # the paper's tet counts). SCALE_FARFIELD=1 scales the farfield edge length with the family too
 # (farfield.L = 6.25 chords, D / 8, times 2^(-i/3)): a family refined everywhere, where by default
 # the farfield's spacing, and with it much of the inviscid fill, is the same for every member.
+# GRADING=g passes tetgen_fill.grading=g (sizing shells).
 # usage: bench/family.sh [members="0 1 2"]
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -20,6 +21,7 @@ bin=$top/build/bin/prismesh
 members=${1:-"0 1 2"}
 fill=()
 [ -n "${FILL_SCALE:-}" ] && fill=(--set tetgen_fill.size_scale="$FILL_SCALE")
+[ -n "${GRADING:-}" ] && fill+=(--set tetgen_fill.grading="$GRADING")
 if ! command -v tetgen >/dev/null; then
   sudo=""
   [ "$(id -u)" -eq 0 ] || sudo=sudo

@@ -10,7 +10,11 @@
 // 710k against 516k in 9.4 s against 11.9, 7.5 against 5.2 deg, 0.32% against 0.94%; the
 // default capsule 122k against 130k, 6.9 against 3.9 deg, 0.37% against 0.34%. At 0.35 the
 // family keeps its count (271k, 3.1-3.7 s) but the capsule loses 41% of its tets and has 1.05%
-// below 15 deg.
+// below 15 deg. On the catalog at 0.25, most surfaces lose 3-30% of their tets at about the same
+// angles, the sphere gains 31% with better ones, but the long bodies get worse ones near the
+// wall, where the bad tets are (09 hemisphere-cylinder min 4.1 -> 1.2 deg, 0.69% -> 1.20% below
+// 15; 11 wing 2.0 -> 1.3, 1.43% -> 1.71%; 12a plate 5.1 -> 3.5, 0.68% -> 1.35%): so it is not
+// the default.
 #include "plugins/tetgen_fill/sizing_shells.h"
 
 #include <algorithm>

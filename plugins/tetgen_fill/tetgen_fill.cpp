@@ -54,7 +54,9 @@ class TetgenFill : public Stage {
     // min dihedral 2.1 deg; 0.1 -> 2.1M tets in 36 s, 5% below 15 deg; 1e-6 never ends).
     size_scale_ = p.number("size_scale", 1.0, "multiplies the target lengths at the envelope",
                            Range::between(0.2, 10));
-    grading_ = p.number("grading", 0.25,
+    // Off by default: on the catalog's long bodies (09, 11, 12a) it worsened the angles near the
+    // wall (sizing_shells.cpp).
+    grading_ = p.number("grading", 0,
                         "edge length per distance from the wall on the sizing shells, boxes at "
                         "2, 8, 32... chords (sizing_shells.h); 0: none, TetGen's interpolation "
                         "of the targets alone",
