@@ -13,8 +13,11 @@
 // below 15 deg. On the catalog at 0.25, most surfaces lose 3-30% of their tets at about the same
 // angles, the sphere gains 31% with better ones, but the long bodies get worse ones near the
 // wall, where the bad tets are (09 hemisphere-cylinder min 4.1 -> 1.2 deg, 0.69% -> 1.20% below
-// 15; 11 wing 2.0 -> 1.3, 1.43% -> 1.71%; 12a plate 5.1 -> 3.5, 0.68% -> 1.35%): so it is not
-// the default.
+// 15; 11 wing 2.0 -> 1.3, 1.43% -> 1.71%; 12a plate 5.1 -> 3.5, 0.68% -> 1.35%; at 0.35, 09 has
+// 104k tets against 186k, min 0.95 deg, 2.0% below 15): so it is not the default. The family
+// gives its chord as the diameter, 09 as the length (10.5 diameters): its first shell, 21
+// diameters out at 7.4, makes TetGen's interpolated targets near the thin body rise too fast.
+// Shells placed by the envelope's own scale rather than the chord may be the fix (untried).
 #include "plugins/tetgen_fill/sizing_shells.h"
 
 #include <algorithm>
