@@ -22,7 +22,7 @@ stages:
   - collisions: {}                        # folds smoothed; fronts that meet reduced, a gap kept
   - tetgen_fill:
       grading: 0                          # > 0: edge length per distance from the wall, set
-                                          # on boxes of points 2, 8, 32... chords out (0: none)
+                                          # on boxes of points round it (0: none)
   - write:
       output: mesh.lb8.ugrid              # --output replaces it
   - report: {}

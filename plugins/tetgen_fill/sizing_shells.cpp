@@ -4,20 +4,17 @@
 // edge lengths) and the farfield box (L) its first tets span the whole gap, so the grading out
 // there is whatever that interpolation gives (edge/distance about 0.3 on the family, finer on
 // the default capsule), and its refinement wastes most of its work: on the family's mesh 2 it
-// aborted 57% of its splits. Shells with their own targets make the grading a stated one and cut
-// those spans. Grading 0.25 against none: family mesh 0 377k tets against 267k in 3.8 s against
-// 4.8-5.1 s, min dihedral 7.4 against 3.3 deg, 0.22% of tets below 15 deg against 0.87%; mesh 2
-// 710k against 516k in 9.4 s against 11.9, 7.5 against 5.2 deg, 0.32% against 0.94%; the
-// default capsule 122k against 130k, 6.9 against 3.9 deg, 0.37% against 0.34%. At 0.35 the
-// family keeps its count (271k, 3.1-3.7 s) but the capsule loses 41% of its tets and has 1.05%
-// below 15 deg. On the catalog at 0.25, most surfaces lose 3-30% of their tets at about the same
-// angles, the sphere gains 31% with better ones, but the long bodies get worse ones near the
-// wall, where the bad tets are (09 hemisphere-cylinder min 4.1 -> 1.2 deg, 0.69% -> 1.20% below
-// 15; 11 wing 2.0 -> 1.3, 1.43% -> 1.71%; 12a plate 5.1 -> 3.5, 0.68% -> 1.35%; at 0.35, 09 has
-// 104k tets against 186k, min 0.95 deg, 2.0% below 15): so it is not the default. The family
-// gives its chord as the diameter, 09 as the length (10.5 diameters): its first shell, 21
-// diameters out at 7.4, makes TetGen's interpolated targets near the thin body rise too fast.
-// Shells placed by the envelope's own scale rather than the chord may be the fix (untried).
+// aborted 57% of its splits. Shells with their own targets state the grading and cut those
+// spans. Measured against none (tets, min dihedral, share below 15 deg, run):
+//   grading 0.25: family mesh 0 286k/267k, 6.6/3.3 deg, 0.59/0.87%, 4.6/4.8-5.1 s; mesh 2
+//   607k/516k, 6.8/5.2, 0.54/0.94%, 9.5/11.9 s; default capsule 174k/130k, 8.6/3.9, 0.11/0.34%;
+//   catalog 09 209k/186k, 6.6/4.1, 0.55/0.69%; 08 sphere 162k/105k, 8.5/5.7, 0.11/0.75%;
+//   11 wing 482k/481k, 1.8/2.0, 1.33/1.43%; 12a plate 225k/284k, 2.4/5.1, 0.96/0.68%.
+//   grading 0.35: mesh 2 507k, 6.3 deg, 0.92%, 8.3 s; capsule 130k, 8.2, 0.22%; but 11 wing
+//   360k, 2.2% below 15 and 12a 164k, 1.6%.
+// Better angles and less of TetGen's time on most, worse on the thin plate: so not the default.
+// The first version placed the shells by the chord (2, 8, 32 chords): on 09, whose chord is its
+// length, that first shell sat 21 diameters out and its angles fell to 1.2 deg.
 #include "plugins/tetgen_fill/sizing_shells.h"
 
 #include <algorithm>
@@ -25,11 +22,11 @@
 
 namespace prismesh {
 
-ShellPoints sizing_shells(const Box& wall, double chord, const Box& envelope, const Box& farfield,
+ShellPoints sizing_shells(const Box& wall, double spacing, const Box& envelope, const Box& farfield,
                           double L, double grading) {
   ShellPoints S;
-  for (double d = 2 * chord;; d *= 4) {
-    const double h = std::min(grading * d, L);
+  for (double d = 4 * spacing / grading;; d *= 4) {
+    const double h = std::min(spacing + grading * d, L);
     const Vec3 a = wall.lo - Vec3::Constant(d), b = wall.hi + Vec3::Constant(d);
     if (((a - farfield.lo).array() < 2 * L).any() || ((farfield.hi - b).array() < 2 * L).any())
       break;

@@ -14,11 +14,12 @@ struct ShellPoints {
   std::vector<double> target;  // the shell's spacing, TetGen's -m target there
 };
 
-// Boxes round the wall's bounding box at d = 2, 8, 32, ... chords, each with a lattice of points
-// on its faces spaced h = min(grading d, L) (L: the farfield's edge length and target). A shell is
-// kept only where it clears the envelope's bounding box by h and stays 2 L inside the farfield
-// box, so no point lies in the layers or near a facet TetGen keeps (-Y).
-ShellPoints sizing_shells(const Box& wall, double chord, const Box& envelope, const Box& farfield,
+// Boxes round the wall's bounding box at d = 4 spacing / grading, then four times farther each
+// (spacing: the envelope's largest target), each with a lattice of points on its faces spaced
+// h = min(spacing + grading d, L) (L: the farfield's edge length and target). A shell is kept
+// only where it clears the envelope's bounding box by h and stays 2 L inside the farfield box,
+// so no point lies in the layers or near a facet TetGen keeps (-Y).
+ShellPoints sizing_shells(const Box& wall, double spacing, const Box& envelope, const Box& farfield,
                           double L, double grading);
 
 }  // namespace prismesh

@@ -54,12 +54,12 @@ class TetgenFill : public Stage {
     // min dihedral 2.1 deg; 0.1 -> 2.1M tets in 36 s, 5% below 15 deg; 1e-6 never ends).
     size_scale_ = p.number("size_scale", 1.0, "multiplies the target lengths at the envelope",
                            Range::between(0.2, 10));
-    // Off by default: on the catalog's long bodies (09, 11, 12a) it worsened the angles near the
-    // wall (sizing_shells.cpp).
+    // Off by default: better angles and less of TetGen's time on most surfaces, worse angles on
+    // the catalog's thin plate (sizing_shells.cpp).
     grading_ = p.number("grading", 0,
-                        "edge length per distance from the wall on the sizing shells, boxes at "
-                        "2, 8, 32... chords (sizing_shells.h); 0: none, TetGen's interpolation "
-                        "of the targets alone",
+                        "edge length per distance from the wall on the sizing shells, boxes "
+                        "from 4 envelope spacings / grading out (sizing_shells.h); 0: none, "
+                        "TetGen's interpolation of the targets alone",
                         Range::between(0, 1));
     save_input_ = p.text("save_input", "",
                          "also write TetGen's input as PATH.node/.poly/.mtr (to inspect a "
@@ -165,6 +165,7 @@ class TetgenFill : public Stage {
     r["worker_peak_mb"] = Json(worker_mb);  // the worker's own high-water mark
     r["inviscid_tets"] = Json(static_cast<long>(out.tets.size()));
     r["steiner_points"] = Json(static_cast<long>(out.new_points.size()));
+    r["shell_points"] = Json(static_cast<long>(shells.size()));
     r["min_dihedral_deg"] = Json(worst);
     r["tets_below_dihedral_bound"] = Json(below);
     char buf[160];
@@ -216,6 +217,7 @@ class TetgenFill : public Stage {
         count[a]++, count[b]++;
       }
     for (size_t v = 0; v < sum.size(); ++v) in.target.push_back(size_scale_ * sum[v] / count[v]);
+    const size_t n_envelope = in.target.size();
     Box envelope = Box::empty(), far = Box::empty();
     for (const Vec3& p : in.points) envelope.extend(p);
     for (const Vec3& p : F.points) far.extend(p);
@@ -228,8 +230,9 @@ class TetgenFill : public Stage {
     in.target.resize(in.points.size(), F.target);
     if (grading_ > 0) {
       // Free points after the box's, numbered so in the mesh too (run appends them there).
+      const double spacing = *std::max_element(in.target.begin(), in.target.begin() + n_envelope);
       ShellPoints S =
-          sizing_shells({ctx.bbox_lo, ctx.bbox_hi}, ctx.chord, envelope, far, F.target, grading_);
+          sizing_shells({ctx.bbox_lo, ctx.bbox_hi}, spacing, envelope, far, F.target, grading_);
       for (size_t k = 0; k < S.points.size(); ++k)
         if (global) global->push_back(first + static_cast<int>(F.points.size() + k));
       in.points.insert(in.points.end(), S.points.begin(), S.points.end());

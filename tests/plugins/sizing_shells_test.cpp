@@ -24,45 +24,47 @@ std::set<long> distances(const ShellPoints& S, const Box& wall) {
 
 }  // namespace
 
-TEST(SizingShells, BoxesAtTwoEightThirtyTwoChordsSpacedByTheGrading) {
+// Spacing s = 0.125 (the envelope's largest target) and grading g = 0.25: shells from 4 s / g = 2
+// out, four times farther each, spaced s + g d.
+TEST(SizingShells, BoxesFromTheEnvelopeSpacingOutSpacedByTheGrading) {
   const Box wall{Vec3(0, 0, 0), Vec3(1, 0.5, 0.5)};
   const Box envelope{Vec3(-0.1, -0.1, -0.1), Vec3(1.1, 0.6, 0.6)};
   const Box far{wall.lo - Vec3::Constant(50), wall.hi + Vec3::Constant(50)};
   const double L = 6.25;
-  const ShellPoints S = sizing_shells(wall, 1.0, envelope, far, L, 0.25);
+  const ShellPoints S = sizing_shells(wall, 0.125, envelope, far, L, 0.25);
   ASSERT_EQ(S.points.size(), S.target.size());
   // 2, 8 and 32 chords out; 128 would leave the farfield box.
   EXPECT_EQ(distances(S, wall), (std::set<long>{2000, 8000, 32000}));
   for (size_t i = 0; i < S.points.size(); ++i) {
     const Vec3 out = (wall.lo - S.points[i]).cwiseMax(S.points[i] - wall.hi);
     const double d = out.maxCoeff();
-    EXPECT_DOUBLE_EQ(S.target[i], std::min(0.25 * d, L));  // 0.5, 2, then L (not 8)
+    EXPECT_DOUBLE_EQ(S.target[i], std::min(0.125 + 0.25 * d, L));  // 0.625, 2.125, then L
     EXPECT_TRUE(((S.points[i] - far.lo).array() >= 2 * L).all());
     EXPECT_TRUE(((far.hi - S.points[i]).array() >= 2 * L).all());
   }
-  // Neighbours on a shell face are about one spacing apart: the 2-chord shell, x from -2 to 3,
-  // in round(5 / 0.5) = 10 steps.
+  // Neighbours on a shell face are about one spacing apart: the first shell, x from -2 to 3, in
+  // round(5 / 0.625) = 8 steps.
   std::set<double> xs;
   for (size_t i = 0; i < S.points.size(); ++i)
-    if (S.target[i] == 0.5 && S.points[i].z() == -2) xs.insert(S.points[i].x());
-  EXPECT_EQ(xs.size(), 11u);
-  EXPECT_NEAR(*std::next(xs.begin()) - *xs.begin(), 0.5, 1e-12);
+    if (S.target[i] == 0.625 && S.points[i].z() == -2) xs.insert(S.points[i].x());
+  EXPECT_EQ(xs.size(), 9u);
+  EXPECT_NEAR(*std::next(xs.begin()) - *xs.begin(), 0.625, 1e-12);
   // Deterministic: the same points in the same order.
-  EXPECT_EQ(sizing_shells(wall, 1.0, envelope, far, L, 0.25).points, S.points);
+  EXPECT_EQ(sizing_shells(wall, 0.125, envelope, far, L, 0.25).points, S.points);
 }
 
 TEST(SizingShells, NoneInTheLayersOrNearTheFarfield) {
   const Box wall{Vec3(0, 0, 0), Vec3(1, 1, 1)};
   const Box far{wall.lo - Vec3::Constant(20), wall.hi + Vec3::Constant(20)};
-  // Layers 3 chords tall: the 2-chord shell would lie in them, the 8-chord one is kept.
+  // Layers 3 tall: the shell 2 out would lie in them, the one 8 out is kept.
   const Box tall{wall.lo - Vec3::Constant(3), wall.hi + Vec3::Constant(3)};
-  const ShellPoints S = sizing_shells(wall, 1.0, tall, far, 2.5, 0.25);
+  const ShellPoints S = sizing_shells(wall, 0.125, tall, far, 2.5, 0.25);
   EXPECT_EQ(distances(S, wall), (std::set<long>{8000}));
-  // A farfield 3 chords out with L = 0.6 leaves no room: the 2-chord shell would be 1 < 2 L from
+  // A farfield 3 out with L = 0.6 leaves no room: the first shell would be 1 < 2 L from
   // it.
   const Box near{wall.lo - Vec3::Constant(3), wall.hi + Vec3::Constant(3)};
-  EXPECT_TRUE(sizing_shells(wall, 1.0, wall, near, 0.6, 0.25).points.empty());
-  EXPECT_EQ(distances(sizing_shells(wall, 1.0, wall, near, 0.375, 0.25), wall),
+  EXPECT_TRUE(sizing_shells(wall, 0.125, wall, near, 0.6, 0.25).points.empty());
+  EXPECT_EQ(distances(sizing_shells(wall, 0.125, wall, near, 0.375, 0.25), wall),
             (std::set<long>{2000}));  // 1 >= 2 L: kept
 }
 

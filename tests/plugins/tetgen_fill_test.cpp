@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "core/errors.h"
@@ -188,23 +189,39 @@ TEST(TetgenFill, RejectedEnvelopeIsACleanErrorWhileTheCheckRuns) {
   }
 }
 
-// The sizing shells are mesh points TetGen fills round; without them (grading 0) it fills the
-// same region from the envelope and the box alone. Both are whole, valid meshes of the box.
+// The sizing shells are mesh points TetGen fills round, numbered after the farfield box's; without
+// them (grading 0) it fills the same region from the envelope and the box alone. Both are
+// whole, valid meshes of the box.
 TEST(TetgenFill, SizingShellsBecomeMeshPoints) {
-  for (const char* grading : {"0.25", "0"}) {
+  for (const char* grading : {"0.9", "0"}) {
     Context ctx;
     std::ostringstream log;
     ctx.log = &log;
     add_cube(ctx, Vec3(0, 0, 0));
     ctx.chord = 1, ctx.bbox_lo = Vec3(0, 0, 0), ctx.bbox_hi = Vec3(1, 1, 1);
-    make("farfield", "{D: 6, L: 1}")->run(ctx);  // room for the 2-chord shell only
+    make("farfield", "{D: 20, L: 2}")->run(ctx);
+    const size_t first_shell = 8 + ctx.farfield.points.size();
     make("tetgen_fill", std::string("{grading: ") + grading + "}")->run(ctx);
     const CheckResult c = check_rest(ctx.mesh, std::move(ctx.checked));
     ASSERT_TRUE(c.ok) << c.failures[0];
-    EXPECT_NEAR(c.cell_volume, 13.0 * 13 * 13, 1e-6);  // the box [-6, 7]^3
-    const bool corner = std::find(ctx.mesh.points.begin(), ctx.mesh.points.end(),
-                                  Vec3(-2, -2, -2)) != ctx.mesh.points.end();
-    EXPECT_EQ(corner, std::string(grading) != "0") << grading;  // the shell's corner
+    EXPECT_NEAR(c.cell_volume, 41.0 * 41 * 41, 1e-6);  // the box [-20, 21]^3
+    const long shells = static_cast<long>(ctx.report["fill"]["shell_points"].number());
+    if (std::string(grading) == "0") {
+      EXPECT_EQ(shells, 0);
+      continue;
+    }
+    // Mean envelope edge about 1.2, so one shell about 4 x 1.2 / 0.9 = 5.4 out (the next, 21.6,
+    // is past the box): every one of its points that far from the cube, on a face of its box.
+    ASSERT_GT(shells, 8);
+    std::set<long> d;
+    for (long k = 0; k < shells; ++k) {
+      const Vec3& p = ctx.mesh.points[first_shell + k];
+      const Vec3 out = (ctx.bbox_lo - p).cwiseMax(p - ctx.bbox_hi);
+      d.insert(std::lround(out.maxCoeff() * 1e6));
+    }
+    ASSERT_EQ(d.size(), 1u);
+    EXPECT_GT(*d.begin(), 4000000);
+    EXPECT_LT(*d.begin(), 7000000);
   }
 }
 
