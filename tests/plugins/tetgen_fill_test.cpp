@@ -48,13 +48,13 @@ void add_cube(Context& ctx, const Vec3& lo) {
   ctx.holes.push_back(lo + Vec3::Constant(0.5));
 }
 
-Context cube_in_box() {
+Context cube_in_box(const std::string& farfield = "{D: 1, L: 0.5}") {
   Context ctx;
   std::ostringstream quiet;
   ctx.log = &quiet;
   add_cube(ctx, Vec3(0, 0, 0));
   ctx.chord = 1, ctx.bbox_lo = Vec3(0, 0, 0), ctx.bbox_hi = Vec3(1, 1, 1);
-  make("farfield", "{D: 1, L: 0.5}")->run(ctx);
+  make("farfield", farfield)->run(ctx);
   ctx.log = &std::cerr;
   return ctx;
 }
@@ -176,17 +176,27 @@ TEST(TetgenFill, ReportsTheSmallestDihedralAngleOfItsTets) {
       << log.str();
 }
 
-TEST(TetgenFill, RejectedEnvelopeIsACleanErrorWhileTheCheckRuns) {
-  Context ctx = cube_in_box();
-  add_cube(ctx, Vec3(0.5, 0.5, 0.5));  // a second cube through the first
+namespace {
+
+// The fill's error on `ctx`, or "" if it filled.
+std::string fill_error(Context& ctx) {
   std::ostringstream log;
   ctx.log = &log;
   try {
     make("tetgen_fill", "{}")->run(ctx);
-    FAIL() << "TetGen filled round crossing cubes";
   } catch (const GeometryError& e) {
-    EXPECT_NE(std::string(e.what()).find("TetGen failed"), std::string::npos) << e.what();
+    return e.what();
   }
+  return "";
+}
+
+}  // namespace
+
+TEST(TetgenFill, RejectedEnvelopeIsACleanErrorWhileTheCheckRuns) {
+  Context ctx = cube_in_box();
+  add_cube(ctx, Vec3(0.5, 0.5, 0.5));  // a second cube through the first
+  const std::string e = fill_error(ctx);
+  EXPECT_NE(e.find("TetGen failed"), std::string::npos) << "filled round crossing cubes: " << e;
 }
 
 // The sizing shells are mesh points TetGen fills round, numbered after the farfield box's; without
@@ -194,12 +204,9 @@ TEST(TetgenFill, RejectedEnvelopeIsACleanErrorWhileTheCheckRuns) {
 // whole, valid meshes of the box.
 TEST(TetgenFill, SizingShellsBecomeMeshPoints) {
   for (const char* grading : {"0.9", "0"}) {
-    Context ctx;
+    Context ctx = cube_in_box("{D: 20, L: 2}");
     std::ostringstream log;
     ctx.log = &log;
-    add_cube(ctx, Vec3(0, 0, 0));
-    ctx.chord = 1, ctx.bbox_lo = Vec3(0, 0, 0), ctx.bbox_hi = Vec3(1, 1, 1);
-    make("farfield", "{D: 20, L: 2}")->run(ctx);
     const size_t first_shell = 8 + ctx.farfield.points.size();
     make("tetgen_fill", std::string("{grading: ") + grading + "}")->run(ctx);
     const CheckResult c = check_rest(ctx.mesh, std::move(ctx.checked));
@@ -229,15 +236,8 @@ TEST(TetgenFill, SizingShellsBecomeMeshPoints) {
 TEST(TetgenFill, AnEnvelopeThroughTheFarfieldIsNamed) {
   Context ctx = cube_in_box();         // the box is [-1, 2]^3
   add_cube(ctx, Vec3(1.5, 1.5, 1.5));  // a second cube out through its corner
-  std::ostringstream log;
-  ctx.log = &log;
-  try {
-    make("tetgen_fill", "{}")->run(ctx);
-    FAIL() << "TetGen was given an envelope through the farfield";
-  } catch (const GeometryError& e) {
-    EXPECT_NE(std::string(e.what()).find("reaches the farfield box"), std::string::npos)
-        << e.what();
-  }
+  const std::string e = fill_error(ctx);
+  EXPECT_NE(e.find("reaches the farfield box"), std::string::npos) << e;
 }
 
 // Values that would have TetGen run out of memory or never end are refused up front.
