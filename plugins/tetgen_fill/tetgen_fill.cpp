@@ -186,7 +186,8 @@ class TetgenFill : public Stage {
   // keeps). Measured on mesh 2 and left out: seeding the region with a graded cloud of our own
   // points halved TetGen's time at the same count but left 2.5-4% of the tets below 15 deg
   // (min 1.7-3.6) against 0.9% (min 5.2); a background sizing mesh (-m with .b.*) gave far more
-  // tets for the same targets.
+  // tets for the same targets. A few sparse boxes of points, the sizing shells, do help (opt-in:
+  // sizing_shells.cpp).
   TetgenInput input(const Context& ctx, std::vector<int>* global,
                     std::vector<Vec3>* shells = nullptr) const {
     const VolumeMesh& M = ctx.mesh;
