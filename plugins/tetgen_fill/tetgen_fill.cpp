@@ -234,8 +234,9 @@ class TetgenFill : public Stage {
       const double spacing = *std::max_element(in.target.begin(), in.target.begin() + n_envelope);
       ShellPoints S =
           sizing_shells({ctx.bbox_lo, ctx.bbox_hi}, spacing, envelope, far, F.target, grading_);
-      for (size_t k = 0; k < S.points.size(); ++k)
-        if (global) global->push_back(first + static_cast<int>(F.points.size() + k));
+      if (global)
+        for (size_t k = 0; k < S.points.size(); ++k)
+          global->push_back(first + static_cast<int>(F.points.size() + k));
       in.points.insert(in.points.end(), S.points.begin(), S.points.end());
       in.target.insert(in.target.end(), S.target.begin(), S.target.end());
       if (shells) *shells = std::move(S.points);
