@@ -1,18 +1,24 @@
 #!/usr/bin/env bash
 # Bench (not in the test suite): the paper's hemisphere-cylinder convergence family (Sec. III,
-# Tables 2-3). Mesh i scales the surface spacing and first height by 2^(-i/3) and the layer
-# count by 2^(i/3), total height fixed; diameter 1, cylinder 10, farfield 50 chords. Prints our
-# counts and seconds beside the paper's, peak memory, per-stage times, and TetGen alone: the run
+# Tables 2-3). Mesh i scales every spacing (wall, first height, farfield edge) by 2^(-i/3) and
+# the layer count by 2^(i/3), total height fixed; diameter 1, cylinder 10, farfield 50 chords.
+# The wall and the layers are read off the paper's own counts: its prisms are exactly N = 45, 57,
+# 71 per wall triangle plus 832, 1326, 2000 layer-1 blend prisms on the base ring, whose 5
+# pyramids and 2 tets per split outer hex give the same 832, 1326, 2000 ring segments: about 64,
+# 78, 100 ring edges of 13, 17, 20 fan segments. A near-uniform wall spacing of 0.05 (packed to
+# 0.024 at the nose, reaching 0.05 about 1 unit back) gives its surface vertex counts and 63 ring
+# edges; a fan of 13 segments there needs H = 0.42 (angle step ~ edge / H, paper Sec. II-B), and
+# the paper caps no fan (layers.fan_aspect lifted). Prints our counts and seconds beside the
+# paper's, peak memory, per-stage times, and TetGen alone: the run
 # saves TetGen's input (tetgen_fill.save_input) and Debian's tetgen program (the same TetGen 1.5)
 # meshes it right after, in a process of its own, with the same switches; its own "Total running
 # seconds" (no file reading or writing) is the time of TetGen alone. Within the run TetGen works
 # in a worker process started before the collision stage, so part of the layer work hides behind
 # it. TetGen's time in separate processes varies by up to half on this VM, so the ratio to
 # TetGen's own seconds within the run is printed too (that TetGen shares the machine with the
-# layer work, so it is not "alone"). FILL_SCALE=s passes tetgen_fill.size_scale=s (smaller: a finer inviscid fill, e.g. 0.6 for
-# the paper's tet counts). SCALE_FARFIELD=1 scales the farfield edge length with the family too
-# (farfield.L = 6.25 chords, D / 8, times 2^(-i/3)): a family refined everywhere, where by default
-# the farfield's spacing, and with it much of the inviscid fill, is the same for every member.
+# layer work, so it is not "alone"). FILL_SCALE=s passes tetgen_fill.size_scale=s (smaller: a
+# finer inviscid fill). SCALE_FARFIELD=0 keeps the farfield edge length at 6.25 chords (D / 8)
+# for every member, so much of the inviscid fill is the same down the family.
 # GRADING=g passes tetgen_fill.grading=g (sizing shells).
 # usage: bench/family.sh [members="0 1 2"]
 set -euo pipefail
@@ -61,13 +67,14 @@ for i in $members; do
   s=$(python3 -c "print(2 ** (-$i / 3))")
   n=$(python3 -c "print(round(45 * 2 ** ($i / 3)))")
   far=()
-  [ "${SCALE_FARFIELD:-0}" = 1 ] && far=(--set farfield.L="$(python3 -c "print(6.25 * $s)")")
+  [ "${SCALE_FARFIELD:-1}" = 1 ] && far=(--set farfield.L="$(python3 -c "print(6.25 * $s)")")
   "$bin" shape hemisphere_cylinder radius=0.5 length=10 \
-    spacing="$(python3 -c "print(0.155 * $s)")" nose="$(python3 -c "print(0.0098 * $s)")" \
-    growth="$(python3 -c "print(0.0204 * $s)")" --output "$work/hc$i.stl" 2>/dev/null
+    spacing="$(python3 -c "print(0.05 * $s)")" nose="$(python3 -c "print(0.024 * $s)")" \
+    growth="$(python3 -c "print(0.026 * $s)")" --output "$work/hc$i.stl" 2>/dev/null
   /usr/bin/time -v "$bin" run "$top/pipelines/default.yaml" --input "$work/hc$i.stl" \
     --output "$work/hc$i.lb8.ugrid" --report "$work/hc$i.json" \
-    --set read_surface.chord=1 --set farfield.D=50 --set layers.N="$n" --set layers.H=0.05 \
+    --set read_surface.chord=1 --set farfield.D=50 --set layers.N="$n" --set layers.H=0.42 \
+    --set layers.fan_aspect=1e9 \
     --set layers.h1="$(python3 -c "print(2e-5 * $s)")" --set tetgen_fill.save_input="$work/in$i" \
     "${fill[@]}" "${far[@]}" >/dev/null 2>"$work/hc$i.log" &
   run=$!
@@ -82,6 +89,13 @@ for i in $members; do
     tetgen "-${sw}zVNEF" "$work/in$i.poly" |
     awk '/Total running seconds/ {print $4}' > "$work/hc$i.alone_thp"
   grep "Elapsed (wall clock)" "$work/hc$i.log" | awk '{print $NF}' > "$work/hc$i.wall"
+  # The independent validator's verdict (built with the tests), after the timing.
+  if [ -x "$top/build/bin/meshcheck" ]; then
+    "$top/build/bin/meshcheck" --surface "$work/hc$i.stl" "$work/hc$i.lb8.ugrid" |
+      grep "^RESULT" > "$work/hc$i.meshcheck" || true
+  else
+    echo "meshcheck not built (cmake with the tests)" > "$work/hc$i.meshcheck"
+  fi
 done
 python3 - "$work" "$members" <<'PY'
 import json, sys
@@ -110,6 +124,8 @@ for m in members:
     if int(m) in paper:  # the paper has no mesh 3
         print(f"{m + ' pap':6s}" + "".join(f"{v:15.2f}" if isinstance(v, float) else f"{v:15d}"
                                           for v in paper[int(m)]))
+    print(f"       valid: prismesh check {r['check']['valid']}, meshcheck "
+          + open(f"{work}/hc{m}.meshcheck").read().strip())
     t = r["timings_s"]
     f = r["fill"]
     tetgen = f["tetgen_s"]  # TetGen's own seconds in its worker within the run

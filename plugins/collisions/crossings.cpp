@@ -21,16 +21,42 @@ size_t index_of(std::uint32_t ref) { return ref & ((1u << type_shift) - 1); }
 
 constexpr size_t cell_chunk = 1 << 16;  // cells per thread range
 
-// The layer cells grouped by their smallest wall node (CSR), with each group's extent. Built on
-// threads: the order of cells within a group varies, which nothing downstream depends on (a
-// curve's hits are sorted).
+// Each column of layer cells over a wall node is cut into this many blocks by height, so a
+// group's box is tight around its cells: a whole column's box on a curved wall (a tilted
+// stack, H long) is met by the segments of curves far from its cells, and every cell of each
+// group met is box-tested, a cost growing like (H / spacing)^2 x N per curve (family mesh 2,
+// H = 0.42: collisions 1.5 s of the layer work, 80% of it in this test).
+constexpr int column_blocks = 4;
+
+// The block of each point's layer: surface nodes 0, layer point i by the height of layer i in
+// the growth law; points on no curve (outer-layer Steiner points) in the top block.
+std::vector<std::uint8_t> point_blocks(const Context& ctx) {
+  const GrowthCurves& C = ctx.curves;
+  const GrowthLaw& law = ctx.law;
+  std::vector<std::uint8_t> by_layer(law.n + 1);
+  for (int i = 0; i <= law.n; ++i)
+    by_layer[i] = static_cast<std::uint8_t>(
+        std::min(column_blocks - 1, static_cast<int>(column_blocks * law.height(i) / law.total())));
+  std::vector<std::uint8_t> block(ctx.mesh.points.size(), column_blocks - 1);
+  for (size_t v = 0; v < ctx.surface.n_vertices(); ++v) block[v] = 0;
+  for (int j = 0; j < C.size(); ++j)
+    for (int i = 1; i <= C.points[j]; ++i) block[C.vertex(j, i)] = by_layer[i];
+  return block;
+}
+
+// The layer cells grouped by their smallest wall node and the block of their lowest point
+// (group = node x column_blocks + block; CSR), with each group's extent. Built on threads: the
+// order of cells within a group varies, which nothing downstream depends on (a curve's hits are
+// sorted).
 struct CellGroups {
   std::vector<int> start;
   std::vector<std::uint32_t> cells;
   std::vector<Box> box;
 
-  CellGroups(const VolumeMesh& M, const std::vector<int>& base, int nodes)
-      : start(nodes + 1, 0), box(nodes, Box::empty()) {
+  CellGroups(const VolumeMesh& M, const std::vector<int>& base,
+             const std::vector<std::uint8_t>& block, int nodes)
+      : start(nodes * column_blocks + 1, 0), box(nodes * column_blocks, Box::empty()) {
+    const int groups = nodes * column_blocks;
     std::array<size_t, cell_type_count + 1> first{};
     for (int t = 0; t < cell_type_count; ++t)
       first[t + 1] = first[t] + M.count(static_cast<CellType>(t));
@@ -38,30 +64,33 @@ struct CellGroups {
     // Pass 1, in storage order: each cell's group, the group sizes, and the extents (one set of
     // boxes per thread's share of the cells, merged after: min and max need no order).
     std::vector<int> group(total);
-    std::vector<std::atomic<int>> count(nodes);
+    std::vector<std::atomic<int>> count(groups);
     const size_t shares = static_cast<size_t>(std::max(1, thread_count()));
     std::vector<std::vector<Box>> boxes(shares);
     parallel_for(shares, [&](size_t k) {
       std::vector<Box>& own = boxes[k];
-      own.assign(nodes, Box::empty());
+      own.assign(groups, Box::empty());
       for (size_t c = total * k / shares; c < total * (k + 1) / shares; ++c) {
         const int t =
             static_cast<int>(std::upper_bound(first.begin(), first.end(), c) - first.begin()) - 1;
         const CellType ct = static_cast<CellType>(t);
         const int* v = M.cell(ct, c - first[t]);
-        int g = nodes;
-        for (int i = 0; i < cell_nodes(ct); ++i)
+        int g = nodes, b = column_blocks - 1;
+        for (int i = 0; i < cell_nodes(ct); ++i) {
           if (base[v[i]] >= 0) g = std::min(g, base[v[i]]);
+          b = std::min<int>(b, block[v[i]]);
+        }
+        g = g * column_blocks + b;
         group[c] = g;
         count[g].fetch_add(1, std::memory_order_relaxed);
         for (int i = 0; i < cell_nodes(ct); ++i) own[g].extend(M.points[v[i]]);
       }
     });
     for (const auto& own : boxes)
-      for (int g = 0; g < nodes; ++g) box[g].extend(own[g]);
-    for (int g = 0; g < nodes; ++g) start[g + 1] = start[g] + count[g];
-    cells.resize(start[nodes]);
-    for (int g = 0; g < nodes; ++g) count[g].store(start[g], std::memory_order_relaxed);
+      for (int g = 0; g < groups; ++g) box[g].extend(own[g]);
+    for (int g = 0; g < groups; ++g) start[g + 1] = start[g] + count[g];
+    cells.resize(start[groups]);
+    for (int g = 0; g < groups; ++g) count[g].store(start[g], std::memory_order_relaxed);
     // Pass 2: the cells into their groups.
     parallel_ranges(total, cell_chunk, [&](size_t, size_t b, size_t e) {
       for (size_t c = b; c < e; ++c) {
@@ -107,10 +136,10 @@ void find_crossings(const Context& ctx, const std::vector<int>& base, double gap
   const VolumeMesh& M = ctx.mesh;
   const GrowthCurves& C = ctx.curves;
   const int nodes = static_cast<int>(m.n_vertices());
-  const CellGroups groups(M, base, nodes);
+  const CellGroups groups(M, base, point_blocks(ctx), nodes);
   std::vector<Box> boxes;
   std::vector<int> ids;
-  for (int g = 0; g < nodes; ++g)
+  for (int g = 0; g < nodes * column_blocks; ++g)
     if (groups.start[g + 1] > groups.start[g]) boxes.push_back(groups.box[g]), ids.push_back(g);
   const AlternatingDigitalTree adt(boxes, ids);
   const double outer = ctx.law.height(ctx.law.n) - ctx.law.height(ctx.law.n - 1);
@@ -123,7 +152,6 @@ void find_crossings(const Context& ctx, const std::vector<int>& base, double gap
     for (int j = static_cast<int>(begin); j < static_cast<int>(end); ++j) {
       const Vec3 p0 = M.points[C.base[j]];
       const Vec3 p1 = p0 + C.direction[j] * (C.scale[j] * (ctx.law.total() + gap * outer));
-      const Box seg{p0.cwiseMin(p1), p0.cwiseMax(p1)};
       // The node's own two rings touch its curve by construction.
       ring = {C.base[j]};
       near[C.base[j]] = 1;
@@ -133,12 +161,12 @@ void find_crossings(const Context& ctx, const std::vector<int>& base, double gap
         return true;
       });
       cand.clear();
-      adt.query(seg, cand);
+      adt.query(Box{p0.cwiseMin(p1), p0.cwiseMax(p1)}, cand);
       std::sort(cand.begin(), cand.end());
       hit.clear();
       for (int g : cand) {
-        // Every cell of the group has g among its wall nodes.
-        if (near[g] || !segment_meets_box(p0, p1, groups.box[g])) continue;
+        // Every cell of the group has its node among its wall nodes.
+        if (near[g / column_blocks] || !segment_meets_box(p0, p1, groups.box[g])) continue;
         for (int k = groups.start[g]; k < groups.start[g + 1]; ++k) {
           const CellType t = type_of(groups.cells[k]);
           const int* v = M.cell(t, index_of(groups.cells[k]));
