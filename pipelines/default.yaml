@@ -21,8 +21,8 @@ stages:
   - outer_split: {}
   - collisions: {}                        # folds smoothed; fronts that meet reduced, a gap kept
   - tetgen_fill:
-      grading: 0                          # > 0: edge length per distance from the wall, set
-                                          # on boxes of points round it (0: none)
+      grading: 0.2                        # edge length per distance from the wall, set on
+                                          # boxes of points round it (0: none)
   - write:
       output: mesh.lb8.ugrid              # --output replaces it
   - report: {}

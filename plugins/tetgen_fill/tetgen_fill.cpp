@@ -54,9 +54,9 @@ class TetgenFill : public Stage {
     // min dihedral 2.1 deg; 0.1 -> 2.1M tets in 36 s, 5% below 15 deg; 1e-6 never ends).
     size_scale_ = p.number("size_scale", 1.0, "multiplies the target lengths at the envelope",
                            Range::between(0.2, 10));
-    // Off by default: better angles and less of TetGen's time on most surfaces, worse angles on
-    // the catalog's thin plate (sizing_shells.cpp).
-    grading_ = p.number("grading", 0,
+    // On by default: fewer tets below TetGen's angle bound on 14 of the 15 bundled and catalog
+    // surfaces and a third less of TetGen's time on the family's mesh 2 (sizing_shells.cpp).
+    grading_ = p.number("grading", 0.2,
                         "edge length per distance from the wall on the sizing shells, boxes "
                         "from 4 envelope spacings / grading out (sizing_shells.h); 0: none, "
                         "TetGen's interpolation of the targets alone",
@@ -186,8 +186,8 @@ class TetgenFill : public Stage {
   // keeps). Measured on mesh 2 and left out: seeding the region with a graded cloud of our own
   // points halved TetGen's time at the same count but left 2.5-4% of the tets below 15 deg
   // (min 1.7-3.6) against 0.9% (min 5.2); a background sizing mesh (-m with .b.*) gave far more
-  // tets for the same targets. A few sparse boxes of points, the sizing shells, do help (opt-in:
-  // sizing_shells.cpp).
+  // tets for the same targets. A few sparse boxes of points, the sizing shells, do help (on by
+  // default: sizing_shells.cpp).
   TetgenInput input(const Context& ctx, std::vector<int>* global,
                     std::vector<Vec3>* shells = nullptr) const {
     const VolumeMesh& M = ctx.mesh;
