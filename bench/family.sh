@@ -19,7 +19,7 @@
 # layer work, so it is not "alone"). FILL_SCALE=s passes tetgen_fill.size_scale=s (smaller: a
 # finer inviscid fill). SCALE_FARFIELD=0 keeps the farfield edge length at 6.25 chords (D / 8)
 # for every member, so much of the inviscid fill is the same down the family.
-# GRADING=g passes tetgen_fill.grading=g (sizing shells).
+# GRADING=g passes tetgen_fill.grading=g (sizing shells; the pipeline's 0.2 otherwise, 0: none).
 # usage: bench/family.sh [members="0 1 2"]
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
