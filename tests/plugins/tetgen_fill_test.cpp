@@ -232,6 +232,18 @@ TEST(TetgenFill, SizingShellsBecomeMeshPoints) {
   }
 }
 
+// The shipped default grades the fill with shells (0.2: the first about 4 x 1.2 / 0.2 = 24 out,
+// inside a box 40 out): a valid mesh with shell points, where grading 0 has none.
+TEST(TetgenFill, SizingShellsAreOnByDefault) {
+  Context ctx = cube_in_box("{D: 40, L: 5}");
+  std::ostringstream log;
+  ctx.log = &log;
+  make("tetgen_fill", "{}")->run(ctx);
+  const CheckResult c = check_rest(ctx.mesh, std::move(ctx.checked));
+  ASSERT_TRUE(c.ok) << c.failures[0];
+  EXPECT_GT(ctx.report["fill"]["shell_points"].number(), 8);
+}
+
 // Layers through the farfield are named for what they are, not as TetGen's self-intersection.
 TEST(TetgenFill, AnEnvelopeThroughTheFarfieldIsNamed) {
   Context ctx = cube_in_box();         // the box is [-1, 2]^3
