@@ -13,6 +13,10 @@ namespace {
 
 constexpr size_t chunk = 1 << 16;
 constexpr int first_slabs = 4;  // check_first's face index, a quarter at a time
+// Cells whose points (or neighbours) are fetched ahead: TetGen lists its tets in no spatial
+// order, so their reads are cache misses that only overlap when asked for early (family mesh
+// 2's 884k tets: the neighbour pairing 0.21 -> 0.05 s).
+constexpr size_t lead = 16;
 
 std::string cell_name(CellType t, size_t i) {
   return std::string(name(t)) + " " + std::to_string(i);
@@ -97,6 +101,11 @@ void judge_cells(const VolumeMesh& m, const std::array<size_t, cell_type_count>&
     const int nn = cell_nodes(run.t);
     const auto& info = m.info[static_cast<int>(run.t)];
     for (size_t i = run.b; i < run.e; ++i) {
+      if (i + lead < run.e) {
+        const int* w = m.cell(run.t, i + lead);
+        for (int j = 0; j < nn; ++j)
+          if (w[j] >= 0 && w[j] < np) __builtin_prefetch(&p[w[j]]);
+      }
       const int* v = m.cell(run.t, i);
       bool bad_index = false;
       for (int j = 0; j < nn; ++j) bad_index |= v[j] < 0 || v[j] >= np;
@@ -150,8 +159,23 @@ bool attached_where_open(const VolumeMesh& m, const CheckPart& part) {
   };
   for (int t = 0; t < cell_type_count; ++t) {
     const CellType ct = static_cast<CellType>(t);
-    for (size_t i = part.cells[t]; i < m.count(ct); ++i)
-      if (!open(m.cell(ct, i), cell_nodes(ct))) return false;
+    const int nn = cell_nodes(ct);
+    const size_t from = part.cells[t], n = m.count(ct) - from;
+    std::vector<char> ok(range_count(n, chunk), 1);
+    parallel_ranges(n, chunk, [&](size_t c, size_t b, size_t e) {
+      bool good = true;
+      for (size_t i = from + b; i < from + e && good; ++i) {
+        if (i + lead < from + e) {
+          const int* w = m.cell(ct, i + lead);
+          for (int k = 0; k < nn; ++k)
+            if (w[k] >= 0 && static_cast<size_t>(w[k]) < part.points)
+              __builtin_prefetch(&part.open[w[k]]);
+        }
+        good = open(m.cell(ct, i), nn);
+      }
+      ok[c] = good;
+    });
+    if (std::find(ok.begin(), ok.end(), 0) != ok.end()) return false;
   }
   for (size_t i = part.tris; i < m.tris.size(); ++i)
     if (!open(m.tris[i].data(), 3)) return false;
@@ -306,7 +330,11 @@ bool pair_by_neighbours(const VolumeMesh& m, const CheckPart& part, std::vector<
   std::vector<Part> parts(range_count(n, chunk));
   parallel_ranges(n, chunk, [&](size_t c, size_t b, size_t e) {
     Part& P = parts[c];
-    for (size_t i = b; i < e && P.ok; ++i)
+    for (size_t i = b; i < e && P.ok; ++i) {
+      if (i + lead < e)
+        for (int j : nb[i + lead])
+          if (static_cast<size_t>(j) > i + lead && static_cast<size_t>(j) < n)
+            __builtin_prefetch(&nb[j]), __builtin_prefetch(&m.tets[first + j]);
       for (int k = 0; k < 4; ++k) {
         const int j = nb[i][k];
         if (j < 0) {
@@ -333,6 +361,7 @@ bool pair_by_neighbours(const VolumeMesh& m, const CheckPart& part, std::vector<
         }
         ++P.up;
       }
+    }
   });
   size_t up = 0, down = 0;
   for (const Part& P : parts) {

@@ -23,23 +23,23 @@
 namespace prismesh {
 namespace {
 
-// Cosine of a tet's smallest dihedral angle: the interior angle at the edge between the faces
-// opposite vertices k and l has cosine -n_k . n_l for their outward unit normals. Cosines only
-// (one acos for the whole mesh): this runs for every tet after TetGen, on the critical path.
+// Cosine of the smallest dihedral angle of a positively oriented tet (orient3d > 0): the
+// interior angle at the edge between the faces opposite corners k and l has cosine -n_k . n_l
+// for their outward unit normals, which here are n_0 = bc x bd, n_1 = ad x ac, n_2 = ab x ad,
+// n_3 = ac x ab. Cosines only (one acos for the whole mesh): this runs for every tet after
+// TetGen, on the critical path.
 double smallest_dihedral_cos(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
-  const Vec3 p[4] = {a, b, c, d};
-  Vec3 n[4];
+  const Vec3 ab = b - a, ac = c - a, ad = d - a, bc = c - b, bd = d - b;
+  const Vec3 n[4] = {bc.cross(bd), ad.cross(ac), ab.cross(ad), ac.cross(ab)};
+  double inv[4];
   for (int k = 0; k < 4; ++k) {
-    const Vec3 &q0 = p[(k + 1) % 4], &q1 = p[(k + 2) % 4], &q2 = p[(k + 3) % 4];
-    n[k] = (q1 - q0).cross(q2 - q0);
-    if (n[k].dot(p[k] - q0) > 0) n[k] = -n[k];
-    const double len = n[k].norm();
-    if (!(len > 0)) return 1;  // a flat tet: angle 0
-    n[k] /= len;
+    const double l2 = n[k].squaredNorm();
+    if (!(l2 > 0)) return 1;  // a face of no area: angle 0
+    inv[k] = 1 / std::sqrt(l2);
   }
   double worst = -1;
   for (int k = 0; k < 4; ++k)
-    for (int l = k + 1; l < 4; ++l) worst = std::max(worst, -n[k].dot(n[l]));
+    for (int l = k + 1; l < 4; ++l) worst = std::max(worst, -n[k].dot(n[l]) * inv[k] * inv[l]);
   return std::min(worst, 1.0);
 }
 
@@ -135,20 +135,32 @@ class TetgenFill : public Stage {
     const double bound_cos = std::cos(angle_ * M_PI / 180);
     std::vector<Quality> parts(range_count(n, chunk));
     const bool claims = out.neighbours.size() == n;
+    // The corners are read from TetGen's own points (its input's, then the new ones): the same
+    // values as the mesh's, but compact (the envelope's lie one per column in the mesh's). TetGen
+    // lists its tets in no spatial order, so each tet's corners are misses; fetched 16 tets ahead
+    // they overlap (mesh 2: 0.20 -> 0.05 s with the leaner dihedral above).
+    const int n_in = static_cast<int>(in.points.size());
+    auto corner = [&](int v) -> const Vec3& {
+      return v < n_in ? in.points[v] : out.new_points[v - n_in];
+    };
+    constexpr size_t lead = 16;
     parallel_ranges(n, chunk, [&](size_t k, size_t b, size_t e) {
+      Quality q;
       for (size_t i = b; i < e; ++i) {
-        const auto& t = out.tets[i];
-        std::array<int, 4> g = {global[t[0]], global[t[1]], global[t[2]], global[t[3]]};
-        const auto& P = M.points;
-        if (orient3d(P[g[0]], P[g[1]], P[g[2]], P[g[3]]) < 0) {
-          std::swap(g[2], g[3]);
+        if (i + lead < e)
+          for (int v : out.tets[i + lead]) __builtin_prefetch(&corner(v));
+        auto t = out.tets[i];
+        if (orient3d(corner(t[0]), corner(t[1]), corner(t[2]), corner(t[3])) < 0) {
+          std::swap(t[2], t[3]);
           if (claims) std::swap(out.neighbours[i][2], out.neighbours[i][3]);  // by corner
         }
-        M.tets[first + i] = g;
-        const double cos_d = smallest_dihedral_cos(P[g[0]], P[g[1]], P[g[2]], P[g[3]]);
-        parts[k].worst_cos = std::max(parts[k].worst_cos, cos_d);
-        parts[k].below += cos_d > bound_cos;
+        M.tets[first + i] = {global[t[0]], global[t[1]], global[t[2]], global[t[3]]};
+        const double cos_d =
+            smallest_dihedral_cos(corner(t[0]), corner(t[1]), corner(t[2]), corner(t[3]));
+        q.worst_cos = std::max(q.worst_cos, cos_d);
+        q.below += cos_d > bound_cos;
       }
+      parts[k] = q;
     });
     // TetGen's neighbours spare the final check a face index over its tets (verified there).
     if (claims) ctx.checked.tet_neighbours = std::move(out.neighbours);
