@@ -19,7 +19,12 @@
 # layer work, so it is not "alone"). FILL_SCALE=s passes tetgen_fill.size_scale=s (smaller: a
 # finer inviscid fill). SCALE_FARFIELD=0 keeps the farfield edge length at 6.25 chords (D / 8)
 # for every member, so much of the inviscid fill is the same down the family.
-# GRADING=g passes tetgen_fill.grading=g (sizing shells; the pipeline's 0.2 otherwise, 0: none).
+# The sizing shells' grading (tetgen_fill.grading, edge length per distance from the wall) is
+# scaled with the member too: refining every length by s refines h(d) = h_wall + g d into
+# s h_wall + (s g) d, so a member's fill is the one before refined throughout, as in the paper,
+# whose inviscid tets grow 2.4x and 2.2x from member to member (a fixed grading grows them about
+# 1.45x, as the envelope's area). GRADING=g sets mesh 0's (the pipeline's otherwise; 0: no
+# shells); SCALE_GRADING=0 keeps it for every member.
 # usage: bench/family.sh [members="0 1 2"]
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -27,7 +32,9 @@ bin=$top/build/bin/prismesh
 members=${1:-"0 1 2"}
 fill=()
 [ -n "${FILL_SCALE:-}" ] && fill=(--set tetgen_fill.size_scale="$FILL_SCALE")
-[ -n "${GRADING:-}" ] && fill+=(--set tetgen_fill.grading="$GRADING")
+grading=${GRADING:-$(sed -n '/- tetgen_fill:/,/- write:/s/^ *grading: *\([0-9.eE+-]*\).*/\1/p' \
+  "$top/pipelines/default.yaml")}
+[ -n "$grading" ] || { echo "bench/family.sh: no tetgen_fill.grading in the default pipeline" >&2; exit 1; }
 if ! command -v tetgen >/dev/null; then
   sudo=""
   [ "$(id -u)" -eq 0 ] || sudo=sudo
@@ -68,6 +75,9 @@ for i in $members; do
   n=$(python3 -c "print(round(45 * 2 ** ($i / 3)))")
   far=()
   [ "${SCALE_FARFIELD:-1}" = 1 ] && far=(--set farfield.L="$(python3 -c "print(6.25 * $s)")")
+  g=$grading
+  [ "${SCALE_GRADING:-1}" = 1 ] && g=$(python3 -c "print($grading * $s)")
+  echo "$g" > "$work/hc$i.grading"
   "$bin" shape hemisphere_cylinder radius=0.5 length=10 \
     spacing="$(python3 -c "print(0.05 * $s)")" nose="$(python3 -c "print(0.024 * $s)")" \
     growth="$(python3 -c "print(0.026 * $s)")" --output "$work/hc$i.stl" 2>/dev/null
@@ -76,7 +86,7 @@ for i in $members; do
     --set read_surface.chord=1 --set farfield.D=50 --set layers.N="$n" --set layers.H=0.42 \
     --set layers.fan_aspect=1e9 \
     --set layers.h1="$(python3 -c "print(2e-5 * $s)")" --set tetgen_fill.save_input="$work/in$i" \
-    "${fill[@]}" "${far[@]}" >/dev/null 2>"$work/hc$i.log" &
+    --set tetgen_fill.grading="$g" "${fill[@]}" "${far[@]}" >/dev/null 2>"$work/hc$i.log" &
   run=$!
   python3 "$work/sampler.py" "$run" "$work/hc$i.together" &
   sampler=$!
@@ -125,7 +135,10 @@ for m in members:
         print(f"{m + ' pap':6s}" + "".join(f"{v:15.2f}" if isinstance(v, float) else f"{v:15d}"
                                           for v in paper[int(m)]))
     print(f"       valid: prismesh check {r['check']['valid']}, meshcheck "
-          + open(f"{work}/hc{m}.meshcheck").read().strip())
+          + open(f"{work}/hc{m}.meshcheck").read().strip()
+          + f"; sizing shells' grading {float(open(f'{work}/hc{m}.grading').read()):.4g}, "
+          f"fill min dihedral {r['fill']['min_dihedral_deg']:.2f} deg, "
+          f"{r['fill']['tets_below_dihedral_bound']} tets below its bound")
     t = r["timings_s"]
     f = r["fill"]
     tetgen = f["tetgen_s"]  # TetGen's own seconds in its worker within the run

@@ -112,7 +112,7 @@ FaceIndex::FaceIndex(const VolumeMesh& m, const FaceSelection& sel) : m_(m) {
       for (long g = std::max(k0, from); g < std::min(k1, first_[t + 1]); ++g) one(g, t);
     }
   };
-  // The listed faces, then the extra ones.
+  // The listed faces (the extra ones are visited by `fill`, on threads).
   auto listed_faces = [&](auto fn) {
     if (sel.listed) {
       const size_t nt = m.tris.size();
@@ -123,8 +123,6 @@ FaceIndex::FaceIndex(const VolumeMesh& m, const FaceSelection& sel) : m_(m) {
       for (size_t i = sel.from_quad; i < m.quads.size(); ++i)
         fn(m.quads[i], Ref{-static_cast<std::int32_t>(nt + i + 1), 0});
     }
-    if (sel.extra)
-      for (const Ref& r : *sel.extra) fn(rec(r).cycle, r);
   };
   // A counting sort (on threads, with atomic counters; plain ones on one thread, where the
   // atomics' locked additions would be most of its time). The order within a bucket is settled
@@ -137,9 +135,9 @@ FaceIndex::FaceIndex(const VolumeMesh& m, const FaceSelection& sel) : m_(m) {
   const bool wrap = sel.buckets > 0 && static_cast<long>(sel.buckets) < span;
   const long nb = wrap ? static_cast<long>(sel.buckets) : span;
   if (thread_count() > 1)
-    fill<std::atomic<std::uint32_t>>(lo, nb, wrap, items, cells, listed_faces, kept);
+    fill<std::atomic<std::uint32_t>>(lo, nb, wrap, items, cells, listed_faces, sel.extra, kept);
   else
-    fill<std::uint32_t>(lo, nb, wrap, items, cells, listed_faces, kept);
+    fill<std::uint32_t>(lo, nb, wrap, items, cells, listed_faces, sel.extra, kept);
 }
 
 FaceIndex::Packed FaceIndex::pack(const Ref& r) const {
@@ -164,8 +162,22 @@ std::uint32_t bump(std::atomic<std::uint32_t>& c) {
 
 template <class Count, class Cells, class Listed, class Kept>
 void FaceIndex::fill(long lo, long nb, bool wrap, long items, const Cells& cells,
-                     const Listed& listed_faces, const Kept& kept) {
+                     const Listed& listed_faces, const std::vector<Ref>* extra, const Kept& kept) {
   constexpr size_t chunk = 1 << 16;
+  // The extra faces name cells anywhere in the mesh (the validator's: TetGen's boundary tets,
+  // in no spatial order, and the envelope's layer cells): each is a cache miss, so the cells a
+  // few faces ahead are fetched early (family mesh 2: 0.06-0.10 -> ... s for the index).
+  auto extra_faces = [&](auto fn) {
+    if (!extra) return;
+    const std::vector<Ref>& x = *extra;
+    constexpr size_t lead = 16;
+    parallel_ranges(x.size(), chunk, [&](size_t, size_t b, size_t e) {
+      for (size_t i = b; i < e; ++i) {
+        if (i + lead < e) __builtin_prefetch(where(x[i + lead]));
+        fn(rec(x[i]).cycle, x[i]);
+      }
+    });
+  };
   const size_t total = static_cast<size_t>(items);
   auto bucket = [&](const std::array<int, 4>& c) {
     const long v = smallest(c) - lo;
@@ -179,6 +191,7 @@ void FaceIndex::fill(long lo, long nb, bool wrap, long items, const Cells& cells
     cells(static_cast<long>(b), static_cast<long>(e), counted);
   });
   listed_faces(counted);
+  extra_faces(counted);
   start_.assign(nb + 1, 0);
   for (long i = 0; i < nb; ++i) start_[i + 1] = start_[i] + count[i + 1];
   refs_.reset(new Packed[start_[nb]]);
@@ -191,6 +204,7 @@ void FaceIndex::fill(long lo, long nb, bool wrap, long items, const Cells& cells
     cells(static_cast<long>(b), static_cast<long>(e), placed);
   });
   listed_faces(placed);
+  extra_faces(placed);
 }
 
 std::vector<size_t> FaceIndex::bucket_ranges(size_t faces) const {
@@ -200,6 +214,15 @@ std::vector<size_t> FaceIndex::bucket_ranges(size_t faces) const {
     if (static_cast<size_t>(start_[b + 1] - start_[r.back()]) >= faces) r.push_back(b + 1);
   if (r.back() != n) r.push_back(n);
   return r;
+}
+
+const int* FaceIndex::where(const Ref& r) const {
+  if (r.id < 0) {
+    const size_t i = static_cast<size_t>(-r.id - 1);
+    return i < m_.tris.size() ? m_.tris[i].data() : m_.quads[i - m_.tris.size()].data();
+  }
+  const int t = type_of(r.id);
+  return m_.cell(static_cast<CellType>(t), static_cast<size_t>(r.id - first_[t]));
 }
 
 FaceRec FaceIndex::rec(const Ref& r) const {

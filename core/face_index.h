@@ -96,13 +96,15 @@ class FaceIndex {
   }
   // Counts the kept faces per bucket and places their references (Count: the counters, atomic
   // or plain, reused as each bucket's next free place) in `nb` buckets (smallest vertex - lo,
-  // modulo nb when `wrap`); `cells` visits `items` cells.
+  // modulo nb when `wrap`); `cells` visits `items` cells, then `listed` the listed faces, then
+  // the `extra` ones.
   template <class Count, class Cells, class Listed, class Kept>
   void fill(long lo, long nb, bool wrap, long items, const Cells& cells, const Listed& listed,
-            const Kept& kept);
+            const std::vector<Ref>* extra, const Kept& kept);
   // The faces of bucket b into s.recs, sorted by key (s.keys), cells first in index order.
   void expand(size_t b, Scratch& s) const;
   FaceRec rec(const Ref& r) const;
+  const int* where(const Ref& r) const;  // the vertex ids of r's cell or listed face
   // The type of global cell g, by the first global index of each (runs for every face: cell_of
   // would count the arrays each time).
   int type_of(long g) const {

@@ -28,11 +28,20 @@ namespace {
 constexpr char input_magic[8] = "pmtgin1";
 constexpr char output_magic[8] = "pmtgou3";  // 3: with the neighbours and the peak
 
+// Writes straight to the file, each array in one call: no copy of the mesh in between.
 class Writer {
  public:
+  explicit Writer(int fd) : fd_(fd) {}
   void bytes(const void* p, size_t n) {
     const char* c = static_cast<const char*>(p);
-    b_.insert(b_.end(), c, c + n);
+    size_t done = 0;
+    while (done < n) {
+      const ssize_t k = ::write(fd_, c + done, n - done);
+      if (k < 0 && errno == EINTR) continue;
+      if (k <= 0)
+        throw GeometryError(std::string("TetGen worker: cannot write: ") + strerror(errno));
+      done += static_cast<size_t>(k);
+    }
   }
   template <class T>
   void put(const T& x) {
@@ -43,38 +52,29 @@ class Writer {
     put<std::uint64_t>(v.size());
     bytes(v.data(), v.size() * sizeof(T));
   }
-  void to(int fd) const {
-    size_t done = 0;
-    while (done < b_.size()) {
-      const ssize_t n = ::write(fd, b_.data() + done, b_.size() - done);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0)
-        throw GeometryError(std::string("TetGen worker: cannot write: ") + strerror(errno));
-      done += static_cast<size_t>(n);
-    }
-  }
 
  private:
-  std::vector<char> b_;
+  int fd_;
 };
 
+// Reads the whole file through a mapping: the arrays are copied once, into their vectors.
 class Reader {
  public:
   explicit Reader(int fd) {
     struct stat st;
     if (::fstat(fd, &st) != 0) throw GeometryError("TetGen worker: cannot read its data");
-    b_.resize(static_cast<size_t>(st.st_size));
-    size_t done = 0;
-    while (done < b_.size()) {
-      const ssize_t n = ::pread(fd, b_.data() + done, b_.size() - done, static_cast<off_t>(done));
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) throw GeometryError("TetGen worker: cannot read its data");
-      done += static_cast<size_t>(n);
-    }
+    size_ = static_cast<size_t>(st.st_size);
+    if (size_ == 0) throw GeometryError("TetGen worker: its data is cut short");
+    void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd, 0);
+    if (p == MAP_FAILED) throw GeometryError("TetGen worker: cannot read its data");
+    b_ = static_cast<const char*>(p);
   }
+  ~Reader() { ::munmap(const_cast<char*>(b_), size_); }
+  Reader(const Reader&) = delete;
+  Reader& operator=(const Reader&) = delete;
   void bytes(void* p, size_t n) {
-    if (n > b_.size() - at_) throw GeometryError("TetGen worker: its data is cut short");
-    std::memcpy(p, b_.data() + at_, n);
+    if (n > size_ - at_) throw GeometryError("TetGen worker: its data is cut short");
+    std::memcpy(p, b_ + at_, n);
     at_ += n;
   }
   template <class T>
@@ -86,8 +86,7 @@ class Reader {
   template <class T>
   void array(std::vector<T>& v) {
     const auto n = get<std::uint64_t>();
-    if (n > (b_.size() - at_) / sizeof(T))
-      throw GeometryError("TetGen worker: its data is cut short");
+    if (n > (size_ - at_) / sizeof(T)) throw GeometryError("TetGen worker: its data is cut short");
     v.resize(n);
     bytes(v.data(), n * sizeof(T));
   }
@@ -98,8 +97,8 @@ class Reader {
   }
 
  private:
-  std::vector<char> b_;
-  size_t at_ = 0;
+  const char* b_ = nullptr;
+  size_t size_ = 0, at_ = 0;
 };
 
 // This process's own high-water mark, MiB (VmHWM). Not the rusage of its end: a child started
@@ -134,16 +133,15 @@ std::string worker_path() {
 }  // namespace
 
 TetgenJob::TetgenJob(const TetgenInput& in) {
-  Writer w;
-  w.bytes(input_magic, 8);
-  w.array(in.points);
-  w.array(in.target);
-  w.array(in.triangles);
-  w.array(in.holes);
-  w.array(std::vector<char>(in.switches.begin(), in.switches.end()));
   const int in_fd = memory_file("prismesh-tetgen-input");
   try {
-    w.to(in_fd);
+    Writer w(in_fd);
+    w.bytes(input_magic, 8);
+    w.array(in.points);
+    w.array(in.target);
+    w.array(in.triangles);
+    w.array(in.holes);
+    w.array(std::vector<char>(in.switches.begin(), in.switches.end()));
     out_fd_ = memory_file("prismesh-tetgen-output");
   } catch (...) {
     ::close(in_fd);
@@ -209,8 +207,10 @@ TetgenOutput TetgenJob::finish() {
 }
 
 int tetgen_worker(int in, int out) {
-  Writer w;
-  w.bytes(output_magic, 8);
+  TetgenOutput mesh;
+  double seconds = 0;
+  bool ok = false;
+  std::string why;
   try {
     Reader r(in);
     r.magic(input_magic);
@@ -223,25 +223,27 @@ int tetgen_worker(int in, int out) {
     r.array(sw);
     input.switches.assign(sw.begin(), sw.end());
     const auto t0 = std::chrono::steady_clock::now();
-    TetgenOutput mesh = run_tetgen(input);
-    w.put<std::int32_t>(1);
-    w.put(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    w.put(own_peak_mb());
-    w.array(mesh.new_points);
-    w.array(mesh.tets);
-    w.array(mesh.neighbours);
+    mesh = run_tetgen(input);
+    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ok = true;
+  } catch (const std::bad_alloc&) {
+    why = "TetGen failed: out of memory";
   } catch (const std::exception& e) {
-    const std::string why =
-        dynamic_cast<const std::bad_alloc*>(&e) ? "TetGen failed: out of memory" : e.what();
-    w = Writer{};
-    w.bytes(output_magic, 8);
-    w.put<std::int32_t>(0);
-    w.put(0.0);
-    w.put(own_peak_mb());
-    w.array(std::vector<char>(why.begin(), why.end()));
+    why = e.what();
   }
   try {
-    w.to(out);
+    Writer w(out);
+    w.bytes(output_magic, 8);
+    w.put<std::int32_t>(ok);
+    w.put(seconds);
+    w.put(own_peak_mb());
+    if (ok) {
+      w.array(mesh.new_points);
+      w.array(mesh.tets);
+      w.array(mesh.neighbours);
+    } else {
+      w.array(std::vector<char>(why.begin(), why.end()));
+    }
   } catch (const Error&) {
     return 2;
   }
