@@ -28,7 +28,7 @@ namespace {
 constexpr char input_magic[8] = "pmtgin1";
 constexpr char output_magic[8] = "pmtgou3";  // 3: with the neighbours and the peak
 
-// Writes straight to the file, each array in one call: no copy of the mesh in between.
+// Writes straight to the file, each array as it stands: no copy of the mesh in between.
 class Writer {
  public:
   explicit Writer(int fd) : fd_(fd) {}
