@@ -3,8 +3,6 @@
 
 #include <algorithm>
 
-#include "core/parallel.h"
-
 namespace prismesh {
 namespace {
 
@@ -60,25 +58,6 @@ void AlternatingDigitalTree::query(const Box& q, std::vector<int>& out) const {
     if (n.right >= 0) stack.push_back(n.right);
     if (n.left) stack.push_back(i + 1);
   }
-}
-
-std::vector<std::array<int, 2>> overlapping_pairs(const std::vector<Box>& boxes) {
-  const AlternatingDigitalTree adt(boxes);
-  constexpr size_t chunk = 4096;
-  std::vector<std::vector<std::array<int, 2>>> parts(range_count(boxes.size(), chunk));
-  parallel_ranges(boxes.size(), chunk, [&](size_t k, size_t b, size_t e) {
-    std::vector<int> hits;
-    for (size_t i = b; i < e; ++i) {
-      hits.clear();
-      adt.query(boxes[i], hits);
-      std::sort(hits.begin(), hits.end());
-      for (int j : hits)
-        if (j > static_cast<int>(i)) parts[k].push_back({static_cast<int>(i), j});
-    }
-  });
-  std::vector<std::array<int, 2>> pairs;
-  for (const auto& p : parts) pairs.insert(pairs.end(), p.begin(), p.end());
-  return pairs;
 }
 
 }  // namespace prismesh

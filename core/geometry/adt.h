@@ -35,8 +35,4 @@ class AlternatingDigitalTree {
   std::vector<Node> nodes_;
 };
 
-// All pairs (i < j) of boxes that overlap (closed boxes), each once, sorted: every box queried
-// against a tree of all (threads over fixed ranges, joined in order).
-std::vector<std::array<int, 2>> overlapping_pairs(const std::vector<Box>& boxes);
-
 }  // namespace prismesh

@@ -1,7 +1,7 @@
 // prismesh — crossing triangles.
 #include "core/geometry/crossing_triangles.h"
 
-#include "core/geometry/adt.h"
+#include "core/geometry/box_pairs.h"
 #include "core/geometry/intersect.h"
 #include "core/parallel.h"
 

@@ -10,7 +10,7 @@ namespace prismesh {
 
 // Pairs (i < j) of triangles of T (indices into P) that cross (triangles_intersect), in pair
 // order. Triangles sharing an edge never cross; those sharing a vertex are tested by their
-// other edges. Candidates are the overlapping boxes (overlapping_pairs), tested on threads over
+// other edges. Candidates are the overlapping boxes (box_pairs.h), tested on threads over
 // fixed ranges. With `first_only`, at most the first crossing pair.
 std::vector<std::array<int, 2>> crossing_triangles(const std::vector<Vec3>& P,
                                                    const std::vector<std::array<int, 3>>& T,

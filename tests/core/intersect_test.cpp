@@ -6,6 +6,7 @@
 #include <random>
 
 #include "core/geometry/adt.h"
+#include "core/geometry/box_pairs.h"
 #include "core/geometry/crossing_triangles.h"
 
 namespace prismesh {
@@ -52,6 +53,45 @@ TEST(Intersect, BroadPhaseMatchesBruteForce) {
     for (int j = i + 1; j < 400; ++j)
       if (boxes[i].overlaps(boxes[j])) brute.push_back({i, j});
   EXPECT_EQ(overlapping_pairs(boxes), brute);
+}
+
+std::vector<std::array<int, 2>> brute_pairs(const std::vector<Box>& boxes) {
+  std::vector<std::array<int, 2>> out;
+  for (size_t i = 0; i < boxes.size(); ++i)
+    for (size_t j = i + 1; j < boxes.size(); ++j)
+      if (boxes[i].overlaps(boxes[j])) out.push_back({static_cast<int>(i), static_cast<int>(j)});
+  return out;
+}
+
+// The grid's cases: boxes that only touch on cell boundaries (closed boxes overlap there), a set
+// of thin boxes along one axis, one box many cells wide among small ones (the tree instead), and
+// boxes of no extent.
+TEST(Intersect, BroadPhaseGridCasesMatchBruteForce) {
+  std::vector<Box> lattice;
+  for (int x = 0; x < 8; ++x)
+    for (int y = 0; y < 8; ++y)
+      for (int z = 0; z < 8; ++z) lattice.push_back({Vec3(x, y, z), Vec3(x + 1, y + 1, z + 1)});
+  const auto touching = overlapping_pairs(lattice);
+  EXPECT_EQ(touching, brute_pairs(lattice));
+  EXPECT_EQ(touching.size(),
+            7u * 8 * 8 * 3 + 7u * 7 * 8 * 6 + 7u * 7 * 7 * 4);  // faces, edges, corners
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Box> thin;
+  for (int i = 0; i < 3000; ++i) {
+    const Vec3 lo(50 * u(rng), u(rng), 0.01 * u(rng));
+    thin.push_back({lo, lo + Vec3(0.05 * u(rng), 0.05 * u(rng), 0.001 * u(rng))});
+  }
+  EXPECT_EQ(overlapping_pairs(thin), brute_pairs(thin));
+  std::vector<Box> wide = thin;
+  wide.push_back({Vec3(10, 0, 0), Vec3(30, 1, 0.01)});
+  EXPECT_EQ(overlapping_pairs(wide), brute_pairs(wide));
+  std::vector<Box> points;
+  for (int i = 0; i < 500; ++i) {
+    const Vec3 p(i % 10, (i / 10) % 10, 0);
+    points.push_back({p, p});
+  }
+  EXPECT_EQ(overlapping_pairs(points), brute_pairs(points));
 }
 
 TEST(AlternatingDigitalTree, SameAnswersAsBruteForceOnRandomBoxes) {
