@@ -53,9 +53,12 @@ std::vector<std::array<int, 2>> overlapping_pairs(const std::vector<Box>& boxes)
   double h = extent[n / 2];
   const Vec3 span = all.hi - all.lo;
   if (!(h > 0) || !std::isfinite(span.sum())) return tree_pairs(boxes);
-  // No more cells than 8 a box (a box set much wider than its boxes, in all three axes).
-  const double cells = (span / h).array().ceil().max(1).prod();
-  if (cells > 8.0 * static_cast<double>(n)) h *= std::cbrt(cells / (8.0 * static_cast<double>(n)));
+  // No more cells than 8 a box (a box set much wider than its boxes, in all three axes); where
+  // that leaves one axis far too long (clusters of boxes far apart), the tree instead.
+  const double per_box = 8.0 * static_cast<double>(n);
+  auto cells = [&] { return (span / h).array().ceil().max(1).prod(); };
+  if (cells() > per_box) h *= std::cbrt(cells() / per_box);
+  if (cells() > 2 * per_box) return tree_pairs(boxes);
   std::array<int, 3> dim;
   for (int d = 0; d < 3; ++d) dim[d] = std::max(1, static_cast<int>(std::ceil(span[d] / h)));
   const double inv = 1 / h;

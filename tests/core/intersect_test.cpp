@@ -92,6 +92,12 @@ TEST(Intersect, BroadPhaseGridCasesMatchBruteForce) {
     points.push_back({p, p});
   }
   EXPECT_EQ(overlapping_pairs(points), brute_pairs(points));
+  std::vector<Box> apart = thin;  // a far cluster: too many cells along one axis
+  for (int i = 0; i < 300; ++i) {
+    const Box& b = thin[static_cast<size_t>(i)];
+    apart.push_back({b.lo + Vec3(1e20, 0, 0), b.hi + Vec3(1e20, 0, 0)});
+  }
+  EXPECT_EQ(overlapping_pairs(apart), brute_pairs(apart));
 }
 
 TEST(AlternatingDigitalTree, SameAnswersAsBruteForceOnRandomBoxes) {
