@@ -113,7 +113,21 @@ void judge_cells(const VolumeMesh& m, const std::array<size_t, cell_type_count>&
         part.fail(cell_name(run.t, i) + " has a vertex index out of range");
         continue;
       }
-      const CornerQuality q = corner_quality(p, run.t, v);
+      CornerQuality q;
+      double volume;
+      if (run.t == CellType::tet) {
+        // A tet has one corner determinant (corners(tet)), and its volume is that over 6: the
+        // generic corner loop and divergence sum were most of this pass on TetGen's tets (family
+        // mesh 2: 1.37M tets 0.07 -> 0.05 s).
+        const Vec3& o = p[v[0]];
+        const Vec3 a = p[v[1]] - o, b = p[v[2]] - o, c = p[v[3]] - o;
+        const double det = a.dot(b.cross(c)), s = a.norm() * b.norm() * c.norm();
+        q = {det, s > 0 ? det / s : -1.0};
+        volume = det / 6;
+      } else {
+        q = corner_quality(p, run.t, v);
+        volume = cell_volume(p, run.t, v, ref);
+      }
       const double sj = q.min_scaled;
       part.min_sj = std::min(part.min_sj, sj);
       double& kind =
@@ -122,7 +136,7 @@ void judge_cells(const VolumeMesh& m, const std::array<size_t, cell_type_count>&
       if (!(q.min_det > 0))
         part.fail(cell_name(run.t, i) + " has a non-positive corner volume (scaled Jacobian " +
                   std::to_string(sj) + ")");
-      part.volume += cell_volume(p, run.t, v, ref);
+      part.volume += volume;
     }
   });
   for (const Part& part : parts) {
@@ -374,9 +388,61 @@ bool pair_by_neighbours(const VolumeMesh& m, const CheckPart& part, std::vector<
   return true;
 }
 
+// The ids of the wall's boundary tags.
+std::vector<int> wall_tags(const VolumeMesh& m) {
+  std::vector<int> ids;
+  for (const auto& t : m.tags)
+    if (t.kind == BoundaryKind::wall) ids.push_back(t.id);
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
+std::uint64_t surface_hash(const std::vector<std::array<Vec3, 3>>& s) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  hash_into(h, s, s.size());
+  return h;
+}
+
+// 5. The listed wall faces equal the input triangles, corners welded on a lattice of step tol.
+void judge_wall(const VolumeMesh& m, const std::vector<std::array<Vec3, 3>>& surface, double tol,
+                CheckResult& r) {
+  const auto& p = m.points;
+  auto q = [&](const Vec3& x) {
+    return std::array<long long, 3>{std::llround(x.x() / tol), std::llround(x.y() / tol),
+                                    std::llround(x.z() / tol)};
+  };
+  using TriKey = std::array<std::array<long long, 3>, 3>;
+  auto key = [&](const Vec3& a, const Vec3& b, const Vec3& c) {
+    TriKey k = {q(a), q(b), q(c)};
+    std::sort(k.begin(), k.end());
+    return k;
+  };
+  std::vector<TriKey> wall, input;
+  for (size_t i = 0; i < m.tris.size(); ++i) {
+    const BoundaryTag* t = m.tag(m.tri_tags[i]);
+    if (t && t->kind == BoundaryKind::wall)
+      wall.push_back(key(p[m.tris[i][0]], p[m.tris[i][1]], p[m.tris[i][2]]));
+  }
+  for (size_t i = 0; i < m.quads.size(); ++i) {
+    const BoundaryTag* t = m.tag(m.quad_tags[i]);
+    if (t && t->kind == BoundaryKind::wall) r.fail("wall has a quad face; the input has none");
+  }
+  for (const auto& t : surface) input.push_back(key(t[0], t[1], t[2]));
+  std::sort(wall.begin(), wall.end());
+  std::sort(input.begin(), input.end());
+  if (wall != input) {
+    std::vector<TriKey> diff;
+    std::set_symmetric_difference(wall.begin(), wall.end(), input.begin(), input.end(),
+                                  std::back_inserter(diff));
+    r.fail("wall faces differ from the input surface: " + std::to_string(wall.size()) +
+           " wall vs " + std::to_string(input.size()) + " input triangles, " +
+           std::to_string(diff.size()) + " unmatched");
+  }
+}
+
 }  // namespace
 
-CheckPart check_first(const VolumeMesh& m, std::vector<char> open) {
+CheckPart check_first(const VolumeMesh& m, std::vector<char> open, const CheckOptions& opt) {
   CheckPart part;
   part.started = true;
   for (int t = 0; t < cell_type_count; ++t) part.cells[t] = m.count(static_cast<CellType>(t));
@@ -400,6 +466,15 @@ CheckPart check_first(const VolumeMesh& m, std::vector<char> open) {
   if (!judge_points(m, 0, part.lo, part.hi, r)) return part;
   part.ref = m.points.empty() ? Vec3::Zero() : Vec3(0.5 * (part.lo + part.hi));
   part.fingerprint = fingerprint(m, part);
+  if (opt.surface) {  // its failures kept apart: check_rest reports them after its own
+    CheckResult wall;
+    judge_wall(m, *opt.surface, opt.surface_tolerance * (part.hi - part.lo).norm(), wall);
+    part.wall_judged = true;
+    part.wall_failures = wall.failures;
+    part.wall_tags = wall_tags(m);
+    part.surface_hash = surface_hash(*opt.surface);
+    part.surface_tolerance = opt.surface_tolerance;
+  }
   judge_cells(m, {}, part.ref, r);
   if (!r.ok) return part;
   judge_listed(m, 0, 0, r);
@@ -479,38 +554,14 @@ CheckResult check_rest(const VolumeMesh& m, CheckPart part, const CheckOptions& 
 
   // 5. Wall faces equal the input triangles (after welding within the tolerance).
   if (opt.surface) {
-    const auto& p = m.points;
-    double tol = opt.surface_tolerance * (hi - lo).norm();
-    auto q = [&](const Vec3& x) {
-      return std::array<long long, 3>{std::llround(x.x() / tol), std::llround(x.y() / tol),
-                                      std::llround(x.z() / tol)};
-    };
-    using TriKey = std::array<std::array<long long, 3>, 3>;
-    auto key = [&](const Vec3& a, const Vec3& b, const Vec3& c) {
-      TriKey k = {q(a), q(b), q(c)};
-      std::sort(k.begin(), k.end());
-      return k;
-    };
-    std::vector<TriKey> wall, input;
-    for (size_t i = 0; i < m.tris.size(); ++i) {
-      const BoundaryTag* t = m.tag(m.tri_tags[i]);
-      if (t && t->kind == BoundaryKind::wall)
-        wall.push_back(key(p[m.tris[i][0]], p[m.tris[i][1]], p[m.tris[i][2]]));
-    }
-    for (size_t i = 0; i < m.quads.size(); ++i) {
-      const BoundaryTag* t = m.tag(m.quad_tags[i]);
-      if (t && t->kind == BoundaryKind::wall) r.fail("wall has a quad face; the input has none");
-    }
-    for (const auto& t : *opt.surface) input.push_back(key(t[0], t[1], t[2]));
-    std::sort(wall.begin(), wall.end());
-    std::sort(input.begin(), input.end());
-    if (wall != input) {
-      std::vector<TriKey> diff;
-      std::set_symmetric_difference(wall.begin(), wall.end(), input.begin(), input.end(),
-                                    std::back_inserter(diff));
-      r.fail("wall faces differ from the input surface: " + std::to_string(wall.size()) +
-             " wall vs " + std::to_string(input.size()) + " input triangles, " +
-             std::to_string(diff.size()) + " unmatched");
+    const std::vector<int> tags = wall_tags(m);
+    if (part.wall_judged && lo == part.lo && hi == part.hi && tags == part.wall_tags &&
+        m.tris.size() == part.tris && m.quads.size() == part.quads &&
+        opt.surface_tolerance == part.surface_tolerance &&
+        surface_hash(*opt.surface) == part.surface_hash) {
+      for (const auto& f : part.wall_failures) r.fail(f);
+    } else {
+      judge_wall(m, *opt.surface, opt.surface_tolerance * (hi - lo).norm(), r);
     }
   }
   return r;

@@ -43,7 +43,7 @@ CheckResult check_cells(const VolumeMesh& m);
 // attach; points nothing uses yet are open too); check_rest judges the rest once the mesh is
 // complete. Where the mesh did not grow that way (the earlier part changed, by its fingerprint,
 // or later cells or faces use its points where not open), check_rest checks the whole mesh
-// instead. Same verdicts as check_mesh.
+// instead. Same verdicts as check_mesh (opt: the same for both parts).
 struct CheckPart {
   bool started = false;
   std::array<size_t, cell_type_count> cells{};  // cells of each type judged
@@ -60,8 +60,16 @@ struct CheckPart {
   // claim (the same three vertices, wound the other way, claimed back) and then needs no face
   // index for those faces; where any claim fails it judges the whole mesh without them.
   std::vector<std::array<int, 4>> tet_neighbours;
+  // The wall's comparison with opt.surface (5. of the check) when check_first was given one: its
+  // failures, for the part's extent, wall tags, listed faces and the input triangles' hash.
+  // check_rest reuses it where all of these are still the same.
+  bool wall_judged = false;
+  std::vector<std::string> wall_failures;
+  std::vector<int> wall_tags;
+  std::uint64_t surface_hash = 0;
+  double surface_tolerance = 0;
 };
-CheckPart check_first(const VolumeMesh& m, std::vector<char> open);
+CheckPart check_first(const VolumeMesh& m, std::vector<char> open, const CheckOptions& opt = {});
 CheckResult check_rest(const VolumeMesh& m, CheckPart part, const CheckOptions& opt = {});
 
 }  // namespace prismesh

@@ -56,6 +56,19 @@ inline Vec3 point(const SurfaceMesh& m, SurfaceMesh::VertexHandle v) {
   return Vec3(p[0], p[1], p[2]);
 }
 
+// The corners of every face, in face order (the wall the validator compares the mesh with).
+inline std::vector<std::array<Vec3, 3>> face_triangles(const SurfaceMesh& m) {
+  std::vector<std::array<Vec3, 3>> out;
+  out.reserve(m.n_faces());
+  for (auto f : m.faces()) {
+    std::array<Vec3, 3> t;
+    int k = 0;
+    for (auto v : m.fv_range(f)) t[k++] = point(m, v);
+    out.push_back(t);
+  }
+  return out;
+}
+
 // Unnormalised face normal (twice the area), pointing into the fluid.
 inline Vec3 face_normal(const SurfaceMesh& m, SurfaceMesh::FaceHandle f) {
   auto h = m.halfedge_handle(f);

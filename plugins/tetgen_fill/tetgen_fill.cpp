@@ -108,7 +108,12 @@ class TetgenFill : public Stage {
     {
       std::vector<char> open(M.points.size(), 0);
       for (int v : global) open[v] = 1;
-      ctx.checked = check_first(M, std::move(open));
+      // With the wall the write stage compares the mesh with (its check reuses this part's
+      // verdict where the mesh's extent and wall faces stayed the same).
+      const std::vector<std::array<Vec3, 3>> wall = face_triangles(ctx.surface);
+      CheckOptions opt;
+      opt.surface = &wall;
+      ctx.checked = check_first(M, std::move(open), opt);
     }
     const auto t1 = std::chrono::steady_clock::now();
     TetgenOutput out = job_->finish();

@@ -34,13 +34,7 @@ class Write : public Stage {
   std::vector<std::string> provides() const override { return {"written"}; }
 
   void run(Context& ctx) override {
-    std::vector<std::array<Vec3, 3>> wall;
-    for (auto f : ctx.surface.faces()) {
-      std::array<Vec3, 3> t;
-      int k = 0;
-      for (auto v : ctx.surface.fv_range(f)) t[k++] = point(ctx.surface, v);
-      wall.push_back(t);
-    }
+    const std::vector<std::array<Vec3, 3>> wall = face_triangles(ctx.surface);
     CheckOptions opt;
     opt.surface = &wall;
     StagedFiles staged;

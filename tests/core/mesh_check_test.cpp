@@ -218,4 +218,37 @@ TEST(MeshCheck, CellQualityByKind) {
   EXPECT_EQ(r.min_scaled_jacobian, k[static_cast<int>(CellKind::layer)]);
 }
 
+TEST(MeshCheckInTwoParts, WallVerdictOfThePartOnlyWhereNothingChanged) {
+  VolumeMesh m = testing::two_prism_cube();
+  std::vector<std::array<Vec3, 3>> wall;
+  for (const auto& t : m.tris) wall.push_back({m.points[t[0]], m.points[t[1]], m.points[t[2]]});
+  auto moved = wall;
+  moved[0][0] += Vec3(1e-5, 0, 0);  // off the wall at the cube's weld tolerance (1.7e-9)
+  CheckOptions opt;
+  opt.surface = &moved;
+  CheckPart part = check_first(m, {}, opt);
+  EXPECT_TRUE(part.wall_judged);
+  const CheckResult same = check_rest(m, part, opt), whole = check_mesh(m, opt);
+  EXPECT_TRUE(has(same, "wall faces differ from the input surface"));
+  EXPECT_EQ(same.failures, whole.failures);
+  // Another input: judged again (only the quads differ from it).
+  CheckOptions other;
+  other.surface = &wall;
+  const CheckResult again = check_rest(m, part, other);
+  EXPECT_FALSE(has(again, "wall faces differ"));
+  EXPECT_TRUE(has(again, "wall has a quad face"));
+  // A point far off widens the extent, so the tolerance: 1e-5 now welds (judged again).
+  VolumeMesh far = m;
+  far.points.push_back(Vec3(1e6, 0, 0));
+  const CheckResult wide = check_rest(far, part, opt);
+  EXPECT_FALSE(has(wide, "wall faces differ"));
+  EXPECT_EQ(wide.failures, check_mesh(far, opt).failures);
+  // The wall tag now farfield: no wall left to compare but the input is not empty.
+  VolumeMesh retagged = m;
+  retagged.tags[0].kind = BoundaryKind::farfield;
+  const CheckResult none = check_rest(retagged, part, opt);
+  EXPECT_TRUE(has(none, "0 wall vs"));
+  EXPECT_FALSE(has(none, "wall has a quad face"));
+}
+
 }  // namespace prismesh
