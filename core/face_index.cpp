@@ -61,6 +61,7 @@ FaceIndex::FaceIndex(const VolumeMesh& m, const FaceSelection& sel) : m_(m) {
   if (select) {
     constexpr size_t chunk = 1 << 16;
     std::vector<std::vector<std::uint32_t>> parts(range_count(static_cast<size_t>(total), chunk));
+    const char* keep = only && np > 0 ? only->data() : nullptr;  // np = 0: no face is kept
     parallel_ranges(static_cast<size_t>(total), chunk, [&](size_t k, size_t b, size_t e) {
       for (int t = 0; t < cell_type_count; ++t) {
         const CellType ct = static_cast<CellType>(t);
@@ -71,10 +72,13 @@ FaceIndex::FaceIndex(const VolumeMesh& m, const FaceSelection& sel) : m_(m) {
         for (long g = std::max(static_cast<long>(b), from);
              g < std::min(static_cast<long>(e), first_[t + 1]); ++g) {
           const int* v = cells_of_type + (g - first_[t]) * nodes;
-          if (only) {  // most cells keep no vertex: stop once three can no longer be kept
+          if (keep) {  // counted without branches: most cells keep no vertex
             int n = 0;
-            for (int j = 0; j < nodes && n + nodes - j >= 3; ++j)
-              n += v[j] >= 0 && v[j] < np && (*only)[v[j]];
+            for (int j = 0; j < nodes; ++j) {
+              const auto x = static_cast<std::uint32_t>(v[j]);  // negative ids: out of range
+              const bool in = x < static_cast<std::uint32_t>(np);
+              n += in & (keep[in ? x : 0] != 0);
+            }
             if (n < 3) continue;
           }
           if (slab) {

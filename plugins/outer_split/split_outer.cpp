@@ -5,6 +5,7 @@
 
 #include "core/errors.h"
 #include "core/face_index.h"
+#include "core/parallel.h"
 #include "plugins/blend/builder.h"
 
 namespace prismesh {
@@ -24,13 +25,33 @@ std::vector<FaceRec> exposed_faces(const Context& ctx) {
   sel.listed = false;
   sel.only = &outer;
   sel.buckets = static_cast<size_t>(C.size());
-  std::vector<std::pair<std::array<int, 4>, FaceRec>> found;
-  FaceIndex(M, sel).for_each_group([&](const FaceRec* f, int n) {
-    if (n == 1)
-      found.push_back({face_key(f[0].cycle), f[0]});
-    else if (n > 2)
-      throw GeometryError("a layer face is shared by " + std::to_string(n) + " cells");
+  struct Part {
+    std::vector<std::pair<std::array<int, 4>, FaceRec>> found;
+    int shared = 0;  // the cells of the range's first face used by more than two (0: none)
+  };
+  const FaceIndex index(M, sel);
+  // The groups on threads, in bucket ranges (each face's cell is a cache miss: family mesh 2's
+  // 80k outer faces took 0.02-0.04 s on one); the sort below settles the order, and a fault is
+  // reported from the first range that has one.
+  const std::vector<size_t> ranges = index.bucket_ranges(1 << 13);
+  std::vector<Part> parts(ranges.size() - 1);
+  parallel_for(parts.size(), [&](size_t c) {
+    Part& P = parts[c];
+    index.for_each_group(
+        [&](const FaceRec* f, int n) {
+          if (n == 1)
+            P.found.push_back({face_key(f[0].cycle), f[0]});
+          else if (n > 2 && !P.shared)
+            P.shared = n;
+        },
+        ranges[c], ranges[c + 1]);
   });
+  std::vector<std::pair<std::array<int, 4>, FaceRec>> found;
+  for (const Part& P : parts) {
+    if (P.shared)
+      throw GeometryError("a layer face is shared by " + std::to_string(P.shared) + " cells");
+    found.insert(found.end(), P.found.begin(), P.found.end());
+  }
   std::sort(found.begin(), found.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<FaceRec> out;
