@@ -2,10 +2,12 @@
 // one growth direction per group (ALGORITHM.md Sec. 3, paper Fig. 4 lines 9-14); each direction
 // becomes a growth curve. Classes without a template yet are refused with a clear error naming
 // the class and node, never meshed badly.
+#include <exception>
 #include <map>
 #include <sstream>
 
 #include "core/errors.h"
+#include "core/parallel.h"
 #include "core/stage.h"
 
 namespace prismesh {
@@ -49,11 +51,32 @@ class Normals : public Stage {
       throw GeometryError(s.str());
     }
 
+    // Each node's star and groups on threads (they read the surface only); a template's
+    // failure is reported for the first node in order that has one, as on one thread. The
+    // curves are numbered after, in node order.
+    const size_t nv = m.n_vertices();
+    std::vector<NodeStar> stars(nv);
+    std::vector<NodeGroups> groups(nv);
+    constexpr size_t chunk = 1024;
+    std::vector<std::exception_ptr> failed(range_count(nv, chunk));
+    parallel_ranges(nv, chunk, [&](size_t k, size_t b, size_t e) {
+      try {
+        for (size_t i = b; i < e; ++i) {
+          const auto v = m.vertex_handle(static_cast<int>(i));
+          stars[i] = node_star(m, v);
+          groups[i] = choice_.of(cls[v])->groups(m, stars[i], opt_);
+        }
+      } catch (...) {
+        failed[k] = std::current_exception();
+      }
+    });
+    for (const auto& f : failed)
+      if (f) std::rethrow_exception(f);
     ctx.curves = GrowthCurves();
     std::map<int, long> by_groups;
     for (auto v : m.vertices()) {
-      NodeStar star = node_star(m, v);
-      NodeGroups g = choice_.of(cls[v])->groups(m, star, opt_);
+      const NodeStar& star = stars[v.idx()];
+      const NodeGroups& g = groups[v.idx()];
       NormalSet ns;
       for (const Vec3& d : g.direction) {
         ns.directions.push_back(d.normalized());
