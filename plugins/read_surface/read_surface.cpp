@@ -2,6 +2,10 @@
 // OpenMesh wall surface with patch and shell face properties (ALGORITHM.md Sec. 0).
 #include <sys/stat.h>
 
+#include <exception>
+#include <system_error>
+#include <thread>
+
 #include "core/errors.h"
 #include "core/stage.h"
 #include "plugins/read_surface/surface_checks.h"
@@ -12,6 +16,22 @@ namespace {
 bool exists(const std::string& p) {
   struct stat st;
   return ::stat(p.c_str(), &st) == 0;
+}
+
+// The OpenMesh wall of a checked surface, with each face's patch and shell.
+void build_surface(const RawSurface& raw, const CheckedSurface& s, SurfaceMesh& m) {
+  m.clear();
+  std::vector<SurfaceMesh::VertexHandle> vh;
+  vh.reserve(s.points.size());
+  for (const auto& p : s.points) vh.push_back(m.add_vertex({p.x(), p.y(), p.z()}));
+  auto patch = OpenMesh::getOrMakeProperty<OpenMesh::FaceHandle, int>(m, prop::patch);
+  auto shell = OpenMesh::getOrMakeProperty<OpenMesh::FaceHandle, int>(m, prop::shell);
+  for (size_t t = 0; t < s.tris.size(); ++t) {
+    auto f = m.add_face(vh[s.tris[t][0]], vh[s.tris[t][1]], vh[s.tris[t][2]]);
+    if (!f.is_valid()) throw InputError(raw.where(t), "triangle could not be added (non-manifold)");
+    patch[f] = raw.patch[t];
+    shell[f] = s.shell[t];
+  }
 }
 
 class ReadSurface : public Stage {
@@ -38,24 +58,37 @@ class ReadSurface : public Stage {
     if (path[0] != '/' && !exists(path) && exists(std::string(PRISMESH_SOURCE_DIR) + "/" + path))
       path = std::string(PRISMESH_SOURCE_DIR) + "/" + path;
     RawSurface raw = read_surface_file(path);
-    CheckedSurface s = check_surface(raw, opt_);
+    const CheckedSurface s = check_topology(raw, opt_);
+    // The self-intersection and nesting tests beside the halfedge build: both only read s
+    // (family mesh 2: 0.064 and 0.034 s one after the other). Their failure is reported first,
+    // as when they ran before the build.
+    std::exception_ptr placement, build;
+    auto place = [&] {
+      try {
+        check_placement(raw, s, opt_);
+      } catch (...) {
+        placement = std::current_exception();
+      }
+    };
+    {
+      std::thread t;
+      try {
+        t = std::thread(place);
+      } catch (const std::system_error&) {  // no thread to spare: one after the other
+        place();
+      }
+      try {
+        build_surface(raw, s, ctx.surface);
+      } catch (...) {
+        build = std::current_exception();
+      }
+      if (t.joinable()) t.join();
+    }
+    if (placement) std::rethrow_exception(placement);
+    if (build) std::rethrow_exception(build);
     for (int sh : s.flipped_shells)
       ctx.out() << "      shell " << sh + 1 << " had negative enclosed volume: flipped\n";
-
-    SurfaceMesh& m = ctx.surface;
-    m.clear();
-    std::vector<SurfaceMesh::VertexHandle> vh;
-    vh.reserve(s.points.size());
-    for (const auto& p : s.points) vh.push_back(m.add_vertex({p.x(), p.y(), p.z()}));
-    auto patch = OpenMesh::getOrMakeProperty<OpenMesh::FaceHandle, int>(m, prop::patch);
-    auto shell = OpenMesh::getOrMakeProperty<OpenMesh::FaceHandle, int>(m, prop::shell);
-    for (size_t t = 0; t < s.tris.size(); ++t) {
-      auto f = m.add_face(vh[s.tris[t][0]], vh[s.tris[t][1]], vh[s.tris[t][2]]);
-      if (!f.is_valid())
-        throw InputError(raw.where(t), "triangle could not be added (non-manifold)");
-      patch[f] = raw.patch[t];
-      shell[f] = s.shell[t];
-    }
+    const SurfaceMesh& m = ctx.surface;
     ctx.input_path = path;
     ctx.patch_names = raw.patch_names;
     ctx.shell_count = s.shell_count;

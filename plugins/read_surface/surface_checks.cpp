@@ -89,13 +89,20 @@ double winding(const std::vector<Vec3>& P, const std::vector<std::array<int, 3>>
   return w / (4 * M_PI);
 }
 
+// The triangles of each shell.
+std::vector<std::vector<int>> by_shell(const CheckedSurface& S) {
+  std::vector<std::vector<int>> out(S.shell_count);
+  for (size_t t = 0; t < S.shell.size(); ++t) out[S.shell[t]].push_back(static_cast<int>(t));
+  return out;
+}
+
 }  // namespace
 
 // No physical wall reaches 1e30 in any unit; near 1e100 squared lengths and volumes overflow a
 // double, and the weld and area checks with them (a 1e300 vertex was "zero-area").
 constexpr double max_coordinate = 1e30;
 
-CheckedSurface check_surface(const RawSurface& raw, const SurfaceCheckOptions& opt) {
+CheckedSurface check_topology(const RawSurface& raw, const SurfaceCheckOptions& opt) {
   const std::string& path = raw.path;
   for (size_t t = 0; t < raw.tris.size(); ++t)
     for (int v : raw.tris[t])
@@ -227,8 +234,7 @@ CheckedSurface check_surface(const RawSurface& raw, const SurfaceCheckOptions& o
     if (root_shell[r] < 0) root_shell[r] = S.shell_count++;
     S.shell[t] = root_shell[r];
   }
-  std::vector<std::vector<int>> shell_tris(S.shell_count);
-  for (int t = 0; t < nt; ++t) shell_tris[S.shell[t]].push_back(t);
+  const auto shell_tris = by_shell(S);
   const Vec3 ref = 0.5 * (lo + hi);
   for (int s = 0; s < S.shell_count; ++s) {
     double vol = 0;
@@ -240,28 +246,39 @@ CheckedSurface check_surface(const RawSurface& raw, const SurfaceCheckOptions& o
       for (int t : shell_tris[s]) std::swap(tris[t][1], tris[t][2]);
     }
   }
+  S.tris = std::move(tris);
+  return S;
+}
+
+void check_placement(const RawSurface& raw, const CheckedSurface& S,
+                     const SurfaceCheckOptions& opt) {
+  const auto shell_tris = by_shell(S);
   // Self-intersections, within and between shells: the first crossing pair is reported.
   if (opt.self_intersection)
-    for (const auto& pr : crossing_triangles(S.points, tris, true)) {
+    for (const auto& pr : crossing_triangles(S.points, S.tris, true)) {
       std::string what = S.shell[pr[0]] == S.shell[pr[1]]
                              ? "self-intersecting surface"
                              : "shells " + std::to_string(S.shell[pr[0]] + 1) + " and " +
                                    std::to_string(S.shell[pr[1]] + 1) + " intersect";
       throw InputError(raw.where(pr[0]), what + ": this triangle crosses the one at " +
                                              raw.where(pr[1]) + " near " +
-                                             to_string(S.points[tris[pr[0]][0]]));
+                                             to_string(S.points[S.tris[pr[0]][0]]));
     }
   // Nested shells: the flow domain is outside every shell.
   for (int a = 0; a < S.shell_count; ++a)
     for (int b = 0; b < S.shell_count; ++b) {
       if (a == b) continue;
-      const Vec3& x = S.points[tris[shell_tris[a][0]][0]];
-      if (std::abs(winding(S.points, tris, shell_tris[b], x)) > 0.5)
+      const Vec3& x = S.points[S.tris[shell_tris[a][0]][0]];
+      if (std::abs(winding(S.points, S.tris, shell_tris[b], x)) > 0.5)
         throw InputError(raw.where(shell_tris[a][0]),
                          "shell " + std::to_string(a + 1) + " lies inside shell " +
                              std::to_string(b + 1) + " (nested shells are not a flow domain)");
     }
-  S.tris = std::move(tris);
+}
+
+CheckedSurface check_surface(const RawSurface& raw, const SurfaceCheckOptions& opt) {
+  CheckedSurface S = check_topology(raw, opt);
+  check_placement(raw, S, opt);
   return S;
 }
 

@@ -24,6 +24,13 @@ struct SurfaceCheckOptions {
   bool self_intersection = true;
 };
 
+// All the checks: check_topology, then check_placement.
 CheckedSurface check_surface(const RawSurface& raw, const SurfaceCheckOptions& opt);
+// Welding, degenerate triangles, edges, vertices, shells and their orientation.
+CheckedSurface check_topology(const RawSurface& raw, const SurfaceCheckOptions& opt);
+// Self-intersections (opt.self_intersection) and nested shells of a surface that passed
+// check_topology; read_surface runs it beside the halfedge build.
+void check_placement(const RawSurface& raw, const CheckedSurface& s,
+                     const SurfaceCheckOptions& opt);
 
 }  // namespace prismesh
