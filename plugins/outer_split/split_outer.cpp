@@ -96,10 +96,6 @@ SplitCounts split_outer(Context& ctx) {
   BlendBuilder b(ctx);
   std::array<std::vector<char>, cell_type_count> removed;
   for (int t = 0; t < cell_type_count; ++t) removed[t].assign(M.count(static_cast<CellType>(t)), 0);
-  std::vector<std::pair<CellType, std::vector<int>>> pieces;
-  std::vector<std::array<int, 3>> new_envelope;
-  long capped = 0;
-  Vec3 best_s = Vec3::Zero();
   // The exposed quads among a cell's faces.
   auto exposed_quads_of = [&](CellType ct, const int* v) {
     std::vector<std::array<int, 4>> out;
@@ -111,28 +107,43 @@ SplitCounts split_outer(Context& ctx) {
     }
     return out;
   };
-  std::vector<CellInfo> piece_info;
-  for (const auto& [t, c] : split) {
+  // Each cell's Steiner point is numbered first, in order; then the cells are split on threads,
+  // each moving only its own point (its pieces use no other cell's), and their pieces and
+  // envelope triangles are gathered in order: the same mesh as one cell after the other.
+  std::vector<int> steiner(split.size());
+  for (size_t k = 0; k < split.size(); ++k) {
+    const auto [t, c] = split[k];
     const CellType ct = static_cast<CellType>(t);
     const int* v = M.cell(ct, c);
-    const int nn = cell_nodes(ct);
-    std::vector<int> nodes(v, v + nn);
-    CellInfo info = M.info[t][c];
     Vec3 centre = Vec3::Zero();
-    for (int k : nodes) centre += M.points[k];
-    const int s = b.add_point(centre / nn);
-    info.kind = CellKind::outer_split;
+    for (int j = 0; j < cell_nodes(ct); ++j) centre += M.points[v[j]];
+    steiner[k] = b.add_point(centre / cell_nodes(ct));
+  }
+  struct Outcome {
+    std::vector<Piece> pieces;
+    std::vector<std::array<int, 3>> envelope;
+    bool capped = false;  // the cell kept, a pyramid on its exposed quad
+  };
+  std::vector<Outcome> outcome(split.size());
+  parallel_for(split.size(), [&](size_t k) {
+    const auto [t, c] = split[k];
+    const CellType ct = static_cast<CellType>(t);
+    const int* v = M.cell(ct, c);
+    const int s = steiner[k];
+    Outcome& o = outcome[k];
+    const Vec3 mid = M.points[s];
     // The centroid (paper Sec. II-F) and the shorter diagonal of the exposed quad, unless a
     // twisted outer cell needs the other diagonal or the point moved away from the exposed face:
     // of these candidates the one whose worst piece is best is taken.
+    const auto outer_quads = exposed_quads_of(ct, v);
     Vec3 outer = Vec3::Zero();
     int n_outer = 0;
-    for (const auto& q : exposed_quads_of(ct, nodes.data()))
-      for (int v : q) outer += M.points[v], ++n_outer;
+    for (const auto& q : outer_quads)
+      for (int w : q) outer += M.points[w], ++n_outer;
     outer /= std::max(n_outer, 1);
-    const Vec3 mid = centre / nn;
     std::vector<Piece> best_pieces;
     double best = -1e300;
+    Vec3 best_s = mid;
     for (int longer = 0; longer < 2; ++longer) {
       auto exposed_quad = [&](const std::array<int, 4>& q) {
         if (!std::binary_search(exposed_quads.begin(), exposed_quads.end(), face_key(q))) return -1;
@@ -140,9 +151,9 @@ SplitCounts split_outer(Context& ctx) {
             (M.points[q[0]] - M.points[q[2]]).norm() <= (M.points[q[1]] - M.points[q[3]]).norm();
         return d02 != (longer == 1) ? q[0] : q[1];
       };
-      for (double t : {0.0, 0.3, 0.6}) {
-        M.points[s] = mid + t * (mid - outer);
-        auto ps = pieces_around(ct, nodes.data(), s, exposed_quad);
+      for (double f : {0.0, 0.3, 0.6}) {
+        M.points[s] = mid + f * (mid - outer);
+        auto ps = pieces_around(ct, v, s, exposed_quad);
         double q = 1e300;
         for (const Piece& p : ps)
           q = std::min(q,
@@ -150,46 +161,57 @@ SplitCounts split_outer(Context& ctx) {
         if (q > best + 1e-12) best = q, best_pieces = ps, best_s = M.points[s];
       }
     }
-    const auto outer_quads = exposed_quads_of(ct, nodes.data());
     if (best <= 0 && outer_quads.size() == 1) {
       // A cell too twisted to split: the paper's other option, a pyramid standing on the
       // exposed quad (Sec. II-F), keeps the cell and shields the quad with four triangles.
       const auto& q = outer_quads[0];
       Vec3 qc = Vec3::Zero();
       double len = 0;
-      for (int k = 0; k < 4; ++k)
-        qc += M.points[q[k]] / 4, len += (M.points[q[k]] - M.points[q[(k + 1) % 4]]).norm() / 4;
+      for (int j = 0; j < 4; ++j)
+        qc += M.points[q[j]] / 4, len += (M.points[q[j]] - M.points[q[(j + 1) % 4]]).norm() / 4;
       const Vec3 normal =
           (M.points[q[2]] - M.points[q[0]]).cross(M.points[q[3]] - M.points[q[1]]).normalized();
       for (double h : {0.5, 1.0, 0.25, 2.0, 4.0}) {
         M.points[s] = qc + h * len * normal;
         const int pyr[5] = {q[0], q[1], q[2], q[3], s};
         if (b.valid(CellType::pyramid, pyr)) {
-          pieces.push_back({CellType::pyramid, std::vector<int>(pyr, pyr + 5)});
-          piece_info.push_back(info);
-          for (int k = 0; k < 4; ++k) new_envelope.push_back({q[k], q[(k + 1) % 4], s});
-          break;
+          o.pieces.push_back({CellType::pyramid, {q[0], q[1], q[2], q[3], s}});
+          for (int j = 0; j < 4; ++j) o.envelope.push_back({q[j], q[(j + 1) % 4], s});
+          o.capped = true;
+          return;
         }
-      }
-      if (!pieces.empty() && pieces.back().second.back() == s) {
-        ++capped;  // cell kept; its quad is covered by 4 triangles, not 2
-        continue;
       }
     }
     M.points[s] = best_s;
+    o.pieces = best_pieces;
+    // A tet on half an exposed quad: its base, the other way round, faces the fill.
     for (const Piece& p : best_pieces) {
-      pieces.push_back(
-          {p.type, std::vector<int>(p.nodes.begin(), p.nodes.begin() + cell_nodes(p.type))});
-      piece_info.push_back(info);
-      // A tet on half an exposed quad: its base, the other way round, faces the fill.
       if (p.type != CellType::tet) continue;
       for (const auto& q : outer_quads)
         if (std::count(q.begin(), q.end(), p.nodes[0]) &&
             std::count(q.begin(), q.end(), p.nodes[1]) &&
             std::count(q.begin(), q.end(), p.nodes[2]))
-          new_envelope.push_back({p.nodes[0], p.nodes[2], p.nodes[1]});
+          o.envelope.push_back({p.nodes[0], p.nodes[2], p.nodes[1]});
     }
-    removed[t][c] = 1;
+  });
+  std::vector<std::pair<CellType, std::vector<int>>> pieces;
+  std::vector<CellInfo> piece_info;
+  std::vector<std::array<int, 3>> new_envelope;
+  long capped = 0;
+  for (size_t k = 0; k < split.size(); ++k) {
+    const auto [t, c] = split[k];
+    CellInfo info = M.info[t][c];
+    info.kind = CellKind::outer_split;
+    for (const Piece& p : outcome[k].pieces) {
+      pieces.push_back(
+          {p.type, std::vector<int>(p.nodes.begin(), p.nodes.begin() + cell_nodes(p.type))});
+      piece_info.push_back(info);
+    }
+    new_envelope.insert(new_envelope.end(), outcome[k].envelope.begin(), outcome[k].envelope.end());
+    if (outcome[k].capped)
+      ++capped;  // cell kept; its quad is covered by 4 triangles, not 2
+    else
+      removed[t][c] = 1;
   }
   // Drop the split cells (order kept), then add their pieces.
   auto compact = [&](auto& cells, int t) {
