@@ -36,10 +36,10 @@ std::string face_name(const std::array<int, 4>& c) {
 
 // FNV-1a over 8-byte words of the first n elements of v, in blocks of fixed size hashed on
 // threads and then combined in order (the same value for any thread count).
-template <class T>
-void hash_into(std::uint64_t& h, const std::vector<T>& v, size_t n) {
+template <class V>
+void hash_into(std::uint64_t& h, const V& v, size_t n) {
   const auto* b = reinterpret_cast<const unsigned char*>(v.data());
-  const size_t bytes = n * sizeof(T);
+  const size_t bytes = n * sizeof(typename V::value_type);
   constexpr size_t block = size_t{1} << 20;
   std::vector<std::uint64_t> part(range_count(bytes, block), 0xcbf29ce484222325ull);
   parallel_ranges(bytes, block, [&](size_t k, size_t from, size_t to) {

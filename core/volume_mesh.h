@@ -5,7 +5,10 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "core/vec.h"
@@ -42,12 +45,37 @@ struct BoundaryTag {
   BoundaryKind kind = BoundaryKind::wall;
 };
 
+// An allocator that leaves elements made without a value uninitialised: a stage that resizes a
+// cell array and then writes every cell (on threads) touches its memory once, not after a zero
+// fill on one thread (family mesh 2's 5.3M wall prisms: 0.021 s of the layers stage's 0.07).
+template <class T>
+struct NoInit : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = NoInit<U>;
+  };
+  NoInit() = default;
+  template <class U>
+  NoInit(const NoInit<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... A>
+  void construct(U* p, A&&... a) {
+    ::new (static_cast<void*>(p)) U(std::forward<A>(a)...);
+  }
+};
+// The nodes of cells of N nodes each; resize leaves new cells unset (NoInit).
+template <int N>
+using CellArray = std::vector<std::array<int, N>, NoInit<std::array<int, N>>>;
+
 struct VolumeMesh {
   std::vector<Vec3> points;
-  std::vector<std::array<int, 4>> tets;
-  std::vector<std::array<int, 5>> pyramids;
-  std::vector<std::array<int, 6>> prisms;
-  std::vector<std::array<int, 8>> hexes;
+  CellArray<4> tets;
+  CellArray<5> pyramids;
+  CellArray<6> prisms;
+  CellArray<8> hexes;
   std::array<std::vector<CellInfo>, cell_type_count> info;  // per cell, same order as arrays
 
   std::vector<std::array<int, 3>> tris;
