@@ -113,21 +113,7 @@ void judge_cells(const VolumeMesh& m, const std::array<size_t, cell_type_count>&
         part.fail(cell_name(run.t, i) + " has a vertex index out of range");
         continue;
       }
-      CornerQuality q;
-      double volume;
-      if (run.t == CellType::tet) {
-        // A tet has one corner determinant (corners(tet)), and its volume is that over 6: the
-        // generic corner loop and divergence sum were most of this pass on TetGen's tets (family
-        // mesh 2: 1.37M tets 0.07 -> 0.05 s).
-        const Vec3& o = p[v[0]];
-        const Vec3 a = p[v[1]] - o, b = p[v[2]] - o, c = p[v[3]] - o;
-        const double det = a.dot(b.cross(c)), s = a.norm() * b.norm() * c.norm();
-        q = {det, s > 0 ? det / s : -1.0};
-        volume = det / 6;
-      } else {
-        q = corner_quality(p, run.t, v);
-        volume = cell_volume(p, run.t, v, ref);
-      }
+      const CornerQuality q = corner_quality(p, run.t, v);
       const double sj = q.min_scaled;
       part.min_sj = std::min(part.min_sj, sj);
       double& kind =
@@ -136,7 +122,7 @@ void judge_cells(const VolumeMesh& m, const std::array<size_t, cell_type_count>&
       if (!(q.min_det > 0))
         part.fail(cell_name(run.t, i) + " has a non-positive corner volume (scaled Jacobian " +
                   std::to_string(sj) + ")");
-      part.volume += volume;
+      part.volume += cell_volume(p, run.t, v, ref);
     }
   });
   for (const Part& part : parts) {

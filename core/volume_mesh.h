@@ -111,7 +111,8 @@ struct CornerQuality {
   double min_det, min_scaled;
 };
 CornerQuality corner_quality(const std::vector<Vec3>& p, CellType t, const int* nodes);
-// Divergence-theorem volume of one cell, quads split at their smallest vertex id.
+// Divergence-theorem volume of one cell, quads split at their smallest vertex id (a tet's: its
+// corner determinant / 6, the same value).
 double cell_volume(const std::vector<Vec3>& p, CellType t, const int* nodes, const Vec3& ref);
 // Signed contribution (p0-ref).((p1-ref)x(p2-ref))/6 of a face, quads split at the smallest id.
 double face_volume(const std::vector<Vec3>& p, const int* face, int n, const Vec3& ref);
