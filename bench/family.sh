@@ -20,11 +20,13 @@
 # finer inviscid fill). SCALE_FARFIELD=0 keeps the farfield edge length at 6.25 chords (D / 8)
 # for every member, so much of the inviscid fill is the same down the family.
 # The sizing shells' grading (tetgen_fill.grading, edge length per distance from the wall) is
-# scaled with the member too: refining every length by s refines h(d) = h_wall + g d into
-# s h_wall + (s g) d, so a member's fill is the one before refined throughout, as in the paper,
-# whose inviscid tets grow 2.4x and 2.2x from member to member (a fixed grading grows them about
-# 1.45x, as the envelope's area). GRADING=g sets mesh 0's (the pipeline's otherwise; 0: no
-# shells); SCALE_GRADING=0 keeps it for every member.
+# read off the paper's inviscid counts, as the wall was off its other counts. The paper's inviscid
+# tets grow 2.4x and 2.2x from member to member: more than refining every length by s can give
+# (s^-3 = 2x; scaling the grading as s, h(d) = s h_wall + (s g) d, gave us 1.78x and 1.85x,
+# -16% and -30% by mesh 2), so its fill refines faster than its wall, by a law it does not state.
+# Mesh i's grading is g s^k: g = 0.225 and k = 2 give the paper's inviscid counts within 6%
+# (369k, 841k, 2.08M against 368k, 882k, 1.97M). GRADING=g sets g (0: no shells);
+# SCALE_GRADING=k sets k (1: as every length; 0: g for every member).
 # usage: bench/family.sh [members="0 1 2"]
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -32,9 +34,8 @@ bin=$top/build/bin/prismesh
 members=${1:-"0 1 2"}
 fill=()
 [ -n "${FILL_SCALE:-}" ] && fill=(--set tetgen_fill.size_scale="$FILL_SCALE")
-grading=${GRADING:-$(sed -n '/- tetgen_fill:/,/- write:/s/^ *grading: *\([0-9.eE+-]*\).*/\1/p' \
-  "$top/pipelines/default.yaml")}
-[ -n "$grading" ] || { echo "bench/family.sh: no tetgen_fill.grading in the default pipeline" >&2; exit 1; }
+grading=${GRADING:-0.225}
+k=${SCALE_GRADING:-2}
 if ! command -v tetgen >/dev/null; then
   sudo=""
   [ "$(id -u)" -eq 0 ] || sudo=sudo
@@ -75,8 +76,7 @@ for i in $members; do
   n=$(python3 -c "print(round(45 * 2 ** ($i / 3)))")
   far=()
   [ "${SCALE_FARFIELD:-1}" = 1 ] && far=(--set farfield.L="$(python3 -c "print(6.25 * $s)")")
-  g=$grading
-  [ "${SCALE_GRADING:-1}" = 1 ] && g=$(python3 -c "print($grading * $s)")
+  g=$(python3 -c "print($grading * $s ** $k)")
   echo "$g" > "$work/hc$i.grading"
   "$bin" shape hemisphere_cylinder radius=0.5 length=10 \
     spacing="$(python3 -c "print(0.05 * $s)")" nose="$(python3 -c "print(0.024 * $s)")" \
@@ -134,6 +134,7 @@ for m in members:
     if int(m) in paper:  # the paper has no mesh 3
         print(f"{m + ' pap':6s}" + "".join(f"{v:15.2f}" if isinstance(v, float) else f"{v:15d}"
                                           for v in paper[int(m)]))
+        print(f"{m + ' /':6s}" + "".join(f"{o / p:15.3f}" for o, p in zip(ours, paper[int(m)])))
     print(f"       valid: prismesh check {r['check']['valid']}, meshcheck "
           + open(f"{work}/hc{m}.meshcheck").read().strip()
           + f"; sizing shells' grading {float(open(f'{work}/hc{m}.grading').read()):.4g}, "
