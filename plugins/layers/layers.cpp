@@ -1,10 +1,16 @@
 // prismesh — stage layers: the growth law; the fans across blended edges and the curves of
 // corner cavities (by the blend templates); points along every growth curve; N prisms on every
 // wall triangle (ALGORITHM.md Sec. 3-4, paper Fig. 4 lines 16-17).
+#include <unistd.h>
+
+#include <algorithm>
 #include <cstdio>
+#include <iomanip>
+#include <limits>
 #include <sstream>
 
 #include "core/errors.h"
+#include "core/geometry/intersect.h"
 #include "core/stage.h"
 #include "plugins/blend/fans.h"
 #include "plugins/layers/growth_params.h"
@@ -33,6 +39,8 @@ class Layers : public Stage {
     ResolvedGrowth g = resolve_growth(q_, ctx.chord);
     ctx.law = g.law;
     const GrowthLaw& law = ctx.law;
+    refuse_unresolved(law.h1, ctx.bbox_lo.cwiseAbs().cwiseMax(ctx.bbox_hi.cwiseAbs()).maxCoeff());
+    refuse_beyond_farfield(ctx, law);
     {
       char buf[256];
       std::snprintf(buf, sizeof buf, "h1 = %.6g, r = %.6g, N = %d, H = %.6g", law.h1, law.r, law.n,
@@ -49,6 +57,7 @@ class Layers : public Stage {
     auto cls = OpenMesh::getProperty<OpenMesh::VertexHandle, NodeClass>(m, prop::node_class);
     for (auto v : m.vertices())
       if (set[v].curves.size() >= 3) ctx.templates.of(cls[v])->cavity_curves(ctx, v);
+    refuse_oversize(m, C, law);
     place_points(ctx);
     face_prisms(ctx);
     Json& r = ctx.report["layers"];
@@ -73,6 +82,51 @@ class Layers : public Stage {
   }
 
  private:
+  // A first height below one ulp of the wall's coordinates rounds the first layer onto the wall:
+  // no collision repair can mend that (at 1e-300 it tried for minutes on 27M flat cells).
+  static void refuse_unresolved(double h1, double largest_coordinate) {
+    const double ulp = std::numeric_limits<double>::epsilon() * largest_coordinate;
+    if (h1 >= ulp) return;
+    std::ostringstream e;
+    e << "h1 = " << h1 << " is below double precision at the wall's coordinates (up to "
+      << largest_coordinate << ", resolved to " << ulp << "): raise h1";
+    throw InputError("layers", e.str());
+  }
+  // Layers taller than the farfield box's distance from the wall cannot fit (tetgen_fill names
+  // any envelope through the box too, after the normals have bent): said here, before N layers are
+  // built out to it, naming the growth law (N with r = 1.2 gives H = 6e36 at N = 500).
+  static void refuse_beyond_farfield(const Context& ctx, const GrowthLaw& law) {
+    if (ctx.farfield.points.empty()) return;
+    Box far = Box::empty();
+    for (const Vec3& p : ctx.farfield.points) far.extend(p);
+    const double room =
+        std::min((ctx.bbox_lo - far.lo).minCoeff(), (far.hi - ctx.bbox_hi).minCoeff());
+    if (law.total() < room) return;
+    std::ostringstream e;
+    e << "h1 = " << law.h1 << ", r = " << law.r << ", N = " << law.n
+      << " give a total height H = " << law.total() << ", beyond the farfield box " << room
+      << " from the wall: lower the layers' height (h1, r, N or H) or raise farfield.D";
+    throw InputError("layers", e.str());
+  }
+  // Mesh ids are 32-bit (UGRID's integers too), and the layer cells alone take at least 64 bytes
+  // each (measured 81 on the family's mesh 2): refused here, not by a wrapped id or the OOM killer.
+  static void refuse_oversize(const SurfaceMesh& m, const GrowthCurves& C, const GrowthLaw& law) {
+    const double points = m.n_vertices() + static_cast<double>(C.size()) * law.n;
+    const double prisms = static_cast<double>(m.n_faces()) * law.n;
+    const double memory = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * sysconf(_SC_PAGE_SIZE);
+    std::ostringstream e;
+    e << std::fixed << std::setprecision(0) << "N = " << law.n << " layers on " << m.n_faces()
+      << " wall triangles make " << prisms << " prisms and " << points << " points, ";
+    if (std::max(points, prisms) > std::numeric_limits<int>::max())
+      e << "more than a mesh's 32-bit ids number";
+    else if (memory > 0 && 64 * prisms > memory)
+      e << std::setprecision(1) << "at least " << 64 * prisms / 1e9
+        << " GB, more than this machine's " << memory / 1e9 << " GB";
+    else
+      return;
+    throw InputError("layers", e.str() + ": lower N or give a coarser wall");
+  }
+
   GrowthRequest q_;
   double fan_aspect_;
 };

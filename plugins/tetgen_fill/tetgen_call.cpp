@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <sstream>
 #include <vector>
 
 #include "core/errors.h"
@@ -122,6 +123,17 @@ TetgenOutput run_tetgen(const TetgenInput& in) {
     std::memcpy(out.neighbours.data(), tout.neighborlist, sizeof(int) * 4 * out.tets.size());
   }
   return out;
+}
+
+double merge_tolerance(double shortest, double diagonal) {
+  const double T = 1e-3 * shortest / diagonal;
+  if (T >= 1e-8) return 0;
+  if (T >= 1e-15) return T;
+  std::ostringstream e;
+  e << "the farfield box's diagonal, " << diagonal << ", is " << diagonal / shortest
+    << " times the envelope's shortest edge, " << shortest
+    << ": TetGen cannot tell points that close apart in double precision; lower farfield.D";
+  throw GeometryError(e.str());
 }
 
 void save_tetgen_input(const TetgenInput& in, const std::string& base) {

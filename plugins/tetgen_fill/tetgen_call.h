@@ -26,6 +26,12 @@ struct TetgenOutput {
 };
 
 TetgenOutput run_tetgen(const TetgenInput& in);
+// TetGen's -T tolerance for a boundary whose shortest edge is `shortest` inside a box of diagonal
+// `diagonal`: TetGen merges input points closer than T times the diagonal, which on a boundary it
+// must keep (-Y) turns into "the boundary intersects itself". Its default, 1e-8, unless that
+// comes within 1000 times of the shortest edge (a farfield very far from small features); 0 for
+// the default. A GeometryError when even 1e-15 would (double precision cannot tell them apart).
+double merge_tolerance(double shortest, double diagonal);
 // Writes `in` as TetGen's own files base.node, base.poly (with the holes) and base.mtr, all
 // numbers exact (%.17g), so `tetgen -<switches>z base.poly` meshes the same input.
 void save_tetgen_input(const TetgenInput& in, const std::string& base);

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <sstream>
 
@@ -227,12 +228,14 @@ class TetgenFill : public Stage {
     }
     std::vector<double> sum(in.points.size(), 0.0);
     std::vector<int> count(in.points.size(), 0);
+    double shortest = std::numeric_limits<double>::infinity();
     for (const auto& t : in.triangles)
       for (int k = 0; k < 3; ++k) {
         const int a = t[k], b = t[(k + 1) % 3];
         const double l = (in.points[a] - in.points[b]).norm();
         sum[a] += l, sum[b] += l;
         count[a]++, count[b]++;
+        shortest = std::min(shortest, l);
       }
     for (size_t v = 0; v < sum.size(); ++v) in.target.push_back(size_scale_ * sum[v] / count[v]);
     const size_t n_envelope = in.target.size();
@@ -262,6 +265,10 @@ class TetgenFill : public Stage {
     char sw[64];
     std::snprintf(sw, sizeof sw, "pYq%.4g/%.4gm", ratio_, angle_);
     in.switches = sw;
+    if (const double T = merge_tolerance(shortest, (far.hi - far.lo).norm()); T > 0) {
+      std::snprintf(sw, sizeof sw, "T%.3g", T);
+      in.switches += sw;
+    }
     return in;
   }
   // Layers taller than the box's distance from the wall reach through the farfield; TetGen would

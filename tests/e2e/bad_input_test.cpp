@@ -84,6 +84,17 @@ std::string make_case(const std::string& name, const std::string& dir, std::stri
       return "--set layers.h1=-1e-4";
     else if (name == "bad_value_type")
       return "--set farfield.D=far";
+    else if (name == "h1_below_precision")
+      return "--set layers.h1=1e-300";
+    else if (name == "layers_beyond_farfield")
+      return "--set layers.N=500";  // r = 1.2: H = 6e36
+    else if (name == "farfield_beyond_precision")
+      return "--set farfield.D=1e12";
+    else if (name == "layer_ids_overflow") {  // 2.5 billion prisms: refused before any is made
+      const Triangulation fine = make_shape("sphere", {{"radius", 1}, {"spacing", 0.01}});
+      write_stl_binary(input, fine.points, fine.tris);
+      return "--set layers.N=10000 --set layers.r=1.0001";
+    }
     return "PIPELINE=" + yaml;
   }
   return "";
@@ -131,7 +142,13 @@ INSTANTIATE_TEST_SUITE_P(
              "p.yaml:3: unknown stage 'blend_everything' (valid: blends, classify, collisions"},
         Case{"unknown_key", "p.yaml:4: unknown key 'ridge_angel' for stage 'classify'"},
         Case{"negative_h1", "--set layers.h1: layers.h1 must be positive, got -1e-4"},
-        Case{"bad_value_type", "--set farfield.D: farfield.D must be a number, got 'far'"}),
+        Case{"bad_value_type", "--set farfield.D: farfield.D must be a number, got 'far'"},
+        Case{"h1_below_precision", "layers: h1 = 1e-300 is below double precision"},
+        Case{"layers_beyond_farfield",
+             "r = 1.2, N = 500 give a total height H = 1.94802e+36, beyond the farfield box"},
+        Case{"farfield_beyond_precision",
+             "TetGen cannot tell points that close apart in double precision; lower farfield.D"},
+        Case{"layer_ids_overflow", "more than a mesh's 32-bit ids number: lower N"}),
     [](const auto& info) { return info.param.name; });
 
 // Files are written beside the final check and renamed together: an output that cannot be

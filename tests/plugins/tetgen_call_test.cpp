@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 #include <tetgen.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <vector>
 
 #include "core/errors.h"
 
@@ -58,6 +61,36 @@ TEST(TetgenCall, IntersectingInputIsACleanError) {
   add_box(good, Vec3(0, 0, 0), Vec3(1, 1, 1), 0.3);
   good.switches = "pYq1.3/15m";
   EXPECT_GE(run_tetgen(good).tets.size(), 6u);
+}
+
+// TetGen merges input points closer than -T times its box's diagonal: a unit box deep inside one
+// of 2e8 loses its corners at the default 1e-8 and fails; at merge_tolerance's it fills, every
+// corner of the small box kept. Past double precision it is a clean error naming farfield.D.
+TEST(TetgenCall, SmallFeaturesFarInsideAHugeBoxGetASmallerTolerance) {
+  EXPECT_EQ(merge_tolerance(0.05, 70), 0);  // the default capsule in its box: TetGen's own 1e-8
+  EXPECT_DOUBLE_EQ(merge_tolerance(1, 3.5e8), 1e-3 / 3.5e8);
+  try {
+    merge_tolerance(0.05, 1e13);
+    FAIL() << "a box 2e14 times the shortest edge was accepted";
+  } catch (const GeometryError& e) {
+    EXPECT_NE(std::string(e.what()).find("lower farfield.D"), std::string::npos) << e.what();
+  }
+  TetgenInput in;
+  add_box(in, Vec3::Constant(-1e8), Vec3::Constant(1e8), 1e7);
+  add_box(in, Vec3(0, 0, 0), Vec3(1, 1, 1), 0.5);
+  for (int k = 12; k < 24; ++k) std::swap(in.triangles[k][1], in.triangles[k][2]);
+  in.holes.push_back(Vec3::Constant(0.5));
+  in.switches = "pYq1.3/15m";
+  EXPECT_THROW(run_tetgen(in), GeometryError);
+  char T[32];
+  std::snprintf(T, sizeof T, "T%.3g", merge_tolerance(1, 2e8 * std::sqrt(3.0)));
+  in.switches += T;
+  const TetgenOutput out = run_tetgen(in);
+  std::vector<bool> used(8, false);
+  for (const auto& t : out.tets)
+    for (int v : t)
+      if (v >= 8 && v < 16) used[v - 8] = true;
+  EXPECT_EQ(std::count(used.begin(), used.end(), true), 8);
 }
 
 TEST(TetgenCall, SavedInputReadsBackExactly) {

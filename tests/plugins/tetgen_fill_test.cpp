@@ -252,6 +252,19 @@ TEST(TetgenFill, AnEnvelopeThroughTheFarfieldIsNamed) {
   EXPECT_NE(e.find("reaches the farfield box"), std::string::npos) << e;
 }
 
+// A farfield so far out that TetGen's default tolerance (1e-8 of its box) would merge the cube's
+// corners: the fill lowers TetGen's -T and meshes the whole box valid.
+TEST(TetgenFill, AFarfieldFarFromTheWallKeepsTheEnvelopesPoints) {
+  Context ctx = cube_in_box("{D: 5e7, L: 2e7}");
+  std::ostringstream log;
+  ctx.log = &log;
+  make("tetgen_fill", "{}")->run(ctx);
+  EXPECT_NE(ctx.report["fill"]["switches"].dump().find('T'), std::string::npos);
+  const CheckResult c = check_rest(ctx.mesh, std::move(ctx.checked));
+  ASSERT_TRUE(c.ok) << c.failures[0];
+  EXPECT_NEAR(c.cell_volume / std::pow(1e8 + 1, 3), 1, 1e-12);  // the box [-5e7, 5e7 + 1]^3
+}
+
 // Values that would have TetGen run out of memory or never end are refused up front.
 TEST(TetgenFill, FillsTooFineForTetgenAreRefused) {
   EXPECT_THROW(make("tetgen_fill", "{size_scale: 0.1}"), InputError);
