@@ -94,11 +94,15 @@ MendResult mend_layers(Context& ctx, const MendOptions& o, const std::function<F
     bool reduced = false;
     for (int v = 0; v < nodes; ++v) {
       if (smooth[v]) seeds.push_back(m.vertex_handle(v)), ++tries[v];
-      if (reduce[v] && (reduced = true, s[v] *= r.factor) < r.min_scale) {
-        char buf[64];
-        std::snprintf(buf, sizeof buf, " even at %g of the layer height", r.min_scale);
+      if (!reduce[v]) continue;
+      // Down to the smallest scale and no further: a node still at fault there is the error
+      // (by factor alone 0.7^11 = 0.0198 stepped past 0.02 and gave up on a gap it closes).
+      if (s[v] <= r.min_scale) {
+        char buf[96];
+        std::snprintf(buf, sizeof buf, " even at %g of the layer height (min_scale)", r.min_scale);
         throw GeometryError(where(ctx, f) + buf);
       }
+      s[v] = std::max(s[v] * r.factor, r.min_scale), reduced = true;
     }
     if (!seeds.empty())
       out.moves +=

@@ -131,6 +131,16 @@ TEST(Collisions, TubeWithAHoleNarrowerThanTwoLayerHeights) {
   EXPECT_GT(rep["collisions"]["nodes_reduced"].as<long>(), 0);
 }
 
+// Spheres 0.001 apart close their gap at exactly the smallest height scale, 0.02: reductions by
+// 0.7 a round stop there instead of stepping past it to 0.0198 and giving up.
+TEST(Collisions, ReducesDownToTheSmallestScaleNotPastIt) {
+  const std::string dir = testing::temp_dir("floor");
+  const std::string stl = shape(dir, "s", "two_spheres radius=0.5 gap=0.001 spacing=0.05");
+  YAML::Node rep = mesh(stl, dir + "/s.lb8.ugrid");
+  ASSERT_TRUE(rep.IsMap());
+  EXPECT_NEAR(rep["collisions"]["min_height_ratio"].as<double>(), 0.02, 1e-12);
+}
+
 // Spheres 1e-4 apart need less than the smallest height scale: a clear error naming the place,
 // and no mesh.
 TEST(Collisions, FailsNamingTheRegionWhenHeightRunsOut) {
