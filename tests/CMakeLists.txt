@@ -11,7 +11,7 @@ add_executable(unit_tests
   core/parallel_test.cpp core/face_index_test.cpp
   plugins/classify_test.cpp plugins/normals_test.cpp plugins/growth_params_test.cpp
   plugins/surface_checks_test.cpp plugins/tetgen_call_test.cpp plugins/tetgen_fill_test.cpp
-  plugins/sizing_shells_test.cpp
+  plugins/sizing_shells_test.cpp plugins/split_fill_test.cpp
   plugins/tetgen_job_test.cpp
   plugins/blend_templates_test.cpp plugins/collisions_fold_test.cpp)
 target_link_libraries(unit_tests PRIVATE prismesh_plugins prismesh_fixtures GTest::gtest_main)

@@ -27,8 +27,36 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace prismesh {
+
+namespace {
+
+// The faces of the box's lattice (point ids by grid index, i major), two triangles a square,
+// wound out of the box: on the face at the low end of axis x the outward normal is -x.
+std::vector<std::array<int, 3>> lattice_faces(const int n[3], const std::vector<int>& id) {
+  std::vector<std::array<int, 3>> f;
+  for (int x = 0; x < 3; ++x) {
+    const int u = (x + 1) % 3, w = (x + 2) % 3;  // u x w = +x
+    for (const int side : {0, n[x]})
+      for (int a = 0; a < n[u]; ++a)
+        for (int b = 0; b < n[w]; ++b) {
+          auto at = [&](int da, int db) {
+            int g[3];
+            g[x] = side, g[u] = a + da, g[w] = b + db;
+            return id[(g[0] * (n[1] + 1) + g[1]) * (n[2] + 1) + g[2]];
+          };
+          std::array<int, 3> t1 = {at(0, 0), at(1, 0), at(1, 1)},
+                             t2 = {at(0, 0), at(1, 1), at(0, 1)};
+          if (side == 0) std::swap(t1[1], t1[2]), std::swap(t2[1], t2[2]);
+          f.push_back(t1), f.push_back(t2);
+        }
+  }
+  return f;
+}
+
+}  // namespace
 
 ShellPoints sizing_shells(const Box& wall, double spacing, const Box& envelope, const Box& farfield,
                           double L, double grading) {
@@ -41,15 +69,19 @@ ShellPoints sizing_shells(const Box& wall, double spacing, const Box& envelope, 
     if (((envelope.lo - a).array() < h).any() || ((b - envelope.hi).array() < h).any()) continue;
     int n[3];
     for (int k = 0; k < 3; ++k) n[k] = std::max(1, static_cast<int>(std::lround((b - a)[k] / h)));
+    const bool first = S.points.empty();
+    std::vector<int> id(first ? (n[0] + 1) * (n[1] + 1) * (n[2] + 1) : 0, -1);
     for (int i = 0; i <= n[0]; ++i)
       for (int j = 0; j <= n[1]; ++j)
         for (int k = 0; k <= n[2]; ++k) {
           if (i != 0 && i != n[0] && j != 0 && j != n[1] && k != 0 && k != n[2]) continue;
+          if (first) id[(i * (n[1] + 1) + j) * (n[2] + 1) + k] = static_cast<int>(S.points.size());
           S.points.emplace_back(a.x() + (b.x() - a.x()) * i / n[0],
                                 a.y() + (b.y() - a.y()) * j / n[1],
                                 a.z() + (b.z() - a.z()) * k / n[2]);
           S.target.push_back(h);
         }
+    if (first) S.first = S.points.size(), S.first_faces = lattice_faces(n, id);
   }
   return S;
 }

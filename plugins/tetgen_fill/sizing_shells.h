@@ -2,6 +2,7 @@
 // a stated grading (edge length per distance from the wall), given to TetGen as free input
 // points with those spacings as their targets.
 #pragma once
+#include <array>
 #include <vector>
 
 #include "core/geometry/intersect.h"
@@ -12,6 +13,11 @@ namespace prismesh {
 struct ShellPoints {
   std::vector<Vec3> points;
   std::vector<double> target;  // the shell's spacing, TetGen's -m target there
+  // The first shell (the innermost kept) as a closed surface: its points are points[0, first)
+  // and `first_faces` triangulates its lattice, two right triangles a square, wound out of the
+  // box. The fill can cut the region there (split_fill.h).
+  size_t first = 0;
+  std::vector<std::array<int, 3>> first_faces;
 };
 
 // Boxes round the wall's bounding box at d = 4 spacing / grading, then four times farther each

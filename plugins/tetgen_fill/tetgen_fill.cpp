@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <limits>
 #include <memory>
+#include <numeric>
 #include <sstream>
 
 #include "core/errors.h"
@@ -19,6 +20,7 @@
 #include "core/parallel.h"
 #include "core/stage.h"
 #include "plugins/tetgen_fill/sizing_shells.h"
+#include "plugins/tetgen_fill/split_fill.h"
 #include "plugins/tetgen_fill/tetgen_job.h"
 
 namespace prismesh {
@@ -62,6 +64,9 @@ class TetgenFill : public Stage {
                         "from 4 envelope spacings / grading out (sizing_shells.h); 0: none, "
                         "TetGen's interpolation of the targets alone",
                         Range::between(0, 1));
+    split_ = p.flag("split", true,
+                    "fill the inviscid region as two parts at once, cut at the first sizing "
+                    "shell (split_fill.h); false: one TetGen call on the whole");
     save_input_ = p.text("save_input", "",
                          "also write TetGen's input as PATH.node/.poly/.mtr (to inspect a "
                          "failure, or to time TetGen alone: bench/family.sh)");
@@ -72,18 +77,32 @@ class TetgenFill : public Stage {
   // TetGen starts here when the envelope and the farfield are ready before the stages between
   // (collisions): those mostly leave the envelope as it is, and TetGen is most of the run.
   void ahead(Context& ctx) override {
-    ahead_input_ = input(ctx, nullptr);
-    job_ = std::make_unique<TetgenJob>(ahead_input_);
+    FillLayout layout;
+    ahead_parts_ = parts(input(ctx, nullptr, nullptr, &layout), layout);
+    for (const FillPart& P : ahead_parts_) jobs_.push_back(std::make_unique<TetgenJob>(P.in));
   }
 
   void run(Context& ctx) override {
     VolumeMesh& M = ctx.mesh;
     std::vector<int> global;
     std::vector<Vec3> shells;
-    TetgenInput in = input(ctx, &global, &shells);
-    const bool ahead = job_ != nullptr, reused = ahead && same(in, ahead_input_);
-    if (!reused) job_.reset(), job_ = std::make_unique<TetgenJob>(in);
-    ahead_input_ = TetgenInput{};
+    FillLayout layout;
+    const TetgenInput in = input(ctx, &global, &shells, &layout);
+    std::vector<FillPart> P = parts(in, layout);
+    // A part whose input is as it was started ahead keeps its worker; the others start again.
+    const bool ahead = !jobs_.empty();
+    size_t reused = 0;
+    if (jobs_.size() != P.size()) jobs_.clear();
+    jobs_.resize(P.size());
+    for (size_t k = 0; k < P.size(); ++k) {
+      if (jobs_[k] && same(P[k].in, ahead_parts_[k].in)) {
+        ++reused;
+        continue;
+      }
+      jobs_[k].reset();
+      jobs_[k] = std::make_unique<TetgenJob>(P[k].in);
+    }
+    ahead_parts_.clear();
     // The farfield box joins the mesh after its points, as `input` numbered it.
     const FarfieldBox& F = ctx.farfield;
     const int box = static_cast<int>(M.points.size());
@@ -97,9 +116,11 @@ class TetgenFill : public Stage {
     M.tags.push_back({tag, "farfield", BoundaryKind::farfield});
     ctx.out() << "      TetGen -" << in.switches << " on " << in.points.size() << " points, "
               << in.triangles.size() << " boundary triangles"
-              << (reused  ? " (started ahead)"
-                  : ahead ? " (restarted: the envelope changed after it started ahead)"
-                          : "")
+              << (P.size() > 1 ? ", in two parts cut at the first sizing shell" : "")
+              << (!ahead ? ""
+                  : reused == P.size()
+                      ? " (started ahead)"
+                      : " (restarted: the envelope changed after it started ahead)")
               << "\n";
     if (!save_input_.empty()) save_tetgen_input(in, save_input_);
     // The cells so far are final and TetGen runs in its worker on a core of its own: check them
@@ -117,79 +138,112 @@ class TetgenFill : public Stage {
       ctx.checked = check_first(M, std::move(open), opt);
     }
     const auto t1 = std::chrono::steady_clock::now();
-    TetgenOutput out = job_->finish();
-    const double tetgen_s = job_->tetgen_seconds(), worker_mb = job_->worker_peak_mb();
-    job_.reset();
+    std::vector<TetgenOutput> outs;
+    double tetgen_s = 0, worker_mb = 0;
+    Json parts_s = Json::array(), parts_tets = Json::array();
+    for (auto& job : jobs_) {
+      outs.push_back(job->finish());
+      parts_tets.push_back(Json(outs.back().tets.size()));
+      // The parts run at once: the longer is TetGen's time on the run's path, and their peaks
+      // add up.
+      tetgen_s = std::max(tetgen_s, job->tetgen_seconds()), worker_mb += job->worker_peak_mb();
+      parts_s.push_back(Json(job->tetgen_seconds()));
+      job.reset();
+    }
+    jobs_.clear();
     const double waited_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
     const double check_s = std::chrono::duration<double>(t1 - t0).count();
 
-    for (const auto& p : out.new_points) {
-      global.push_back(static_cast<int>(M.points.size()));
-      M.points.push_back(p);
-    }
-    // Tets in TetGen's order, in fixed chunks (threads), the smallest dihedral angle combined
-    // in order.
-    const size_t first = M.tets.size(), n = out.tets.size();
+    // Each part's points as mesh ids: its input points by the whole input's, its new points
+    // appended in order, part after part; its tets likewise, in TetGen's order.
+    size_t n = 0;
+    for (const TetgenOutput& o : outs) n += o.tets.size();
+    const size_t first = M.tets.size();
     M.tets.resize(first + n);
     M.info[static_cast<int>(CellType::tet)].resize(first + n, CellInfo{0, CellKind::inviscid, -1});
+    bool claims = true;
+    for (const TetgenOutput& o : outs) claims &= o.neighbours.size() == o.tets.size();
+    std::vector<std::array<int, 4>> neighbours(claims ? n : 0);
     constexpr size_t chunk = 1 << 15;
     struct Quality {
       double worst_cos = -1;  // of the smallest dihedral angle
       long below = 0;
     };
     const double bound_cos = std::cos(angle_ * M_PI / 180);
-    std::vector<Quality> parts(range_count(n, chunk));
-    const bool claims = out.neighbours.size() == n;
-    // The corners are read from TetGen's own points (its input's, then the new ones): the same
-    // values as the mesh's, but compact (the envelope's lie one per column in the mesh's). TetGen
-    // lists its tets in no spatial order, so each tet's corners are misses; fetched 16 tets ahead
-    // they overlap (mesh 2: 0.20 -> 0.05 s with the leaner dihedral above).
-    const int n_in = static_cast<int>(in.points.size());
-    auto corner = [&](int v) -> const Vec3& {
-      return v < n_in ? in.points[v] : out.new_points[v - n_in];
-    };
-    constexpr size_t lead = 16;
-    parallel_ranges(n, chunk, [&](size_t k, size_t b, size_t e) {
-      Quality q;
-      for (size_t i = b; i < e; ++i) {
-        if (i + lead < e)
-          for (int v : out.tets[i + lead]) __builtin_prefetch(&corner(v));
-        auto t = out.tets[i];
-        if (orient3d(corner(t[0]), corner(t[1]), corner(t[2]), corner(t[3])) < 0) {
-          std::swap(t[2], t[3]);
-          if (claims) std::swap(out.neighbours[i][2], out.neighbours[i][3]);  // by corner
+    std::vector<Quality> quality;
+    size_t offset = 0, new_points = 0;
+    for (size_t k = 0; k < P.size(); ++k) {
+      TetgenOutput& out = outs[k];
+      const std::vector<Vec3>& in_points = P[k].in.points;
+      const int n_in = static_cast<int>(in_points.size());
+      std::vector<int> id(n_in + out.new_points.size());
+      for (int l = 0; l < n_in; ++l) id[l] = global[P[k].whole[l]];
+      for (size_t l = 0; l < out.new_points.size(); ++l)
+        id[n_in + l] = static_cast<int>(M.points.size() + l);
+      M.points.insert(M.points.end(), out.new_points.begin(), out.new_points.end());
+      new_points += out.new_points.size();
+      // The corners are read from TetGen's own points (its input's, then the new ones): the same
+      // values as the mesh's, but compact (the envelope's lie one per column in the mesh's).
+      // TetGen lists its tets in no spatial order, so each tet's corners are misses; fetched 16
+      // tets ahead they overlap (mesh 2: 0.20 -> 0.05 s with the leaner dihedral above).
+      auto corner = [&](int v) -> const Vec3& {
+        return v < n_in ? in_points[v] : out.new_points[v - n_in];
+      };
+      constexpr size_t lead = 16;
+      const size_t m = out.tets.size(), at = first + offset;
+      std::vector<Quality> part(range_count(m, chunk));
+      parallel_ranges(m, chunk, [&](size_t c, size_t b, size_t e) {
+        Quality q;
+        for (size_t i = b; i < e; ++i) {
+          if (i + lead < e)
+            for (int v : out.tets[i + lead]) __builtin_prefetch(&corner(v));
+          auto t = out.tets[i];
+          std::array<int, 4> nb{};
+          if (claims)
+            for (int j = 0; j < 4; ++j)
+              nb[j] =
+                  out.neighbours[i][j] < 0 ? -1 : out.neighbours[i][j] + static_cast<int>(offset);
+          if (orient3d(corner(t[0]), corner(t[1]), corner(t[2]), corner(t[3])) < 0)
+            std::swap(t[2], t[3]), std::swap(nb[2], nb[3]);  // neighbours by corner
+          M.tets[at + i] = {id[t[0]], id[t[1]], id[t[2]], id[t[3]]};
+          if (claims) neighbours[offset + i] = nb;
+          const double cos_d =
+              smallest_dihedral_cos(corner(t[0]), corner(t[1]), corner(t[2]), corner(t[3]));
+          q.worst_cos = std::max(q.worst_cos, cos_d);
+          q.below += cos_d > bound_cos;
         }
-        M.tets[first + i] = {global[t[0]], global[t[1]], global[t[2]], global[t[3]]};
-        const double cos_d =
-            smallest_dihedral_cos(corner(t[0]), corner(t[1]), corner(t[2]), corner(t[3]));
-        q.worst_cos = std::max(q.worst_cos, cos_d);
-        q.below += cos_d > bound_cos;
-      }
-      parts[k] = q;
-    });
-    // TetGen's neighbours spare the final check a face index over its tets (verified there).
-    if (claims) ctx.checked.tet_neighbours = std::move(out.neighbours);
+        part[c] = q;
+      });
+      quality.insert(quality.end(), part.begin(), part.end());
+      offset += m;
+    }
+    // TetGen's neighbours spare the final check a face index over its tets (verified there; the
+    // cut's faces, on no part's list, are paired with the boundary's).
+    if (claims) ctx.checked.tet_neighbours = std::move(neighbours);
     double worst_cos = -1;
     long below = 0;
-    for (const Quality& q : parts) worst_cos = std::max(worst_cos, q.worst_cos), below += q.below;
+    for (const Quality& q : quality) worst_cos = std::max(worst_cos, q.worst_cos), below += q.below;
     const double worst = n ? std::acos(worst_cos) * 180 / M_PI : 180;
     Json& r = ctx.report["fill"];
     r["switches"] = in.switches;
-    r["started_ahead"] = Json(reused);
+    r["started_ahead"] = Json(ahead && reused == P.size());
     r["tetgen_s"] = Json(tetgen_s);  // TetGen's own call in its worker, without our conversions
+    r["tetgen_parts_s"] = parts_s;   // each part's, inner then outer
+    r["tetgen_parts_tets"] = parts_tets;
     r["check_beside_s"] = Json(check_s);    // the layer cells' check while TetGen ran
     r["waited_s"] = Json(waited_s);         // for TetGen, after that check
     r["worker_peak_mb"] = Json(worker_mb);  // the worker's own high-water mark
-    r["inviscid_tets"] = Json(static_cast<long>(out.tets.size()));
-    r["steiner_points"] = Json(static_cast<long>(out.new_points.size()));
+    r["inviscid_tets"] = Json(static_cast<long>(n));
+    r["steiner_points"] = Json(static_cast<long>(new_points));
     r["shell_points"] = Json(static_cast<long>(shells.size()));
+    if (P.size() > 1) r["cut_distance"] = Json(layout.cut_distance);
     r["min_dihedral_deg"] = Json(worst);
     r["tets_below_dihedral_bound"] = Json(below);
     char buf[160];
     std::snprintf(buf, sizeof buf,
-                  "%zu tets, %zu new points, min dihedral %.2f deg (%ld below %.4g)",
-                  out.tets.size(), out.new_points.size(), worst, below, angle_);
+                  "%zu tets, %zu new points, min dihedral %.2f deg (%ld below %.4g)", n, new_points,
+                  worst, below, angle_);
     ctx.out() << "      " << buf << "\n";
   }
 
@@ -206,8 +260,8 @@ class TetgenFill : public Stage {
   // (min 1.7-3.6) against 0.9% (min 5.2); a background sizing mesh (-m with .b.*) gave far more
   // tets for the same targets. A few sparse boxes of points, the sizing shells, do help (on by
   // default: sizing_shells.cpp).
-  TetgenInput input(const Context& ctx, std::vector<int>* global,
-                    std::vector<Vec3>* shells = nullptr) const {
+  TetgenInput input(const Context& ctx, std::vector<int>* global, std::vector<Vec3>* shells,
+                    FillLayout* layout) const {
     const VolumeMesh& M = ctx.mesh;
     const FarfieldBox& F = ctx.farfield;
     const int first = static_cast<int>(M.points.size());
@@ -249,14 +303,26 @@ class TetgenFill : public Stage {
       in.triangles.push_back(l);
     }
     in.target.resize(in.points.size(), F.target);
+    layout->envelope_points = n_envelope;
+    layout->envelope_triangles = ctx.envelope.size();
+    layout->cut.clear();
     if (grading_ > 0) {
       // Free points after the box's, numbered so in the mesh too (run appends them there).
       const double spacing = *std::max_element(in.target.begin(), in.target.begin() + n_envelope);
-      ShellPoints S =
-          sizing_shells({ctx.bbox_lo, ctx.bbox_hi}, spacing, envelope, far, F.target, grading_);
+      const Box wall{ctx.bbox_lo, ctx.bbox_hi};
+      ShellPoints S = sizing_shells(wall, spacing, envelope, far, F.target, grading_);
+      if (S.first) {
+        const Vec3& p = S.points[0];
+        layout->cut_distance = (wall.lo - p).cwiseMax(p - wall.hi).maxCoeff();
+      }
       if (global)
         for (size_t k = 0; k < S.points.size(); ++k)
           global->push_back(first + static_cast<int>(F.points.size() + k));
+      const int cut = static_cast<int>(in.points.size());
+      layout->cut_first = cut, layout->cut_end = cut + S.first;
+      for (const auto& f : S.first_faces)
+        layout->cut.push_back({cut + f[0], cut + f[1], cut + f[2]});
+      layout->inside = 0.5 * (ctx.bbox_lo + ctx.bbox_hi);
       in.points.insert(in.points.end(), S.points.begin(), S.points.end());
       in.target.insert(in.target.end(), S.target.begin(), S.target.end());
       if (shells) *shells = std::move(S.points);
@@ -282,15 +348,26 @@ class TetgenFill : public Stage {
                         to_string(far.lo) + " to " + to_string(far.hi) +
                         ": raise farfield.D or lower layers.H");
   }
+  // The fill's TetGen calls: two parts cut at the first sizing shell, or the whole as one.
+  std::vector<FillPart> parts(const TetgenInput& in, const FillLayout& layout) const {
+    if (split_ && !layout.cut.empty()) {
+      std::array<FillPart, 2> two = split_fill(in, layout);
+      return {std::move(two[0]), std::move(two[1])};
+    }
+    FillPart whole{in, std::vector<int>(in.points.size())};
+    std::iota(whole.whole.begin(), whole.whole.end(), 0);
+    return {std::move(whole)};
+  }
   static bool same(const TetgenInput& a, const TetgenInput& b) {
     return a.points == b.points && a.target == b.target && a.triangles == b.triangles &&
            a.holes == b.holes && a.switches == b.switches;
   }
 
   double ratio_, angle_, size_scale_, grading_;
+  bool split_;
   std::string save_input_;
-  std::unique_ptr<TetgenJob> job_;  // TetGen started ahead, on ahead_input_
-  TetgenInput ahead_input_;
+  std::vector<std::unique_ptr<TetgenJob>> jobs_;  // TetGen started ahead, on ahead_parts_
+  std::vector<FillPart> ahead_parts_;
 };
 
 }  // namespace

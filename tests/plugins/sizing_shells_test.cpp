@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 
 namespace prismesh {
@@ -66,6 +67,34 @@ TEST(SizingShells, NoneInTheLayersOrNearTheFarfield) {
   EXPECT_TRUE(sizing_shells(wall, 0.125, wall, near, 0.6, 0.25).points.empty());
   EXPECT_EQ(distances(sizing_shells(wall, 0.125, wall, near, 0.375, 0.25), wall),
             (std::set<long>{2000}));  // 1 >= 2 L: kept
+}
+
+// The first shell's faces close its box: every lattice edge in two faces, once each way (one
+// winding), wound out (their signed volume is the box's), on the first shell's points alone.
+TEST(SizingShells, TheFirstShellsFacesCloseItsBox) {
+  const Box wall{Vec3(0, 0, 0), Vec3(1, 0.5, 0.5)};
+  const Box far{wall.lo - Vec3::Constant(50), wall.hi + Vec3::Constant(50)};
+  const ShellPoints S = sizing_shells(wall, 0.125, wall, far, 6.25, 0.25);
+  ASSERT_GT(S.first, 0u);
+  ASSERT_LT(S.first, S.points.size());  // more shells after it
+  std::map<std::pair<int, int>, int> directed;
+  double volume = 0;
+  std::set<int> used;
+  for (const auto& f : S.first_faces) {
+    for (int k = 0; k < 3; ++k) {
+      ASSERT_LT(static_cast<size_t>(f[k]), S.first);
+      used.insert(f[k]);
+      ++directed[{f[k], f[(k + 1) % 3]}];
+    }
+    volume += S.points[f[0]].dot(S.points[f[1]].cross(S.points[f[2]])) / 6;
+  }
+  EXPECT_EQ(used.size(), S.first);
+  for (const auto& [e, n] : directed) {
+    EXPECT_EQ(n, 1);
+    EXPECT_EQ(directed.count({e.second, e.first}), 1u);
+  }
+  // The first shell is 2 out: the box [-2, 3] x [-2, 2.5]^2.
+  EXPECT_NEAR(volume, 5 * 4.5 * 4.5, 1e-9);
 }
 
 }  // namespace prismesh

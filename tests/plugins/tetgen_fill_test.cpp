@@ -232,6 +232,39 @@ TEST(TetgenFill, SizingShellsBecomeMeshPoints) {
   }
 }
 
+// With a sizing shell the fill is two TetGen calls at once, cut at the first shell, whose points
+// are corners of tets on both sides; the two fills meet face to face (one valid mesh of the box).
+// Without the split, one call: a valid mesh of the same box.
+TEST(TetgenFill, TwoPartsCutAtTheFirstShellMakeOneValidMesh) {
+  for (const char* split : {"true", "false"}) {
+    Context ctx = cube_in_box("{D: 20, L: 2}");
+    std::ostringstream log;
+    ctx.log = &log;
+    const size_t first_shell = 8 + ctx.farfield.points.size();
+    make("tetgen_fill", std::string("{grading: 0.9, split: ") + split + "}")->run(ctx);
+    const bool two = std::string(split) == "true";
+    EXPECT_EQ(ctx.report["fill"]["tetgen_parts_s"].size(), two ? 2u : 1u);
+    EXPECT_EQ(log.str().find("in two parts") != std::string::npos, two) << log.str();
+    // Tets inside and outside the shell's box (about 5.4 out) at one of its points.
+    const Vec3& p = ctx.mesh.points[first_shell];
+    const double d = ((ctx.bbox_lo - p).cwiseMax(p - ctx.bbox_hi)).maxCoeff();
+    int inside = 0, outside = 0;
+    for (size_t i = 6; i < ctx.mesh.tets.size(); ++i) {
+      const auto& t = ctx.mesh.tets[i];
+      if (std::find(t.begin(), t.end(), static_cast<int>(first_shell)) == t.end()) continue;
+      Vec3 c = Vec3::Zero();
+      for (int v : t) c += ctx.mesh.points[v] / 4;
+      (((ctx.bbox_lo - c).cwiseMax(c - ctx.bbox_hi)).maxCoeff() < d ? inside : outside)++;
+    }
+    EXPECT_GT(inside, 0);
+    EXPECT_GT(outside, 0);
+    const CheckResult c = check_rest(ctx.mesh, std::move(ctx.checked));
+    ASSERT_TRUE(c.ok) << c.failures[0];
+    EXPECT_NEAR(c.cell_volume, 41.0 * 41 * 41, 1e-6);  // the box [-20, 21]^3
+    EXPECT_EQ(c.exposed_faces, ctx.farfield.triangles.size()) << "the cut left no face open";
+  }
+}
+
 // The shipped default grades the fill with shells (0.2: the first about 4 x 1.2 / 0.2 = 24 out,
 // inside a box 40 out): a valid mesh with shell points, where grading 0 has none.
 TEST(TetgenFill, SizingShellsAreOnByDefault) {

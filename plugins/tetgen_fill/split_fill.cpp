@@ -1,0 +1,38 @@
+// prismesh — the inviscid region cut in two at the first sizing shell (split_fill.h).
+#include "plugins/tetgen_fill/split_fill.h"
+
+namespace prismesh {
+
+std::array<FillPart, 2> split_fill(const TetgenInput& whole, const FillLayout& L) {
+  std::array<FillPart, 2> parts;
+  auto take = [&](FillPart& P, size_t b, size_t e) {
+    for (size_t v = b; v < e; ++v) {
+      P.whole.push_back(static_cast<int>(v));
+      P.in.points.push_back(whole.points[v]);
+      P.in.target.push_back(whole.target[v]);
+    }
+  };
+  // Inner: the envelope and the cut, the body's holes.
+  FillPart& I = parts[0];
+  take(I, 0, L.envelope_points);
+  take(I, L.cut_first, L.cut_end);
+  I.in.triangles.assign(whole.triangles.begin(), whole.triangles.begin() + L.envelope_triangles);
+  const int shift = static_cast<int>(L.envelope_points) - static_cast<int>(L.cut_first);
+  for (const auto& t : L.cut) I.in.triangles.push_back({t[0] + shift, t[1] + shift, t[2] + shift});
+  I.in.holes = whole.holes;
+  // Outer: every point from the farfield's on (the other shells are free points there), the
+  // farfield and the cut, and everything inside the cut a hole.
+  FillPart& O = parts[1];
+  take(O, L.envelope_points, whole.points.size());
+  const int back = static_cast<int>(L.envelope_points);
+  for (size_t f = L.envelope_triangles; f < whole.triangles.size(); ++f) {
+    const auto& t = whole.triangles[f];
+    O.in.triangles.push_back({t[0] - back, t[1] - back, t[2] - back});
+  }
+  for (const auto& t : L.cut) O.in.triangles.push_back({t[0] - back, t[1] - back, t[2] - back});
+  O.in.holes = {L.inside};
+  I.in.switches = O.in.switches = whole.switches;
+  return parts;
+}
+
+}  // namespace prismesh
