@@ -164,7 +164,7 @@ class TetgenFill : public Stage {
     M.info[static_cast<int>(CellType::tet)].resize(first + n, CellInfo{0, CellKind::inviscid, -1});
     bool claims = true;
     for (const TetgenOutput& o : outs) claims &= o.neighbours.size() == o.tets.size();
-    std::vector<std::array<int, 4>> neighbours(claims ? n : 0);
+    std::vector<std::array<int, 4>> neighbours;  // the parts' claims, by tet of the whole
     constexpr size_t chunk = 1 << 15;
     struct Quality {
       double worst_cos = -1;  // of the smallest dihedral angle
@@ -199,15 +199,14 @@ class TetgenFill : public Stage {
           if (i + lead < e)
             for (int v : out.tets[i + lead]) __builtin_prefetch(&corner(v));
           auto t = out.tets[i];
-          std::array<int, 4> nb{};
-          if (claims)
-            for (int j = 0; j < 4; ++j)
-              nb[j] =
-                  out.neighbours[i][j] < 0 ? -1 : out.neighbours[i][j] + static_cast<int>(offset);
-          if (orient3d(corner(t[0]), corner(t[1]), corner(t[2]), corner(t[3])) < 0)
-            std::swap(t[2], t[3]), std::swap(nb[2], nb[3]);  // neighbours by corner
+          const bool flip = orient3d(corner(t[0]), corner(t[1]), corner(t[2]), corner(t[3])) < 0;
+          if (flip) std::swap(t[2], t[3]);
+          if (claims) {
+            auto& nb = out.neighbours[i];
+            for (int& j : nb) j = j < 0 ? -1 : j + static_cast<int>(offset);
+            if (flip) std::swap(nb[2], nb[3]);  // neighbours by corner
+          }
           M.tets[at + i] = {id[t[0]], id[t[1]], id[t[2]], id[t[3]]};
-          if (claims) neighbours[offset + i] = nb;
           const double cos_d =
               smallest_dihedral_cos(corner(t[0]), corner(t[1]), corner(t[2]), corner(t[3]));
           q.worst_cos = std::max(q.worst_cos, cos_d);
@@ -216,6 +215,10 @@ class TetgenFill : public Stage {
         part[c] = q;
       });
       quality.insert(quality.end(), part.begin(), part.end());
+      if (claims && neighbours.empty())
+        neighbours = std::move(out.neighbours);
+      else if (claims)
+        neighbours.insert(neighbours.end(), out.neighbours.begin(), out.neighbours.end());
       offset += m;
     }
     // TetGen's neighbours spare the final check a face index over its tets (verified there; the
