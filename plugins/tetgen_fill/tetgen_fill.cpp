@@ -2,10 +2,11 @@
 // filled by TetGen with boundary preservation (-Y: no Steiner points on the envelope, so the
 // fill conforms to the layers), a quality bound and per-vertex target lengths (-m), TetGen
 // interpolating them for grading (paper Sec. II-F, ALGORITHM.md Sec. 7) between the envelope,
-// the sizing shells (sizing_shells.h) and the farfield. TetGen works in a
-// worker process (tetgen_job.h), started ahead of the stages that only seldom change the
-// envelope (collisions) and restarted if they did change it: TetGen is most of the run and
-// single-threaded, so the layer work goes on beside it.
+// the sizing shells (sizing_shells.h) and the farfield. The region is cut in two at the first
+// shell and the parts filled at once (split_fill.h), each by TetGen in a worker process
+// (tetgen_job.h), started ahead of the stages that only seldom change the envelope (collisions)
+// and restarted if they did change its input: TetGen is most of the run and single-threaded, so
+// its parts and the layer work go on side by side.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -123,9 +124,9 @@ class TetgenFill : public Stage {
                       : " (restarted: the envelope changed after it started ahead)")
               << "\n";
     if (!save_input_.empty()) save_tetgen_input(in, save_input_);
-    // The cells so far are final and TetGen runs in its worker on a core of its own: check them
-    // on the others meanwhile (write finishes the check). TetGen attaches only at its input
-    // points.
+    // The cells so far are final and TetGen runs in its workers, each on a core of its own:
+    // check them on what is left meanwhile (write finishes the check). TetGen attaches only at its
+    // input points.
     const auto t0 = std::chrono::steady_clock::now();
     {
       std::vector<char> open(M.points.size(), 0);
