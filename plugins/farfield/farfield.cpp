@@ -4,8 +4,10 @@
 // merges it), so it may run before the layers change: the fill can then start TetGen ahead.
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "core/errors.h"
+#include "core/geometry/box_lattice.h"
 #include "core/stage.h"
 
 namespace prismesh {
@@ -54,33 +56,9 @@ class Farfield : public Stage {
       }
       return v;
     };
-    const Vec3 centre = 0.5 * (lo + hi);
-    for (int axis = 0; axis < 3; ++axis) {
-      const int u = (axis + 1) % 3, w = (axis + 2) % 3;
-      for (int side = 0; side < 2; ++side) {
-        for (int a = 0; a < n[u]; ++a)
-          for (int b = 0; b < n[w]; ++b) {
-            int q[4];
-            const int corner[4][2] = {{a, b}, {a + 1, b}, {a + 1, b + 1}, {a, b + 1}};
-            for (int c = 0; c < 4; ++c) {
-              int ijk[3];
-              ijk[axis] = side * n[axis];
-              ijk[u] = corner[c][0];
-              ijk[w] = corner[c][1];
-              q[c] = vertex(ijk[0], ijk[1], ijk[2]);
-            }
-            std::array<int, 3> t1 = {q[0], q[1], q[2]}, t2 = {q[0], q[2], q[3]};
-            // Wind into the domain (toward the box centre).
-            const Vec3 nrm = triangle_normal(F.points[q[0]], F.points[q[1]], F.points[q[2]]);
-            if (nrm.dot(centre - F.points[q[0]]) < 0) {
-              std::swap(t1[1], t1[2]);
-              std::swap(t2[1], t2[2]);
-            }
-            F.triangles.push_back(t1);
-            F.triangles.push_back(t2);
-          }
-      }
-    }
+    // Wound into the domain, toward the box's centre.
+    F.triangles = box_lattice_triangles(n, vertex);
+    for (auto& t : F.triangles) std::swap(t[1], t[2]);
     F.target = L;
     Json& r = ctx.report["farfield"];
     r["D"] = Json(d_);

@@ -27,36 +27,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <utility>
+
+#include "core/geometry/box_lattice.h"
 
 namespace prismesh {
-
-namespace {
-
-// The faces of the box's lattice (point ids by grid index, i major), two triangles a square,
-// wound out of the box: on the face at the low end of axis x the outward normal is -x.
-std::vector<std::array<int, 3>> lattice_faces(const int n[3], const std::vector<int>& id) {
-  std::vector<std::array<int, 3>> f;
-  for (int x = 0; x < 3; ++x) {
-    const int u = (x + 1) % 3, w = (x + 2) % 3;  // u x w = +x
-    for (const int side : {0, n[x]})
-      for (int a = 0; a < n[u]; ++a)
-        for (int b = 0; b < n[w]; ++b) {
-          auto at = [&](int da, int db) {
-            int g[3];
-            g[x] = side, g[u] = a + da, g[w] = b + db;
-            return id[(g[0] * (n[1] + 1) + g[1]) * (n[2] + 1) + g[2]];
-          };
-          std::array<int, 3> t1 = {at(0, 0), at(1, 0), at(1, 1)},
-                             t2 = {at(0, 0), at(1, 1), at(0, 1)};
-          if (side == 0) std::swap(t1[1], t1[2]), std::swap(t2[1], t2[2]);
-          f.push_back(t1), f.push_back(t2);
-        }
-  }
-  return f;
-}
-
-}  // namespace
 
 ShellPoints sizing_shells(const Box& wall, double spacing, const Box& envelope, const Box& farfield,
                           double L, double grading) {
@@ -81,7 +55,10 @@ ShellPoints sizing_shells(const Box& wall, double spacing, const Box& envelope, 
                                 a.z() + (b.z() - a.z()) * k / n[2]);
           S.target.push_back(h);
         }
-    if (first) S.first = S.points.size(), S.first_faces = lattice_faces(n, id);
+    if (first)
+      S.first = S.points.size(), S.first_faces = box_lattice_triangles(n, [&](int i, int j, int k) {
+                                   return id[(i * (n[1] + 1) + j) * (n[2] + 1) + k];
+                                 });
   }
   return S;
 }

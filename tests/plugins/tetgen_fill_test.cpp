@@ -199,19 +199,37 @@ TEST(TetgenFill, RejectedEnvelopeIsACleanErrorWhileTheCheckRuns) {
   EXPECT_NE(e.find("TetGen failed"), std::string::npos) << "filled round crossing cubes: " << e;
 }
 
+namespace {
+
+// The cube in a box 20 out (L = 2) filled by the stage with `yaml`, its log in `log`; the first
+// shell point's mesh id (after the cube's and the box's points) in `first_shell`.
+Context filled_box(const std::string& yaml, std::ostringstream& log, size_t& first_shell) {
+  Context ctx = cube_in_box("{D: 20, L: 2}");
+  ctx.log = &log;
+  first_shell = 8 + ctx.farfield.points.size();
+  make("tetgen_fill", yaml)->run(ctx);
+  return ctx;
+}
+
+// The final check of a filled box: valid, and the box [-20, 21]^3 whole.
+CheckResult check_box(Context& ctx) {
+  CheckResult c = check_rest(ctx.mesh, std::move(ctx.checked));
+  EXPECT_TRUE(c.ok) << c.failures[0];
+  EXPECT_NEAR(c.cell_volume, 41.0 * 41 * 41, 1e-6);
+  return c;
+}
+
+}  // namespace
+
 // The sizing shells are mesh points TetGen fills round, numbered after the farfield box's; without
 // them (grading 0) it fills the same region from the envelope and the box alone. Both are
 // whole, valid meshes of the box.
 TEST(TetgenFill, SizingShellsBecomeMeshPoints) {
   for (const char* grading : {"0.9", "0"}) {
-    Context ctx = cube_in_box("{D: 20, L: 2}");
     std::ostringstream log;
-    ctx.log = &log;
-    const size_t first_shell = 8 + ctx.farfield.points.size();
-    make("tetgen_fill", std::string("{grading: ") + grading + "}")->run(ctx);
-    const CheckResult c = check_rest(ctx.mesh, std::move(ctx.checked));
-    ASSERT_TRUE(c.ok) << c.failures[0];
-    EXPECT_NEAR(c.cell_volume, 41.0 * 41 * 41, 1e-6);  // the box [-20, 21]^3
+    size_t first_shell = 0;
+    Context ctx = filled_box(std::string("{grading: ") + grading + "}", log, first_shell);
+    ASSERT_TRUE(check_box(ctx).ok);
     const long shells = static_cast<long>(ctx.report["fill"]["shell_points"].number());
     if (std::string(grading) == "0") {
       EXPECT_EQ(shells, 0);
@@ -237,11 +255,9 @@ TEST(TetgenFill, SizingShellsBecomeMeshPoints) {
 // Without the split, one call: a valid mesh of the same box.
 TEST(TetgenFill, TwoPartsCutAtTheFirstShellMakeOneValidMesh) {
   for (const char* split : {"true", "false"}) {
-    Context ctx = cube_in_box("{D: 20, L: 2}");
     std::ostringstream log;
-    ctx.log = &log;
-    const size_t first_shell = 8 + ctx.farfield.points.size();
-    make("tetgen_fill", std::string("{grading: 0.9, split: ") + split + "}")->run(ctx);
+    size_t first_shell = 0;
+    Context ctx = filled_box(std::string("{grading: 0.9, split: ") + split + "}", log, first_shell);
     const bool two = std::string(split) == "true";
     EXPECT_EQ(ctx.report["fill"]["tetgen_parts_s"].size(), two ? 2u : 1u);
     EXPECT_EQ(log.str().find("in two parts") != std::string::npos, two) << log.str();
@@ -258,9 +274,8 @@ TEST(TetgenFill, TwoPartsCutAtTheFirstShellMakeOneValidMesh) {
     }
     EXPECT_GT(inside, 0);
     EXPECT_GT(outside, 0);
-    const CheckResult c = check_rest(ctx.mesh, std::move(ctx.checked));
-    ASSERT_TRUE(c.ok) << c.failures[0];
-    EXPECT_NEAR(c.cell_volume, 41.0 * 41 * 41, 1e-6);  // the box [-20, 21]^3
+    const CheckResult c = check_box(ctx);
+    ASSERT_TRUE(c.ok);
     EXPECT_EQ(c.exposed_faces, ctx.farfield.triangles.size()) << "the cut left no face open";
   }
 }
