@@ -1,4 +1,5 @@
 // prismesh — command line: run a pipeline, check a mesh, list stages, generate test shapes.
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -9,6 +10,8 @@
 #include "apps/huge_pages.h"
 #include "core/blend_template.h"
 #include "core/errors.h"
+#include "core/io/input_file.h"
+#include "core/io/interrupt.h"
 #include "core/io/mesh_file.h"
 #include "core/io/slice_svg.h"
 #include "core/io/surface_file.h"
@@ -45,11 +48,11 @@ int cmd_run(int argc, char** argv) {
   for (int i = 2; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--input")
-      ov.push_back({"read_surface", "input", need_value(i, argc, argv)});
+      ov.push_back({"read_surface", "input", need_value(i, argc, argv), a});
     else if (a == "--output")
-      ov.push_back({"write", "output", need_value(i, argc, argv)});
+      ov.push_back({"write", "output", need_value(i, argc, argv), a});
     else if (a == "--report")
-      ov.push_back({"report", "json", need_value(i, argc, argv)});
+      ov.push_back({"report", "json", need_value(i, argc, argv), a});
     else if (a == "--set")
       ov.push_back(parse_override(need_value(i, argc, argv)));
     else if (a.rfind("--", 0) == 0)
@@ -123,6 +126,19 @@ int cmd_list() {
   return 0;
 }
 
+// "U0,U1,V0,V1": four finite numbers, nothing else, an ascending range each.
+bool parse_window(const std::string& s, double w[4]) {
+  size_t from = 0;
+  for (int k = 0; k < 4; ++k) {
+    const size_t comma = k < 3 ? s.find(',', from) : s.size();
+    if (comma == std::string::npos || !parse_real(s.substr(from, comma - from), w[k]) ||
+        !std::isfinite(w[k]))
+      return false;
+    from = comma + 1;
+  }
+  return w[1] > w[0] && w[3] > w[2];
+}
+
 int cmd_slice(int argc, char** argv) {
   std::string mesh, out;
   SliceOptions o;
@@ -136,16 +152,14 @@ int cmd_slice(int argc, char** argv) {
       if (p.size() < 3 || p[1] != '=' || p[0] < 'x' || p[0] > 'z')
         throw InputError("--plane " + p, "expected x=VALUE, y=VALUE or z=VALUE");
       o.axis = p[0] - 'x';
-      char* end = nullptr;
-      o.value = std::strtod(p.c_str() + 2, &end);
-      if (*end) throw InputError("--plane " + p, "value must be a number");
+      if (!parse_real(p.substr(2), o.value) || !std::isfinite(o.value))
+        throw InputError("--plane " + p, "value must be a finite number");
       plane = true;
     } else if (a == "--window") {
       const std::string wv = need_value(i, argc, argv);
-      if (std::sscanf(wv.c_str(), "%lf,%lf,%lf,%lf", &o.window[0], &o.window[1], &o.window[2],
-                      &o.window[3]) != 4 ||
-          !(o.window[1] > o.window[0]) || !(o.window[3] > o.window[2]))
-        throw InputError("--window " + wv, "expected U0,U1,V0,V1 with U0 < U1 and V0 < V1");
+      if (!parse_window(wv, o.window))
+        throw InputError("--window " + wv,
+                         "expected four finite numbers U0,U1,V0,V1 with U0 < U1 and V0 < V1");
       o.has_window = true;
     } else if (a.rfind("--", 0) == 0) {
       throw InputError(a, "unknown option for slice");
@@ -157,6 +171,8 @@ int cmd_slice(int argc, char** argv) {
   }
   if (mesh.empty() || out.empty() || !plane)
     throw InputError("slice", "needs MESH, --plane and --output FILE.svg");
+  if (out.size() <= 4 || out.compare(out.size() - 4, 4, ".svg") != 0)
+    throw InputError(out, "slice output must be .svg (it writes SVG)");
   const long n = write_slice_svg(read_mesh(mesh), o, out);
   std::fprintf(stderr, "%s: %ld cells cut\n", out.c_str(), n);
   return 0;
@@ -174,18 +190,15 @@ int cmd_shape(int argc, char** argv) {
     }
     auto eq = a.find('=');
     if (eq == std::string::npos) throw InputError(a, "expected key=value");
-    char* end = nullptr;
-    std::string v = a.substr(eq + 1);
-    double d = std::strtod(v.c_str(), &end);
-    if (v.empty() || *end) throw InputError(a, "value must be a number");
-    params[a.substr(0, eq)] = d;
+    double d = 0;
+    if (!parse_real(a.substr(eq + 1), d)) throw InputError(a, "value must be a number");
+    if (!params.emplace(a.substr(0, eq), d).second) throw InputError(a, "key given twice");
   }
   if (out.empty()) throw InputError("shape", "needs --output FILE.stl");
-  Triangulation t = make_shape(name, params);
-  if (out.size() > 4 && out.compare(out.size() - 4, 4, ".stl") == 0)
-    write_stl_binary(out, t.points, t.tris);
-  else
+  if (out.size() <= 4 || out.compare(out.size() - 4, 4, ".stl") != 0)
     throw InputError(out, "shape output must be .stl");
+  Triangulation t = make_shape(name, params);
+  write_stl_binary(out, t.points, t.tris);
   std::fprintf(stderr, "%s: %zu triangles, %zu vertices\n", out.c_str(), t.tris.size(),
                t.points.size());
   return 0;
@@ -197,6 +210,7 @@ int cmd_shape(int argc, char** argv) {
 int main(int argc, char** argv) {
   exec_with_huge_page_malloc(argv);
   using namespace prismesh;
+  install_interrupt_cleanup();
   if (argc < 2) {
     std::fputs(kUsage, stderr);
     return 2;
@@ -219,10 +233,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "prismesh: error: unknown command '%s'\n%s", cmd.c_str(), kUsage);
     return 2;
   } catch (const Error& e) {
-    std::string msg = e.what();
+    std::string msg = e.what();  // one line: the shape help's lines joined, control bytes shown
     for (auto& c : msg)
       if (c == '\n') c = ' ';
-    std::fprintf(stderr, "prismesh: error: %s\n", msg.c_str());
+    std::fprintf(stderr, "prismesh: error: %s\n", escape_controls(msg).c_str());
     return 1;
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "prismesh: error: out of memory\n");

@@ -12,6 +12,7 @@
 
 #include "core/blend_template.h"
 #include "core/growth.h"
+#include "core/io/atomic_file.h"
 #include "core/json.h"
 #include "core/mesh_check.h"
 #include "core/surface_mesh.h"
@@ -51,6 +52,10 @@ struct Context {
   CheckPart checked;
   // write: the verdict on the mesh written (the report takes the cell quality from it)
   std::optional<CheckResult> check;
+
+  // write, report: the run's files, written as temporaries; Pipeline::run renames them into
+  // place together once every stage is done, so a run that fails changes no file.
+  StagedFiles outputs;
 
   Json report = Json::object();
   std::ostream* log = &std::cerr;

@@ -404,15 +404,14 @@ void judge_wall(const VolumeMesh& m, const std::vector<std::array<Vec3, 3>>& sur
     return k;
   };
   std::vector<TriKey> wall, input;
-  for (size_t i = 0; i < m.tris.size(); ++i) {
-    const BoundaryTag* t = m.tag(m.tri_tags[i]);
-    if (t && t->kind == BoundaryKind::wall)
+  // Looked up by binary search: a file may list any number of tags.
+  const std::vector<int> walls = wall_tags(m);
+  auto is_wall = [&](int tag) { return std::binary_search(walls.begin(), walls.end(), tag); };
+  for (size_t i = 0; i < m.tris.size(); ++i)
+    if (is_wall(m.tri_tags[i]))
       wall.push_back(key(p[m.tris[i][0]], p[m.tris[i][1]], p[m.tris[i][2]]));
-  }
-  for (size_t i = 0; i < m.quads.size(); ++i) {
-    const BoundaryTag* t = m.tag(m.quad_tags[i]);
-    if (t && t->kind == BoundaryKind::wall) r.fail("wall has a quad face; the input has none");
-  }
+  for (size_t i = 0; i < m.quads.size(); ++i)
+    if (is_wall(m.quad_tags[i])) r.fail("wall has a quad face; the input has none");
   for (const auto& t : surface) input.push_back(key(t[0], t[1], t[2]));
   std::sort(wall.begin(), wall.end());
   std::sort(input.begin(), input.end());

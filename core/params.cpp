@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "core/io/input_file.h"
 
 namespace prismesh {
 
@@ -27,7 +28,8 @@ std::string Range::describe() const {
   return s.str();
 }
 
-Params::Params(YAML::Node node, std::string stage, std::string file, std::set<std::string> from_cli)
+Params::Params(YAML::Node node, std::string stage, std::string file,
+               std::map<std::string, std::string> from_cli)
     : node_(std::move(node)),
       stage_(std::move(stage)),
       file_(std::move(file)),
@@ -38,7 +40,7 @@ Params::Params(YAML::Node node, std::string stage, std::string file, std::set<st
 }
 
 std::string Params::where(const std::string& key) const {
-  if (from_cli_.count(key)) return "--set " + stage_ + "." + key;
+  if (auto it = from_cli_.find(key); it != from_cli_.end()) return it->second;
   if (node_ && node_.IsMap() && node_[key]) {
     return file_ + ":" + std::to_string(node_[key].Mark().line + 1);
   }
@@ -62,9 +64,8 @@ YAML::Node Params::value(const std::string& key, const std::string& doc, const s
 static double to_number(const Params& p, const std::string& key, const YAML::Node& v) {
   if (!v.IsScalar()) p.fail(key, "must be a number");
   const std::string s = v.Scalar();
-  char* end = nullptr;
-  double d = std::strtod(s.c_str(), &end);
-  if (s.empty() || end != s.c_str() + s.size()) p.fail(key, "must be a number, got '" + s + "'");
+  double d = 0;
+  if (!parse_real(s, d)) p.fail(key, "must be a number, got " + quote_token(s));
   return d;
 }
 
@@ -172,8 +173,10 @@ void Params::done() const {
     if (known) continue;
     std::string list;
     for (const auto& d : docs_) list += (list.empty() ? "" : ", ") + d.key;
-    std::string where = from_cli_.count(k) ? "--set " + stage_ + "." + k
-                                           : file_ + ":" + std::to_string(kv.first.Mark().line + 1);
+    auto cli = from_cli_.find(k);
+    std::string where = cli != from_cli_.end()
+                            ? cli->second
+                            : file_ + ":" + std::to_string(kv.first.Mark().line + 1);
     throw InputError(where, "unknown key '" + k + "' for stage '" + stage_ +
                                 "' (valid: " + (list.empty() ? "none" : list) + ")");
   }

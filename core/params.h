@@ -4,8 +4,8 @@
 #pragma once
 #include <yaml-cpp/yaml.h>
 
+#include <map>
 #include <optional>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -30,7 +30,10 @@ struct Range {
 
 class Params {
  public:
-  Params(YAML::Node node, std::string stage, std::string file, std::set<std::string> from_cli = {});
+  // `from_cli`: the keys given on the command line, each with the option that gave it
+  // ("--set layers.N", "--output"), which errors name instead of a file line.
+  Params(YAML::Node node, std::string stage, std::string file,
+         std::map<std::string, std::string> from_cli = {});
 
   double number(const std::string& key, double def, const std::string& doc, Range r = {});
   // A number, or nullopt when absent or "auto" (the stage derives it from the geometry).
@@ -55,7 +58,7 @@ class Params {
   void done() const;
   const std::vector<ParamDoc>& docs() const { return docs_; }
   const std::string& stage() const { return stage_; }
-  // "file:line" of a key's value (or "--set stage.key").
+  // "file:line" of a key's value (or the option that gave it).
   std::string where(const std::string& key) const;
   [[noreturn]] void fail(const std::string& key, const std::string& what) const;
 
@@ -63,7 +66,7 @@ class Params {
   YAML::Node value(const std::string& key, const std::string& doc, const std::string& def);
   YAML::Node node_;
   std::string stage_, file_;
-  std::set<std::string> from_cli_;
+  std::map<std::string, std::string> from_cli_;
   std::vector<ParamDoc> docs_;
 };
 

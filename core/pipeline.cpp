@@ -3,12 +3,13 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
+#include <map>
 
 #include "core/errors.h"
+#include "core/io/input_file.h"
 
 namespace prismesh {
 
@@ -19,22 +20,65 @@ Override parse_override(const std::string& s) {
   return {s.substr(0, dot), s.substr(dot + 1, eq - dot - 1), s.substr(eq + 1)};
 }
 
-Pipeline Pipeline::load(const std::string& path, const std::vector<Override>& overrides) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "cannot open pipeline file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse(ss.str(), path, overrides);
+namespace {
+
+// A pipeline is a few hundred bytes; a pipe giving more is not one.
+constexpr size_t pipeline_cap = size_t{16} << 20;
+// YAML nodes visited in one pipeline, aliases expanded (a "billion laughs" file expands past it).
+constexpr long node_budget = 100000;
+
+std::string at(const std::string& file, const YAML::Node& n) {
+  return file + ":" + std::to_string(n.Mark().line + 1);
 }
 
-Pipeline Pipeline::parse(const std::string& text, const std::string& file,
-                         const std::vector<Override>& overrides) {
+// yaml-cpp keeps both entries of a repeated key, and a lookup finds only the first: the second
+// would be silently ignored, so it is refused wherever it is.
+void refuse_duplicate_keys(const YAML::Node& n, const std::string& file, long& budget) {
+  if (--budget < 0)
+    throw InputError(file, "more than " + std::to_string(node_budget) +
+                               " YAML nodes (aliases expanded): not a pipeline");
+  if (n.IsMap()) {
+    std::map<std::string, int> seen;
+    for (const auto& kv : n) {
+      if (!kv.first.IsScalar())
+        throw InputError(at(file, kv.first), "a key must be a name, not a list or mapping");
+      auto [it, fresh] = seen.emplace(kv.first.Scalar(), kv.first.Mark().line + 1);
+      if (!fresh)
+        throw InputError(at(file, kv.first), "duplicate key " + quote_token(kv.first.Scalar()) +
+                                                 " (first at line " + std::to_string(it->second) +
+                                                 ")");
+      refuse_duplicate_keys(kv.second, file, budget);
+    }
+  } else if (n.IsSequence()) {
+    for (const auto& e : n) refuse_duplicate_keys(e, file, budget);
+  }
+}
+
+YAML::Node load_yaml(const std::string& text, const std::string& file) {
+  if (const size_t nul = text.find('\0'); nul != std::string::npos)
+    throw InputError(
+        file + ":" + std::to_string(1 + std::count(text.begin(), text.begin() + nul, '\n')),
+        "NUL byte: not a YAML pipeline");
   YAML::Node root;
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(file + ":" + std::to_string(e.mark.line + 1), "YAML syntax: " + e.msg);
   }
+  long budget = node_budget;
+  refuse_duplicate_keys(root, file, budget);
+  return root;
+}
+
+}  // namespace
+
+Pipeline Pipeline::load(const std::string& path, const std::vector<Override>& overrides) {
+  return parse(read_input_file(path, "pipeline file", pipeline_cap), path, overrides);
+}
+
+Pipeline Pipeline::parse(const std::string& text, const std::string& file,
+                         const std::vector<Override>& overrides) {
+  const YAML::Node root = load_yaml(text, file);
   if (!root.IsMap()) throw InputError(file, "a pipeline is a mapping with a 'stages' list");
   for (const auto& kv : root)
     if (kv.first.Scalar() != "stages")
@@ -48,9 +92,10 @@ Pipeline Pipeline::parse(const std::string& text, const std::string& file,
     std::string name;
     YAML::Node params;
     int line;
-    std::set<std::string> from_cli;
+    std::map<std::string, std::string> from_cli;
   };
   std::vector<Raw> raw;
+  std::map<std::string, int> stage_lines;
   for (const auto& item : stages) {
     const int line = item.Mark().line + 1;
     if (item.IsScalar()) {
@@ -63,6 +108,11 @@ Pipeline Pipeline::parse(const std::string& text, const std::string& file,
       throw InputError(file + ":" + std::to_string(line),
                        "each stage is a name or a one-key mapping 'name: {parameters}'");
     }
+    auto [it, fresh] = stage_lines.emplace(raw.back().name, line);
+    if (!fresh)
+      throw InputError(file + ":" + std::to_string(line), "stage " + quote_token(raw.back().name) +
+                                                              " appears twice (first at line " +
+                                                              std::to_string(it->second) + ")");
   }
   for (const auto& r : raw) stage_registry().get(r.name, file + ":" + std::to_string(r.line));
   for (const Override& o : overrides) {
@@ -71,14 +121,17 @@ Pipeline Pipeline::parse(const std::string& text, const std::string& file,
       if (r.name != o.stage) continue;
       found = true;
       if (!r.params.IsMap()) r.params = YAML::Node(YAML::NodeType::Map);
+      const std::string option = o.option.empty() ? "--set " + o.stage + "." + o.key : o.option;
       YAML::Node v;
       try {
         v = YAML::Load(o.value.empty() ? "''" : o.value);
       } catch (const YAML::Exception&) {
         v = YAML::Node(o.value);  // not YAML: taken as a plain string
       }
+      long budget = node_budget;
+      refuse_duplicate_keys(v, option, budget);
       r.params[o.key] = v.IsDefined() && !v.IsNull() ? v : YAML::Node(o.value);
-      r.from_cli.insert(o.key);
+      r.from_cli[o.key] = option;
     }
     if (!found) {
       std::string list;
@@ -104,6 +157,13 @@ Pipeline Pipeline::parse(const std::string& text, const std::string& file,
     for (const auto& p : stage->provides()) have.insert(p);
     pl.steps_.push_back({r.name, std::move(stage)});
   }
+  std::vector<Destination> writes;
+  std::vector<Source> reads = {{file, "pipeline"}};
+  for (const auto& s : pl.steps_) {
+    for (auto& w : s.stage->writes()) writes.push_back(std::move(w));
+    for (auto& r : s.stage->reads()) reads.push_back(std::move(r));
+  }
+  check_destinations(writes, reads);
   return pl;
 }
 
@@ -166,6 +226,11 @@ void Pipeline::run(Context& ctx) const {
     std::snprintf(buf, sizeof buf, "%.3f", dt);
     ctx.out() << "      " << s.name << " done in " << buf << " s\n";
     for (const auto& p : s.stage->provides()) ctx.has.insert(p);
+  }
+  if (!ctx.outputs.empty()) {
+    const std::vector<std::string> files = ctx.outputs.paths();
+    ctx.outputs.commit();
+    for (const auto& f : files) ctx.out() << "      wrote " << f << "\n";
   }
 }
 

@@ -2,7 +2,8 @@
 //   stages:
 //     - read_surface: {input: share/geometry/default.stl}
 //     - classify: {ridge_angle: 30}
-// Unknown stages and keys, ill-typed values and missing prerequisites fail at load time.
+// Unknown stages and keys, duplicate keys and stages, ill-typed values, missing prerequisites and
+// output files that cannot be written (destinations.h) fail at load time.
 #pragma once
 #include <memory>
 #include <string>
@@ -15,6 +16,7 @@ namespace prismesh {
 
 struct Override {
   std::string stage, key, value;  // from --set stage.key=value (or --input/--output/--report)
+  std::string option = "";        // the option, for messages; empty: "--set stage.key"
 };
 
 class Pipeline {
@@ -22,7 +24,8 @@ class Pipeline {
   static Pipeline load(const std::string& path, const std::vector<Override>& overrides = {});
   static Pipeline parse(const std::string& yaml_text, const std::string& name,
                         const std::vector<Override>& overrides = {});
-  // Runs every stage in order, printing progress and timings; records them in ctx.report.
+  // Runs every stage in order, printing progress and timings; records them in ctx.report. The
+  // files the stages wrote are renamed into place together at the end.
   void run(Context& ctx) const;
   std::vector<std::string> stage_names() const;
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/context.h"
+#include "core/io/destinations.h"
 #include "core/params.h"
 #include "core/registry.h"
 
@@ -23,6 +24,10 @@ class Stage {
   // Named data this stage needs on the context, and what it provides (checked at load time).
   virtual std::vector<std::string> needs() const { return {}; }
   virtual std::vector<std::string> provides() const { return {}; }
+  // Files this stage will write and read, checked before the run starts (destinations.h):
+  // the run's outputs are committed together when its last stage is done (Context::outputs).
+  virtual std::vector<Destination> writes() const { return {}; }
+  virtual std::vector<Source> reads() const { return {}; }
 };
 
 using StageFactory = std::function<std::unique_ptr<Stage>(Params&)>;

@@ -74,12 +74,6 @@ void VolumeMesh::add(CellType t, const int* v, CellInfo ci) {
   info[static_cast<int>(t)].push_back(ci);
 }
 
-const BoundaryTag* VolumeMesh::tag(int id) const {
-  for (const auto& t : tags)
-    if (t.id == id) return &t;
-  return nullptr;
-}
-
 const std::vector<Corner>& corners(CellType t) {
   static const std::vector<Corner> tet = {{0, 1, 2, 3}};
   static const std::vector<Corner> pyr = {{0, 1, 3, 4}, {1, 2, 0, 4}, {2, 3, 1, 4}, {3, 0, 2, 4}};

@@ -91,7 +91,6 @@ struct VolumeMesh {
   // Nodes of cell i of type t (pointer to the first of cell_nodes(t) ints).
   const int* cell(CellType t, size_t i) const;
   void add(CellType t, const int* nodes, CellInfo info);
-  const BoundaryTag* tag(int id) const;
 };
 
 // Corner tetrahedra of each type: corner k is det(p[c[1]]-p[c[0]], p[c[2]]-p[c[0]],

@@ -19,7 +19,7 @@ add_library(prismesh_plugins OBJECT
   collisions/collisions.cpp collisions/crossings.cpp collisions/mend.cpp
   farfield/farfield.cpp
   tetgen_fill/tetgen_fill.cpp tetgen_fill/tetgen_call.cpp tetgen_fill/tetgen_terminate.cpp
-  tetgen_fill/tetgen_job.cpp tetgen_fill/sizing_shells.cpp tetgen_fill/split_fill.cpp
+  tetgen_fill/tetgen_job.cpp tetgen_fill/sizing_shells.cpp tetgen_fill/fill_estimate.cpp tetgen_fill/split_fill.cpp
   write/write.cpp
   report/report.cpp)
 target_link_libraries(prismesh_plugins PUBLIC prismesh_core tetgen::tetgen)

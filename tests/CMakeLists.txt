@@ -9,6 +9,7 @@ add_executable(unit_tests
   core/node_class_test.cpp core/growth_test.cpp core/pipeline_test.cpp core/mesh_check_test.cpp
   core/mesh_file_test.cpp core/intersect_test.cpp core/shapes_test.cpp core/surface_file_test.cpp
   core/parallel_test.cpp core/face_index_test.cpp
+  core/input_file_test.cpp core/polygon_test.cpp core/atomic_file_test.cpp core/destinations_test.cpp
   plugins/classify_test.cpp plugins/normals_test.cpp plugins/growth_params_test.cpp
   plugins/surface_checks_test.cpp plugins/tetgen_call_test.cpp plugins/tetgen_fill_test.cpp
   plugins/sizing_shells_test.cpp plugins/split_fill_test.cpp
@@ -34,7 +35,7 @@ else()
 endif()
 
 add_executable(e2e_tests e2e/cli.cpp e2e/smooth_bodies_test.cpp e2e/bad_input_test.cpp
-  e2e/sharp_bodies_test.cpp e2e/collisions_test.cpp e2e/corners_test.cpp)
+  e2e/sharp_bodies_test.cpp e2e/collisions_test.cpp e2e/corners_test.cpp e2e/outputs_test.cpp)
 target_link_libraries(e2e_tests PRIVATE prismesh_core GTest::gtest_main)
 target_compile_definitions(e2e_tests PRIVATE
   PRISMESH_BIN="$<TARGET_FILE:prismesh>" MESHCHECK_BIN="${meshcheck_bin}"

@@ -22,6 +22,42 @@ bool edge_signs(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b, cons
   return true;
 }
 
+double orient2d(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+  return (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+}
+
+// Triangles in one plane overlap: an edge crosses an edge strictly, or a corner lies strictly
+// inside the other triangle (edges and corners at the shared vertex left out, as in 3D).
+bool coplanar_overlap(const std::array<Vec3, 3>& A, const std::array<Vec3, 3>& B, int sa, int sb,
+                      double eps2) {
+  const Vec3 n = triangle_normal(A[0], A[1], A[2]).cwiseAbs();
+  const int drop = n.x() >= n.y() && n.x() >= n.z() ? 0 : (n.y() >= n.z() ? 1 : 2);
+  auto flat = [&](const Vec3& p) { return Eigen::Vector2d(p[(drop + 1) % 3], p[(drop + 2) % 3]); };
+  Eigen::Vector2d a[3], b[3];
+  for (int k = 0; k < 3; ++k) a[k] = flat(A[k]), b[k] = flat(B[k]);
+  auto at_shared = [](int k, int s) { return s >= 0 && (k == s || (k + 1) % 3 == s); };
+  for (int i = 0; i < 3; ++i) {
+    if (at_shared(i, sa)) continue;
+    for (int j = 0; j < 3; ++j) {
+      if (at_shared(j, sb)) continue;
+      const auto &p = a[i], &q = a[(i + 1) % 3], &r = b[j], &t = b[(j + 1) % 3];
+      const int s1 = sign(orient2d(p, q, r), eps2), s2 = sign(orient2d(p, q, t), eps2);
+      const int s3 = sign(orient2d(r, t, p), eps2), s4 = sign(orient2d(r, t, q), eps2);
+      if (s1 * s2 < 0 && s3 * s4 < 0) return true;
+    }
+  }
+  auto inside = [&](const Eigen::Vector2d& p, const Eigen::Vector2d* T) {
+    const int s0 = sign(orient2d(T[0], T[1], p), eps2), s1 = sign(orient2d(T[1], T[2], p), eps2),
+              s2 = sign(orient2d(T[2], T[0], p), eps2);
+    return s0 != 0 && s0 == s1 && s1 == s2;
+  };
+  for (int k = 0; k < 3; ++k) {
+    if (k != sa && inside(a[k], b)) return true;
+    if (k != sb && inside(b[k], a)) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 bool segment_crosses_triangle(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b,
@@ -41,6 +77,17 @@ bool segment_meets_triangle(const Vec3& p, const Vec3& q, const Vec3& a, const V
 
 bool triangles_intersect(const std::array<Vec3, 3>& A, const std::array<Vec3, 3>& B, int sa,
                          int sb) {
+  // In one plane no edge crosses the other's plane strictly: compared in that plane instead.
+  const double L = std::max({(A[1] - A[0]).norm(), (A[2] - A[0]).norm(), (A[2] - A[1]).norm(),
+                             (B[1] - B[0]).norm(), (B[2] - B[0]).norm(), (B[2] - B[1]).norm()});
+  const double eps = 1e-12 * L * L * L;
+  const double area_eps = 1e-9 * L * L;  // a sliver has no plane to compare in
+  bool coplanar = triangle_normal(A[0], A[1], A[2]).norm() > area_eps &&
+                  triangle_normal(B[0], B[1], B[2]).norm() > area_eps;
+  for (int k = 0; k < 3 && coplanar; ++k)
+    coplanar = sign(orient3d(A[0], A[1], A[2], B[k]), eps) == 0 &&
+               sign(orient3d(B[0], B[1], B[2], A[k]), eps) == 0;
+  if (coplanar) return coplanar_overlap(A, B, sa, sb, 1e-12 * L * L);
   for (int k = 0; k < 3; ++k) {
     if (sa >= 0 && (k == sa || (k + 1) % 3 == sa)) continue;
     if (segment_crosses_triangle(A[k], A[(k + 1) % 3], B[0], B[1], B[2])) return true;

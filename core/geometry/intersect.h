@@ -19,8 +19,9 @@ bool segment_crosses_triangle(const Vec3& p, const Vec3& q, const Vec3& a, const
 bool segment_meets_triangle(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b,
                             const Vec3& c);
 
-// Triangles A and B (non-coplanar) intersect, where `shared` vertices (indices into A and B that
-// coincide) are excluded: with one shared vertex only the opposite edges are tested.
+// Triangles A and B intersect, where `shared` vertices (indices into A and B that coincide) are
+// excluded: with one shared vertex only the opposite edges are tested. Triangles in one plane
+// intersect where they overlap in it (an edge crossing an edge, a corner inside the other).
 bool triangles_intersect(const std::array<Vec3, 3>& A, const std::array<Vec3, 3>& B,
                          int shared_a = -1, int shared_b = -1);
 

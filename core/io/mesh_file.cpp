@@ -1,16 +1,21 @@
 // prismesh — volume mesh writers and readers.
 #include "core/io/mesh_file.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <memory>
-#include <sstream>
+#include <set>
 
 #include "core/errors.h"
 #include "core/io/atomic_file.h"
+#include "core/io/input_file.h"
 
 namespace prismesh {
 namespace {
@@ -228,215 +233,249 @@ void write_vtu(const VolumeMesh& m, const std::string& path, StagedFiles& files)
   os << "\n</AppendedData>\n</VTKFile>\n";
 }
 
-// Whitespace-separated text scanner.
-class Scanner {
- public:
-  Scanner(const std::string& path) : path_(path), in_(path, std::ios::binary) {
-    if (!in_) throw InputError(path, "cannot open mesh file");
-  }
-  long integer() {
-    long v;
-    if (!(in_ >> v)) throw InputError(path_, "mesh file ends early or is malformed");
-    return v;
-  }
-  double real() {
-    double v;
-    if (!(in_ >> v)) throw InputError(path_, "mesh file ends early or is malformed");
-    return v;
-  }
-  std::string word() {
-    std::string s;
-    if (!(in_ >> s)) throw InputError(path_, "mesh file ends early");
-    return s;
-  }
-  std::istream& stream() { return in_; }
+// A mesh file from a pipe is read whole, up to this.
+constexpr size_t pipe_cap = size_t{4} << 30;
+constexpr long long max_id = std::numeric_limits<int>::max();
 
- private:
-  std::string path_;
-  std::ifstream in_;
-};
-
+// The .mapbc beside a UGRID file: a count, then "tag code name" per line.
 void read_mapbc(VolumeMesh& m, const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return;
-  long n = 0;
-  in >> n;
-  for (long i = 0; i < n; ++i) {
+  struct stat st;
+  if (::stat(path.c_str(), &st) != 0) return;  // optional: then every tag is a wall
+  const std::string data = read_input_file(path, "mapbc file", size_t{1} << 26);
+  TextScan s(path, data);
+  const long long n = s.integer("mapbc tag count", 0, max_id);
+  check_count_fits(s.where(), "mapbc tag", n, 2, s.remaining());
+  std::set<int> ids;
+  for (long long i = 0; i < n; ++i) {
     BoundaryTag t;
-    int bc = 0;
-    if (!(in >> t.id >> bc)) throw InputError(path, "malformed mapbc");
-    std::getline(in, t.name);
-    t.name.erase(0, t.name.find_first_not_of(" \t"));
+    t.id = static_cast<int>(s.integer("mapbc tag id", -max_id, max_id));
+    const long long bc = s.integer("mapbc boundary code", 0, max_id);
+    if (!ids.insert(t.id).second) s.fail("duplicate mapbc tag id " + std::to_string(t.id));
+    const std::string_view name = s.rest_of_line();
+    t.name = std::string(name.substr(std::min(name.size(), name.find_first_not_of(" \t"))));
     t.kind = bc == 5000 ? BoundaryKind::farfield : BoundaryKind::wall;
     m.tags.push_back(t);
   }
 }
 
-VolumeMesh read_ugrid(const std::string& path, MeshFormat fmt) {
-  VolumeMesh m;
-  long h[7];
-  auto fill_cells = [&](auto next_int) {
-    auto check = [&](long v) {
-      if (v < 1 || v > h[0])
-        throw InputError(path, "node index " + std::to_string(v) + " out of range");
-      return static_cast<int>(v - 1);
-    };
-    m.tris.resize(h[1]);
-    for (auto& t : m.tris)
-      for (int& v : t) v = check(next_int());
-    m.quads.resize(h[2]);
-    for (auto& t : m.quads)
-      for (int& v : t) v = check(next_int());
-    m.tri_tags.resize(h[1]);
-    for (int& t : m.tri_tags) t = static_cast<int>(next_int());
-    m.quad_tags.resize(h[2]);
-    for (int& t : m.quad_tags) t = static_cast<int>(next_int());
-    m.tets.resize(h[3]);
-    for (auto& t : m.tets)
-      for (int& v : t) v = check(next_int());
-    m.pyramids.resize(h[4]);
-    for (auto& t : m.pyramids) {
-      for (int& v : t) v = check(next_int());
-      t = ugrid_pyramid(t);
-    }
-    m.prisms.resize(h[5]);
-    for (auto& t : m.prisms)
-      for (int& v : t) v = check(next_int());
-    m.hexes.resize(h[6]);
-    for (auto& t : m.hexes)
-      for (int& v : t) v = check(next_int());
-  };
-  if (fmt == MeshFormat::ugrid_ascii) {
-    Scanner s(path);
-    for (long& x : h) x = s.integer();
-    for (long x : h)
-      if (x < 0) throw InputError(path, "negative count in UGRID header");
-    m.points.resize(h[0]);
-    for (auto& p : m.points)
-      for (int d = 0; d < 3; ++d) p[d] = s.real();
-    fill_cells([&] { return s.integer(); });
-  } else {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path, "cannot open mesh file");
-    const bool big = fmt == MeshFormat::ugrid_b8;
-    auto get = [&](auto& v) {
-      unsigned char b[sizeof(v)];
-      if (!in.read(reinterpret_cast<char*>(b), sizeof(v)))
-        throw InputError(path, "UGRID file ends early");
-      if (big) std::reverse(b, b + sizeof(v));
-      std::memcpy(&v, b, sizeof(v));
-    };
-    for (long& x : h) {
-      std::int32_t v;
-      get(v);
-      if (v < 0) throw InputError(path, "negative count in UGRID header");
-      x = v;
-    }
-    m.points.resize(h[0]);
-    for (auto& p : m.points)
-      for (int d = 0; d < 3; ++d) get(p[d]);
-    fill_cells([&] {
-      std::int32_t v;
-      get(v);
-      return static_cast<long>(v);
-    });
+// The numbers of a UGRID file, text or binary, each error naming its line or byte.
+class UgridNumbers {
+ public:
+  UgridNumbers(const std::string& path, const std::string& data, MeshFormat fmt)
+      : ascii_(fmt == MeshFormat::ugrid_ascii),
+        text_(path, data),
+        bytes_(path, data, 0, fmt == MeshFormat::ugrid_b8) {}
+  long long integer(const char* what) {
+    if (ascii_) return text_.integer(what, -max_id - 1, max_id);
+    if (bytes_.remaining() < 4) bytes_.fail(std::string("file ends early: expected ") + what);
+    return bytes_.get<std::int32_t>("");
   }
+  double real(const char* what) {
+    if (ascii_) return text_.real(what);
+    if (bytes_.remaining() < 8) bytes_.fail(std::string("file ends early: expected ") + what);
+    return bytes_.get<double>("");
+  }
+  [[noreturn]] void fail(const std::string& what) const {
+    if (ascii_) text_.fail(what);
+    bytes_.fail(what);
+  }
+  std::string where() const { return ascii_ ? text_.where() : bytes_.where(); }
+  size_t remaining() const { return ascii_ ? text_.remaining() : bytes_.remaining(); }
+  bool ascii() const { return ascii_; }
+
+ private:
+  bool ascii_;
+  TextScan text_;
+  ByteScan bytes_;
+};
+
+VolumeMesh read_ugrid(const std::string& path, MeshFormat fmt) {
+  const std::string data = read_input_file(path, "mesh file", pipe_cap);
+  UgridNumbers in(path, data, fmt);
+  static const char* count_names[7] = {
+      "node", "boundary triangle", "boundary quad", "tet", "pyramid", "prism", "hex"};
+  long long h[7];
+  for (int k = 0; k < 7; ++k) {
+    h[k] = in.integer("UGRID header count");
+    if (h[k] < 0)
+      in.fail(std::string("UGRID header: negative ") + count_names[k] + " count " +
+              std::to_string(h[k]));
+  }
+  // Every declared item must fit in what is left, before anything is allocated: binary numbers
+  // take 8 bytes (a coordinate) or 4, text ones at least a byte.
+  const double ints = 4.0 * h[1] + 5.0 * h[2] + 4.0 * h[3] + 5.0 * h[4] + 6.0 * h[5] + 8.0 * h[6];
+  const double need = in.ascii() ? 3.0 * h[0] + ints : 24.0 * h[0] + 4 * ints;
+  if (need > static_cast<double>(in.remaining())) {
+    char b[200];
+    std::snprintf(b, sizeof b,
+                  "UGRID header declares %lld nodes, %lld + %lld boundary faces and %lld cells, "
+                  "at least %.0f bytes; the file has %zu after it: truncated or corrupt",
+                  h[0], h[1], h[2], h[3] + h[4] + h[5] + h[6], need, in.remaining());
+    throw InputError(path, b);
+  }
+  VolumeMesh m;
+  m.points.resize(h[0]);
+  for (long long i = 0; i < h[0]; ++i)
+    for (int d = 0; d < 3; ++d) {
+      const double x = in.real("node coordinate");
+      if (!std::isfinite(x))
+        in.fail("node " + std::to_string(i + 1) + " has a non-finite coordinate");
+      m.points[i][d] = x;
+    }
+  auto nodes = [&](int* v, int n, const char* kind, long long k) {
+    for (int j = 0; j < n; ++j) {
+      const long long x = in.integer("node index");
+      if (x < 1 || x > h[0])
+        in.fail(std::string(kind) + " " + std::to_string(k + 1) + ": node index " +
+                std::to_string(x) + " out of range (1 to " + std::to_string(h[0]) + ")");
+      v[j] = static_cast<int>(x - 1);
+    }
+  };
+  m.tris.resize(h[1]);
+  for (long long i = 0; i < h[1]; ++i) nodes(m.tris[i].data(), 3, "boundary triangle", i);
+  m.quads.resize(h[2]);
+  for (long long i = 0; i < h[2]; ++i) nodes(m.quads[i].data(), 4, "boundary quad", i);
+  m.tri_tags.resize(h[1]);
+  for (int& t : m.tri_tags) t = static_cast<int>(in.integer("boundary triangle tag"));
+  m.quad_tags.resize(h[2]);
+  for (int& t : m.quad_tags) t = static_cast<int>(in.integer("boundary quad tag"));
+  m.tets.resize(h[3]);
+  for (long long i = 0; i < h[3]; ++i) nodes(m.tets[i].data(), 4, "tet", i);
+  m.pyramids.resize(h[4]);
+  for (long long i = 0; i < h[4]; ++i) {
+    nodes(m.pyramids[i].data(), 5, "pyramid", i);
+    m.pyramids[i] = ugrid_pyramid(m.pyramids[i]);
+  }
+  m.prisms.resize(h[5]);
+  for (long long i = 0; i < h[5]; ++i) nodes(m.prisms[i].data(), 6, "prism", i);
+  m.hexes.resize(h[6]);
+  for (long long i = 0; i < h[6]; ++i) nodes(m.hexes[i].data(), 8, "hex", i);
   read_mapbc(m, mapbc_path(path));
   return m;
 }
 
+// Gmsh MSH 2.2 ASCII: $MeshFormat first; $PhysicalNames, $Nodes and $Elements read, any other
+// section skipped to its $End line.
 VolumeMesh read_msh(const std::string& path) {
+  const std::string data = read_input_file(path, "mesh file", pipe_cap);
+  TextScan s(path, data);
+  std::string_view tok;
+  if (!s.next(tok) || tok != "$MeshFormat")
+    throw InputError(path, "not a Gmsh MSH file (it does not begin with $MeshFormat)");
+  const std::string_view version = s.need("MSH version");
+  if (version.substr(0, 2) != "2." || s.integer("MSH file type", 0, 1) != 0)
+    s.fail("only ASCII MSH 2.2 is read, this is version " + quote_token(version));
+  s.need("MSH data size");
+  auto end_of = [&](std::string_view section) {
+    const std::string end = "$End" + std::string(section.substr(1));
+    if (s.need(end) != end) s.fail("expected " + end);
+  };
+  end_of("$MeshFormat");
   VolumeMesh m;
-  Scanner s(path);
   std::vector<std::pair<int, std::string>> names;
-  std::vector<long> ids;
-  std::string tok;
-  while (s.stream() >> tok) {
-    if (tok == "$MeshFormat") {
-      std::string version = s.word();
-      if (version.compare(0, 2, "2.") != 0 || s.integer() != 0)
-        throw InputError(path, "only ASCII MSH 2.2 is read");
-      s.integer();
-    } else if (tok == "$PhysicalNames") {
-      long n = s.integer();
-      for (long i = 0; i < n; ++i) {
-        long dim = s.integer(), id = s.integer();
-        std::string nm;
-        std::getline(s.stream(), nm);
-        nm.erase(0, nm.find_first_not_of(" \t\""));
-        nm.erase(nm.find_last_not_of(" \t\"\r") + 1);
-        if (dim == 2) names.push_back({static_cast<int>(id), nm});
+  std::vector<long long> ids;
+  bool nodes_read = false;
+  while (s.next(tok)) {
+    if (tok == "$PhysicalNames") {
+      const long long n = s.integer("physical name count", 0, max_id);
+      check_count_fits(s.where(), "physical name", n, 6, s.remaining());
+      for (long long i = 0; i < n; ++i) {
+        const long long dim = s.integer("physical name dimension", 0, 3);
+        const long long id = s.integer("physical tag", -max_id, max_id);
+        std::string_view nm = s.rest_of_line();
+        while (!nm.empty() && (nm.front() == ' ' || nm.front() == '\t' || nm.front() == '"'))
+          nm.remove_prefix(1);
+        while (!nm.empty() && (nm.back() == ' ' || nm.back() == '\t' || nm.back() == '"'))
+          nm.remove_suffix(1);
+        if (dim == 2) names.push_back({static_cast<int>(id), std::string(nm)});
       }
+      end_of(tok);
     } else if (tok == "$Nodes") {
-      long n = s.integer();
+      if (nodes_read) s.fail("a second $Nodes section");
+      nodes_read = true;
+      const long long n = s.integer("node count", 0, max_id);
+      check_count_fits(s.where(), "node", n, 8, s.remaining());
       m.points.resize(n);
       ids.resize(n);
-      for (long i = 0; i < n; ++i) {
-        ids[i] = s.integer();
-        for (int d = 0; d < 3; ++d) m.points[i][d] = s.real();
+      for (long long i = 0; i < n; ++i) {
+        ids[i] = s.integer("node id", 1, max_id);
+        for (int d = 0; d < 3; ++d) {
+          const double x = s.real("node coordinate");
+          if (!std::isfinite(x))
+            s.fail("node " + std::to_string(ids[i]) + " has a non-finite coordinate");
+          m.points[i][d] = x;
+        }
       }
+      end_of(tok);
     } else if (tok == "$Elements") {
-      long n = s.integer();
-      std::vector<long> order(ids.size());
-      for (size_t i = 0; i < ids.size(); ++i) order[i] = static_cast<long>(i);
-      std::sort(order.begin(), order.end(), [&](long a, long b) { return ids[a] < ids[b]; });
-      auto node = [&](long id) {
+      if (!nodes_read) s.fail("$Elements before $Nodes");
+      const long long n = s.integer("element count", 0, max_id);
+      check_count_fits(s.where(), "element", n, 8, s.remaining());
+      std::vector<int> order(ids.size());
+      for (size_t i = 0; i < ids.size(); ++i) order[i] = static_cast<int>(i);
+      std::sort(order.begin(), order.end(), [&](int a, int b) { return ids[a] < ids[b]; });
+      for (size_t i = 1; i < order.size(); ++i)
+        if (ids[order[i]] == ids[order[i - 1]])
+          throw InputError(path,
+                           "duplicate node id " + std::to_string(ids[order[i]]) + " in $Nodes");
+      auto node = [&](long long id, long long element) {
         auto it = std::lower_bound(order.begin(), order.end(), id,
-                                   [&](long a, long v) { return ids[a] < v; });
+                                   [&](int a, long long v) { return ids[a] < v; });
         if (it == order.end() || ids[*it] != id)
-          throw InputError(path, "element references unknown node " + std::to_string(id));
-        return static_cast<int>(*it);
+          s.fail("element " + std::to_string(element) + " references unknown node " +
+                 std::to_string(id));
+        return *it;
       };
-      for (long i = 0; i < n; ++i) {
-        s.integer();
-        int type = static_cast<int>(s.integer());
-        int ntags = static_cast<int>(s.integer());
+      for (long long i = 0; i < n; ++i) {
+        const long long id = s.integer("element id", 1, max_id);
+        const int type = static_cast<int>(s.integer("element type", 1, 1000));
+        const int ntags = static_cast<int>(s.integer("element tag count", 0, 100));
         int phys = 0;
         for (int k = 0; k < ntags; ++k) {
-          long t = s.integer();
+          const long long t = s.integer("element tag", -max_id, max_id);
           if (k == 0) phys = static_cast<int>(t);
         }
+        static const int corners[16] = {0, 2, 3, 4, 4, 8, 6, 5, 0, 0, 0, 0, 0, 0, 0, 1};
+        const int k = type < 16 ? corners[type] : 0;
+        if (k == 0)
+          s.fail("element " + std::to_string(id) + ": unsupported Gmsh element type " +
+                 std::to_string(type));
         int v[8];
-        auto read_nodes = [&](int k) {
-          for (int j = 0; j < k; ++j) v[j] = node(s.integer());
-        };
+        for (int j = 0; j < k; ++j) v[j] = node(s.integer("element node", 1, max_id), id);
         switch (type) {
           case 2:
-            read_nodes(3);
             m.tris.push_back({v[0], v[1], v[2]});
             m.tri_tags.push_back(phys);
             break;
           case 3:
-            read_nodes(4);
             m.quads.push_back({v[0], v[1], v[2], v[3]});
             m.quad_tags.push_back(phys);
             break;
           case 4:
-            read_nodes(4);
             m.add(CellType::tet, v, {});
             break;
           case 7:
-            read_nodes(5);
             m.add(CellType::pyramid, v, {});
             break;
           case 6:
-            read_nodes(6);
             m.add(CellType::prism, v, {});
             break;
           case 5:
-            read_nodes(8);
             m.add(CellType::hex, v, {});
             break;
-          case 15:
-            read_nodes(1);
+          default:  // points and lines: not part of a volume mesh's check
             break;
-          case 1:
-            read_nodes(2);
-            break;
-          default:
-            throw InputError(path, "unsupported Gmsh element type " + std::to_string(type));
         }
       }
+      end_of(tok);
+    } else if (tok.size() > 1 && tok[0] == '$' && tok.substr(0, 4) != "$End") {
+      const std::string end = "$End" + std::string(tok.substr(1));
+      std::string_view t;
+      while (s.next(t) && t != end) {
+      }
+      if (t != end) s.fail("section " + quote_token(tok) + " has no " + end);
+    } else {
+      s.fail("unexpected " + quote_token(tok) + " between sections");
     }
   }
   for (const auto& [id, nm] : names)
@@ -453,6 +492,13 @@ MeshFormat mesh_format(const std::string& path) {
   if (ends_with(path, ".msh")) return MeshFormat::msh;
   if (ends_with(path, ".vtu")) return MeshFormat::vtu;
   throw InputError(path, "unknown mesh format (use .ugrid, .lb8.ugrid, .b8.ugrid, .msh or .vtu)");
+}
+
+std::vector<std::string> mesh_files(const std::string& path) {
+  const MeshFormat f = mesh_format(path);
+  if (f == MeshFormat::ugrid_ascii || f == MeshFormat::ugrid_lb8 || f == MeshFormat::ugrid_b8)
+    return {path, mapbc_path(path)};
+  return {path};
 }
 
 void write_mesh(const VolumeMesh& m, const std::string& path, StagedFiles& files) {

@@ -6,6 +6,7 @@
 // VTK wedges are permuted on the way out).
 #pragma once
 #include <string>
+#include <vector>
 
 #include "core/io/atomic_file.h"
 #include "core/volume_mesh.h"
@@ -15,6 +16,8 @@ namespace prismesh {
 enum class MeshFormat { ugrid_ascii, ugrid_lb8, ugrid_b8, msh, vtu };
 // Throws InputError for an unknown extension.
 MeshFormat mesh_format(const std::string& path);
+// The files a write of `path` makes: itself, and a UGRID's .mapbc.
+std::vector<std::string> mesh_files(const std::string& path);
 void write_mesh(const VolumeMesh& m, const std::string& path);
 // The same into temporaries added to `files`, renamed into place by files.commit().
 void write_mesh(const VolumeMesh& m, const std::string& path, StagedFiles& files);

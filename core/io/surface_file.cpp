@@ -3,19 +3,29 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <limits>
+#include <unordered_map>
 
 #include "core/errors.h"
+#include "core/geometry/polygon.h"
 #include "core/io/atomic_file.h"
+#include "core/io/input_file.h"
 
 namespace prismesh {
 namespace {
 
-std::string lower(std::string s) {
+// A surface from a pipe is read whole, up to this (some 40M triangles of binary STL).
+constexpr size_t pipe_cap = size_t{2} << 30;
+// Corners of one polygon face: OFF and PLY declare them per face, and ear clipping is quadratic.
+constexpr int max_corners = 1000;
+constexpr int max_points = std::numeric_limits<int>::max() - 3;
+
+std::string lower(std::string_view v) {
+  std::string s(v);
   for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return s;
 }
@@ -27,122 +37,129 @@ std::string extension(const std::string& path) {
   return lower(path.substr(dot + 1));
 }
 
-// A regular file in one read into a string of its size (a stringstream copies it twice); a pipe
-// as a stream.
-std::string slurp(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError(path, "is a directory, not a surface file");
-  const bool regular = std::filesystem::is_regular_file(path, ec);
-  std::ifstream in(path, std::ios::binary | (regular ? std::ios::ate : std::ios::in));
-  if (!in) throw InputError(path, "cannot open surface file (missing or unreadable)");
-  if (!regular) {
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
+std::vector<std::string_view> split(std::string_view l) {
+  std::vector<std::string_view> out;
+  size_t i = 0;
+  while (i < l.size()) {
+    while (i < l.size() && (l[i] == ' ' || l[i] == '\t')) ++i;
+    const size_t b = i;
+    while (i < l.size() && l[i] != ' ' && l[i] != '\t') ++i;
+    if (i > b) out.push_back(l.substr(b, i - b));
   }
-  const std::streamoff size = in.tellg();
-  std::string data(static_cast<size_t>(std::max<std::streamoff>(size, 0)), '\0');
-  in.seekg(0);
-  if (size < 0 || !in.read(data.data(), size)) throw InputError(path, "cannot read surface file");
-  return data;
+  return out;
 }
 
-// Tokenizer over text with line numbers.
-struct Lines {
-  std::istringstream in;
-  long line = 0;
-  explicit Lines(const std::string& s) : in(s) {}
-  bool next(std::string& l) {
-    if (!std::getline(in, l)) return false;
-    ++line;
-    if (!l.empty() && l.back() == '\r') l.pop_back();
-    return true;
-  }
-};
-
-bool parse_double(const std::string& s, double& d) {
-  if (s.empty()) return false;
-  char* end = nullptr;
-  d = std::strtod(s.c_str(), &end);
-  return end == s.c_str() + s.size();
-}
-
-std::string sanitize(std::string s) {
+std::string sanitize(std::string_view s) {
   std::string out;
   for (char c : s)
     out += (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-') ? c : '_';
   return out;
 }
 
-int patch_id(RawSurface& r, const std::string& name) {
-  std::string n = sanitize(name.empty() ? "wall" : name);
-  for (size_t i = 0; i < r.patch_names.size(); ++i)
-    if (r.patch_names[i] == n) return static_cast<int>(i);
-  r.patch_names.push_back(n);
-  return static_cast<int>(r.patch_names.size()) - 1;
+// The surface being read: points, triangles, and patch ids by name (a hash, so a file of
+// 100,000 groups reads in linear time).
+struct Reader {
+  RawSurface& r;
+  std::unordered_map<std::string, int> patch_ids;
+
+  int patch(std::string_view name) {
+    std::string n = sanitize(name.empty() ? "wall" : name);
+    auto [it, fresh] = patch_ids.try_emplace(n, static_cast<int>(r.patch_names.size()));
+    if (fresh) r.patch_names.push_back(n);
+    return it->second;
+  }
+  void point(const Vec3& p, const std::string& where) {
+    if (r.points.size() >= static_cast<size_t>(max_points))
+      throw InputError(where, "more than " + std::to_string(max_points) + " vertices");
+    r.points.push_back(p);
+  }
+  // A face of `f` corners: a triangle, or a polygon cut into triangles (polygon.h).
+  void polygon(const std::vector<int>& f, int patch, long src, const std::string& where) {
+    if (f.size() < 3) throw InputError(where, "face with fewer than 3 vertices");
+    if (triangulate_polygon(r.points, f, r.tris) != PolygonCut::ok)
+      throw InputError(where, "polygon face of " + std::to_string(f.size()) +
+                                  " corners crosses itself (cannot be cut into triangles)");
+    r.patch.resize(r.tris.size(), patch);
+    r.source.resize(r.tris.size(), src);
+  }
+};
+
+// A number token of a text line, or an error naming what it should have been.
+double real_token(std::string_view t, const std::string& where, const std::string& what) {
+  double v = 0;
+  if (!parse_real(t, v)) throw InputError(where, what + " must be a number, got " + quote_token(t));
+  return v;
 }
 
-void read_stl_ascii(RawSurface& r, const std::string& text) {
-  Lines L(text);
-  std::string line;
+void read_stl_ascii(Reader& R, const std::string& text) {
+  RawSurface& r = R.r;
+  TextScan L(r.path, text);
+  std::string_view line;
   int patch = -1;
   std::vector<Vec3> loop;
   long facet_line = 0;
-  bool in_solid = false;
-  while (L.next(line)) {
-    std::istringstream ls(line);
-    std::string w;
-    if (!(ls >> w)) continue;
-    w = lower(w);
-    auto here = [&] { return r.path + ":" + std::to_string(L.line); };
-    if (w == "solid") {
-      std::string name, rest;
-      std::getline(ls, name);
-      name.erase(0, name.find_first_not_of(" \t"));
-      patch = patch_id(r, name.substr(0, name.find_first_of(" \t")));
+  bool in_solid = false, in_facet = false;
+  while (L.next_line(line)) {
+    const std::string here = L.where();
+    for (char c : line) {
+      const unsigned char u = static_cast<unsigned char>(c);
+      if ((u < 0x20 && c != '\t') || u == 0x7f)
+        throw InputError(here, "control byte " + escape_controls(std::string(1, c)) +
+                                   " in ASCII STL (a binary STL is 84 + 50 n bytes long)");
+    }
+    const std::vector<std::string_view> w = split(line);
+    if (w.empty()) continue;
+    const std::string key = lower(w[0]);
+    if (key == "solid") {
+      patch = R.patch(w.size() > 1 ? w[1] : std::string_view());
       in_solid = true;
-    } else if (w == "facet") {
-      if (!in_solid) throw InputError(here(), "'facet' outside a 'solid'");
-      facet_line = L.line;
+    } else if (key == "facet") {
+      if (!in_solid) throw InputError(here, "'facet' outside a 'solid'");
+      facet_line = L.line();
       loop.clear();
-    } else if (w == "vertex") {
-      std::string a, b, c;
-      double x, y, z;
-      if (!(ls >> a >> b >> c) || !parse_double(a, x) || !parse_double(b, y) || !parse_double(c, z))
-        throw InputError(here(), "malformed STL vertex line");
-      loop.emplace_back(x, y, z);
-    } else if (w == "endfacet") {
+      in_facet = true;
+    } else if (key == "vertex") {
+      if (!in_facet) throw InputError(here, "'vertex' outside a facet");
+      if (w.size() < 4) throw InputError(here, "malformed STL vertex line");
+      loop.emplace_back(real_token(w[1], here, "STL vertex x"),
+                        real_token(w[2], here, "STL vertex y"),
+                        real_token(w[3], here, "STL vertex z"));
+    } else if (key == "endfacet") {
+      if (!in_facet) throw InputError(here, "'endfacet' without 'facet'");
+      const std::string at = r.path + ":" + std::to_string(facet_line);
       if (loop.size() != 3)
-        throw InputError(r.path + ":" + std::to_string(facet_line),
-                         "STL facet with " + std::to_string(loop.size()) + " vertices");
-      int base = static_cast<int>(r.points.size());
-      for (const auto& p : loop) r.points.push_back(p);
+        throw InputError(at, "STL facet with " + std::to_string(loop.size()) + " vertices");
+      const int base = static_cast<int>(r.points.size());
+      for (const auto& p : loop) R.point(p, at);
       r.tris.push_back({base, base + 1, base + 2});
       r.patch.push_back(patch);
       r.source.push_back(facet_line);
-    } else if (w == "endsolid") {
+      in_facet = false;
+    } else if (key == "endsolid") {
       in_solid = false;
-    } else if (w != "outer" && w != "endloop") {
-      throw InputError(here(), "unexpected '" + w + "' in ASCII STL");
+    } else if (key != "outer" && key != "endloop") {
+      throw InputError(here, "unexpected " + quote_token(w[0]) + " in ASCII STL");
     }
   }
-  if (in_solid && !r.tris.empty())
-    throw InputError(r.path + ":" + std::to_string(L.line), "ASCII STL ends without 'endsolid'");
+  if (in_solid && !r.tris.empty()) throw InputError(L.where(), "ASCII STL ends without 'endsolid'");
 }
 
-void read_stl_binary(RawSurface& r, const std::string& data, const std::string& stem) {
+void read_stl_binary(Reader& R, const std::string& data) {
+  RawSurface& r = R.r;
   std::uint32_t n = 0;
   std::memcpy(&n, data.data() + 80, 4);
+  if (3.0 * n > max_points)
+    throw InputError(r.path, "binary STL of " + std::to_string(n) + " triangles: more than " +
+                                 std::to_string(max_points) + " vertices");
   r.unit = RawSurface::Unit::record;
-  int patch = patch_id(r, stem);
+  const int patch = R.patch("wall");
   r.points.reserve(3ull * n);
   r.tris.reserve(n);
   r.patch.reserve(n);
   r.source.reserve(n);
   for (std::uint32_t t = 0; t < n; ++t) {
     const char* rec = data.data() + 84 + 50ull * t + 12;
-    int base = static_cast<int>(r.points.size());
+    const int base = static_cast<int>(r.points.size());
     for (int k = 0; k < 3; ++k) {
       float f[3];
       std::memcpy(f, rec + 12 * k, 12);
@@ -154,27 +171,26 @@ void read_stl_binary(RawSurface& r, const std::string& data, const std::string& 
   }
 }
 
-void read_stl(RawSurface& r, const std::string& data) {
-  std::string stem = r.path.substr(r.path.find_last_of('/') + 1);
-  stem = stem.substr(0, stem.find('.'));
+// Binary when the size is exactly 84 + 50 n (some binary headers begin "solid"); ASCII when it
+// begins "solid" and an STL keyword follows early; else a binary STL of the wrong size.
+void read_stl(Reader& R, const std::string& data) {
+  RawSurface& r = R.r;
   if (data.size() >= 84) {
     std::uint32_t n = 0;
     std::memcpy(&n, data.data() + 80, 4);
     if (data.size() == 84 + 50ull * n) {
       if (n == 0) throw InputError(r.path, "binary STL with no triangles");
-      read_stl_binary(r, data, "wall");
+      read_stl_binary(R, data);
       return;
     }
   }
-  std::string head = lower(data.substr(0, std::min<size_t>(data.size(), 256)));
-  size_t s = head.find_first_not_of(" \t\r\n");
-  bool text = s != std::string::npos && head.compare(s, 5, "solid") == 0;
-  for (size_t i = 0; text && i < std::min<size_t>(data.size(), 4096); ++i) {
-    unsigned char c = static_cast<unsigned char>(data[i]);
-    if (c < 9 || (c > 13 && c < 32) || c > 126) text = false;
-  }
+  const std::string head = lower(std::string_view(data).substr(0, 1024));
+  const size_t s = head.find_first_not_of(" \t\r\n");
+  const bool text = s != std::string::npos && head.compare(s, 5, "solid") == 0 &&
+                    (head.find("facet") != std::string::npos ||
+                     head.find("endsolid") != std::string::npos || data.size() < 84);
   if (text) {
-    read_stl_ascii(r, data);
+    read_stl_ascii(R, data);
     return;
   }
   if (data.size() < 84)
@@ -187,223 +203,343 @@ void read_stl(RawSurface& r, const std::string& data) {
                                " bytes), file has " + std::to_string(data.size()) + " bytes");
 }
 
-int obj_index(const std::string& tok, int n_points, const std::string& where) {
-  std::string idx = tok.substr(0, tok.find('/'));
-  char* end = nullptr;
-  long v = std::strtol(idx.c_str(), &end, 10);
-  if (idx.empty() || *end != 0 || v == 0)
-    throw InputError(where, "bad OBJ face index '" + tok + "'");
-  long i = v > 0 ? v - 1 : n_points + v;
-  if (i < 0 || i >= n_points) throw InputError(where, "OBJ face index " + idx + " out of range");
+int obj_index(std::string_view tok, int n_points, const std::string& where) {
+  const std::string_view idx = tok.substr(0, tok.find('/'));
+  long long v = 0;
+  if (!parse_integer(idx, v) || v == 0)
+    throw InputError(where, "bad OBJ face index " + quote_token(tok));
+  const long long i = v > 0 ? v - 1 : n_points + v;
+  if (i < 0 || i >= n_points)
+    throw InputError(where, "OBJ face index " + std::string(idx) + " out of range (" +
+                                std::to_string(n_points) + " vertices so far)");
   return static_cast<int>(i);
 }
 
-void add_polygon(RawSurface& r, const std::vector<int>& f, int patch, long src,
-                 const std::string& where) {
-  if (f.size() < 3) throw InputError(where, "face with fewer than 3 vertices");
-  for (size_t k = 1; k + 1 < f.size(); ++k) {  // fan: convex quads/polygons only
-    r.tris.push_back({f[0], f[k], f[k + 1]});
-    r.patch.push_back(patch);
-    r.source.push_back(src);
-  }
-}
-
-void read_obj(RawSurface& r, const std::string& text) {
-  Lines L(text);
-  std::string line;
+void read_obj(Reader& R, const std::string& text) {
+  RawSurface& r = R.r;
+  TextScan L(r.path, text);
+  std::string_view line;
   int patch = -1;
-  while (L.next(line)) {
-    std::istringstream ls(line);
-    std::string w;
-    if (!(ls >> w) || w[0] == '#') continue;
-    std::string here = r.path + ":" + std::to_string(L.line);
-    if (w == "v") {
-      std::string a, b, c;
-      double x, y, z;
-      if (!(ls >> a >> b >> c) || !parse_double(a, x) || !parse_double(b, y) || !parse_double(c, z))
-        throw InputError(here, "malformed OBJ vertex");
-      r.points.emplace_back(x, y, z);
-    } else if (w == "f") {
-      if (patch < 0) patch = patch_id(r, "wall");
-      std::vector<int> f;
-      std::string tok;
-      while (ls >> tok) f.push_back(obj_index(tok, static_cast<int>(r.points.size()), here));
-      add_polygon(r, f, patch, L.line, here);
-    } else if (w == "g" || w == "o") {
-      std::string name;
-      ls >> name;
-      patch = patch_id(r, name);
-    } else if (w != "vn" && w != "vt" && w != "s" && w != "usemtl" && w != "mtllib" && w != "l" &&
-               w != "vp") {
-      throw InputError(here, "unexpected '" + w + "' in OBJ");
+  std::vector<int> f;
+  while (L.next_line(line)) {
+    const std::vector<std::string_view> w = split(line);
+    if (w.empty() || w[0][0] == '#') continue;
+    const std::string here = L.where();
+    if (w[0] == "v") {
+      if (w.size() < 4) throw InputError(here, "malformed OBJ vertex");
+      R.point(Vec3(real_token(w[1], here, "OBJ vertex x"), real_token(w[2], here, "OBJ vertex y"),
+                   real_token(w[3], here, "OBJ vertex z")),
+              here);
+    } else if (w[0] == "f") {
+      if (patch < 0) patch = R.patch("wall");
+      f.clear();
+      for (size_t k = 1; k < w.size(); ++k)
+        f.push_back(obj_index(w[k], static_cast<int>(r.points.size()), here));
+      R.polygon(f, patch, L.line(), here);
+    } else if (w[0] == "g" || w[0] == "o") {
+      patch = R.patch(w.size() > 1 ? w[1] : std::string_view());
+    } else if (w[0] != "vn" && w[0] != "vt" && w[0] != "s" && w[0] != "usemtl" &&
+               w[0] != "mtllib" && w[0] != "l" && w[0] != "p" && w[0] != "vp") {
+      throw InputError(here, "unexpected " + quote_token(w[0]) + " in OBJ");
     }
   }
 }
 
-void read_off(RawSurface& r, const std::string& text) {
-  std::istringstream in(text);
-  std::string head;
-  in >> head;
-  if (head != "OFF") throw InputError(r.path, "not an OFF file (no 'OFF' header)");
-  long nv = -1, nf = -1, ne = -1;
-  if (!(in >> nv >> nf >> ne) || nv < 0 || nf < 0)
-    throw InputError(r.path, "bad OFF header counts");
+void read_off(Reader& R, const std::string& text) {
+  RawSurface& r = R.r;
+  TextScan in(r.path, text);
+  in.comments(true);
+  std::string_view head;
+  if (!in.next(head) || head != "OFF")
+    throw InputError(r.path, "not an OFF file (no 'OFF' header)");
+  const long long nv = in.integer("OFF vertex count", 0, max_points);
+  const long long nf = in.integer("OFF face count", 0, std::numeric_limits<int>::max());
+  in.integer("OFF edge count", 0, std::numeric_limits<long long>::max());
+  check_count_fits(in.where(), "OFF vertex", nv, 3, in.remaining());
+  check_count_fits(in.where(), "OFF face", nf, 4, in.remaining() - 3 * nv);
   r.unit = RawSurface::Unit::face;
-  int patch = patch_id(r, "wall");
-  for (long i = 0; i < nv; ++i) {
-    std::string a, b, c;
-    double x, y, z;
-    if (!(in >> a >> b >> c) || !parse_double(a, x) || !parse_double(b, y) || !parse_double(c, z))
-      throw InputError(r.path, "OFF ends or is malformed at vertex " + std::to_string(i));
+  const int patch = R.patch("wall");
+  r.points.reserve(nv);
+  for (long long i = 0; i < nv; ++i) {
+    const std::string v = "OFF vertex " + std::to_string(i);
+    const double x = in.real(v + " x"), y = in.real(v + " y"), z = in.real(v + " z");
     r.points.emplace_back(x, y, z);
+    in.rest_of_line();  // optional colour
   }
-  for (long i = 0; i < nf; ++i) {
-    int n = 0;
-    if (!(in >> n) || n < 3 || n > 1000)
-      throw InputError(r.path, "OFF ends or is malformed at face " + std::to_string(i));
-    std::vector<int> f(n);
-    for (int k = 0; k < n; ++k) {
-      long v;
-      if (!(in >> v) || v < 0 || v >= nv)
-        throw InputError(r.path, "bad vertex index in OFF face " + std::to_string(i));
-      f[k] = static_cast<int>(v);
-    }
-    std::string rest;
-    std::getline(in, rest);  // optional colour
-    add_polygon(r, f, patch, i, r.path + " (face " + std::to_string(i) + ")");
+  std::vector<int> f;
+  for (long long i = 0; i < nf; ++i) {
+    const std::string face = "OFF face " + std::to_string(i);
+    const int n = static_cast<int>(in.integer(face + " corner count", 3, max_corners));
+    f.resize(n);
+    for (int k = 0; k < n; ++k)
+      f[k] = static_cast<int>(in.integer(face + " vertex index", 0, nv - 1));
+    in.rest_of_line();  // optional colour
+    R.polygon(f, patch, i, r.path + " (face " + std::to_string(i) + ")");
   }
 }
 
-// PLY: vertex x,y,z and face vertex_indices (any scalar types), ASCII or binary either endian.
-void read_ply(RawSurface& r, const std::string& data) {
-  if (data.compare(0, 3, "ply") != 0) throw InputError(r.path, "not a PLY file");
-  size_t end = data.find("end_header");
-  if (end == std::string::npos) throw InputError(r.path, "PLY header has no end_header");
-  size_t body = data.find('\n', end);
-  if (body == std::string::npos) throw InputError(r.path, "PLY ends after its header");
-  ++body;
-  struct Prop {
-    std::string name, type, count_type;
-    bool list = false;
-  };
-  struct Elem {
-    std::string name;
-    long n = 0;
-    std::vector<Prop> props;
-  };
-  std::vector<Elem> elems;
-  std::string format;
-  std::istringstream hs(data.substr(0, end));
-  std::string line;
-  while (std::getline(hs, line)) {
-    std::istringstream ls(line);
-    std::string w;
-    ls >> w;
-    if (w == "format")
-      ls >> format;
-    else if (w == "element") {
-      Elem e;
-      ls >> e.name >> e.n;
-      elems.push_back(e);
-    } else if (w == "property") {
-      if (elems.empty()) throw InputError(r.path, "PLY property before any element");
-      Prop p;
-      ls >> p.type;
-      if (p.type == "list") {
-        p.list = true;
-        ls >> p.count_type >> p.type;
-      }
-      ls >> p.name;
-      elems.back().props.push_back(p);
+// PLY: vertex x, y, z and face vertex_indices (any scalar types), ASCII or binary either endian.
+enum class PlyType { i8, u8, i16, u16, i32, u32, f32, f64 };
+
+bool ply_type(std::string_view t, PlyType& out) {
+  static const std::pair<const char*, PlyType> names[] = {
+      {"char", PlyType::i8},    {"int8", PlyType::i8},     {"uchar", PlyType::u8},
+      {"uint8", PlyType::u8},   {"short", PlyType::i16},   {"int16", PlyType::i16},
+      {"ushort", PlyType::u16}, {"uint16", PlyType::u16},  {"int", PlyType::i32},
+      {"int32", PlyType::i32},  {"uint", PlyType::u32},    {"uint32", PlyType::u32},
+      {"float", PlyType::f32},  {"float32", PlyType::f32}, {"double", PlyType::f64},
+      {"float64", PlyType::f64}};
+  for (const auto& [n, t2] : names)
+    if (t == n) return out = t2, true;
+  return false;
+}
+
+int ply_size(PlyType t) {
+  switch (t) {
+    case PlyType::i8:
+    case PlyType::u8:
+      return 1;
+    case PlyType::i16:
+    case PlyType::u16:
+      return 2;
+    case PlyType::i32:
+    case PlyType::u32:
+    case PlyType::f32:
+      return 4;
+    default:
+      return 8;
+  }
+}
+
+bool ply_integral(PlyType t) { return t != PlyType::f32 && t != PlyType::f64; }
+
+struct PlyProp {
+  std::string name;
+  PlyType type = PlyType::f32, count_type = PlyType::u8;
+  bool list = false;
+};
+struct PlyElem {
+  std::string name;
+  long long n = 0;
+  std::vector<PlyProp> props;
+  long header_line = 0;
+};
+
+// Which value of a PLY body is read, said only when it is wrong.
+struct PlyAt {
+  const PlyElem* elem;
+  long long item;
+  const PlyProp* prop;
+  std::string str() const {
+    return "PLY " + elem->name + " " + std::to_string(item) + " " + prop->name;
+  }
+};
+
+// The values of a PLY body: integer types as integers (never through a double), float types as
+// doubles.
+class PlyValues {
+ public:
+  PlyValues(const std::string& path, const std::string& data, size_t body, long body_line,
+            bool ascii, bool big)
+      : ascii_(ascii),
+        text_(path, ascii ? std::string_view(data).substr(body) : std::string_view(), body_line),
+        bytes_(path, data, body, big) {}
+  // An integer value; a float-typed one must hold an integer.
+  long long integer(PlyType t, const PlyAt& at, const char* what) {
+    if (ascii_) {
+      const std::string_view tok = token(at, what);
+      long long v = 0;
+      double d = 0;
+      if (parse_integer(tok, v)) return v;
+      if (!ply_integral(t) && parse_real(tok, d) && whole(d)) return static_cast<long long>(d);
+      fail(at.str() + what + " must be an integer, got " + quote_token(tok));
+    }
+    if (!ply_integral(t)) {
+      const double d = real(t, at, what);
+      if (whole(d)) return static_cast<long long>(d);
+      char b[64];
+      std::snprintf(b, sizeof b, "%g", d);
+      fail(at.str() + what + " must be an integer, got " + b);
+    }
+    need(t, at, what);
+    switch (t) {
+      case PlyType::i8:
+        return bytes_.get<std::int8_t>("");
+      case PlyType::u8:
+        return bytes_.get<std::uint8_t>("");
+      case PlyType::i16:
+        return bytes_.get<std::int16_t>("");
+      case PlyType::u16:
+        return bytes_.get<std::uint16_t>("");
+      case PlyType::i32:
+        return bytes_.get<std::int32_t>("");
+      default:
+        return bytes_.get<std::uint32_t>("");
     }
   }
-  const bool ascii = format == "ascii";
-  const bool big = format == "binary_big_endian";
+  double real(PlyType t, const PlyAt& at, const char* what) {
+    if (ascii_) {
+      const std::string_view tok = token(at, what);
+      double d = 0;
+      if (!parse_real(tok, d)) fail(at.str() + what + " must be a number, got " + quote_token(tok));
+      return d;
+    }
+    if (ply_integral(t)) return static_cast<double>(integer(t, at, what));
+    need(t, at, what);
+    return t == PlyType::f32 ? bytes_.get<float>("") : bytes_.get<double>("");
+  }
+  [[noreturn]] void fail(const std::string& what) const {
+    if (!ascii_) bytes_.fail(what);
+    text_.fail(what);
+  }
+
+ private:
+  static bool whole(double d) {
+    return std::isfinite(d) && std::floor(d) == d && std::abs(d) < 9e15;
+  }
+  std::string_view token(const PlyAt& at, const char* what) {
+    std::string_view tok;
+    if (!text_.next(tok)) fail("file ends early: expected " + at.str() + what);
+    return tok;
+  }
+  void need(PlyType t, const PlyAt& at, const char* what) {
+    if (bytes_.remaining() < static_cast<size_t>(ply_size(t)))
+      fail("file ends early: expected " + at.str() + what);
+  }
+  bool ascii_;
+  TextScan text_;
+  ByteScan bytes_;
+};
+
+std::vector<PlyElem> read_ply_header(TextScan& H, std::string& format) {
+  std::vector<PlyElem> elems;
+  std::string_view line;
+  const std::string& path = H.path();
+  while (H.next_line(line)) {
+    const std::vector<std::string_view> w = split(line);
+    const std::string here = H.where();
+    if (w.empty() || w[0] == "comment" || w[0] == "obj_info") continue;
+    if (w[0] == "end_header") return elems;
+    if (w[0] == "format") {
+      if (w.size() < 2) throw InputError(here, "PLY format line names no format");
+      format = std::string(w[1]);
+    } else if (w[0] == "element") {
+      long long n = -1;
+      if (w.size() != 3) throw InputError(here, "PLY element line is not 'element NAME COUNT'");
+      if (!parse_integer(w[2], n) || n < 0 || n > std::numeric_limits<int>::max())
+        throw InputError(here, "PLY element " + quote_token(w[1]) + " count " + quote_token(w[2]) +
+                                   " is not a count (an integer from 0 to 2147483647)");
+      elems.push_back({std::string(w[1]), n, {}, H.line()});
+    } else if (w[0] == "property") {
+      if (elems.empty()) throw InputError(here, "PLY property before any element");
+      PlyProp p;
+      const bool list = w.size() >= 2 && w[1] == "list";
+      if (w.size() != (list ? 5u : 3u))
+        throw InputError(here, list ? "PLY list property is not 'property list COUNT TYPE NAME'"
+                                    : "PLY property is not 'property TYPE NAME'");
+      const std::string_view type = w[list ? 3 : 1];
+      if (!ply_type(type, p.type)) throw InputError(here, "unknown PLY type " + quote_token(type));
+      if (list && (!ply_type(w[2], p.count_type) || !ply_integral(p.count_type)))
+        throw InputError(here,
+                         "PLY list count type " + quote_token(w[2]) + " is not an integer type");
+      p.list = list;
+      p.name = std::string(w.back());
+      elems.back().props.push_back(p);
+    } else {
+      throw InputError(here, "unexpected " + quote_token(w[0]) + " in PLY header");
+    }
+  }
+  throw InputError(path, "PLY header has no end_header");
+}
+
+void read_ply(Reader& R, const std::string& data) {
+  RawSurface& r = R.r;
+  TextScan H(r.path, data);
+  std::string_view first;
+  if (!H.next_line(first) || first != "ply") throw InputError(r.path, "not a PLY file");
+  std::string format;
+  const std::vector<PlyElem> elems = read_ply_header(H, format);
+  const bool ascii = format == "ascii", big = format == "binary_big_endian";
   if (!ascii && !big && format != "binary_little_endian")
-    throw InputError(r.path, "unknown PLY format '" + format + "'");
-  auto size_of = [&](const std::string& t) -> int {
-    if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
-    if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
-    if (t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" ||
-        t == "float32")
-      return 4;
-    if (t == "double" || t == "float64") return 8;
-    throw InputError(r.path, "unknown PLY type '" + t + "'");
-  };
-  size_t pos = body;
-  std::istringstream text(ascii ? data.substr(body) : std::string());
-  auto read = [&](const std::string& t) -> double {
-    if (ascii) {
-      std::string s;
-      double d;
-      if (!(text >> s) || !parse_double(s, d)) throw InputError(r.path, "PLY data ends early");
-      return d;
+    throw InputError(r.path, "unknown PLY format " + quote_token(format));
+  // What the header declares must fit in the body before anything is allocated for it: binary
+  // items take their fixed bytes and list counts at least, text ones a byte per number.
+  const size_t body = data.size() - H.remaining();
+  double least = 0;
+  for (const PlyElem& e : elems) {
+    double each = 0;
+    for (const PlyProp& p : e.props) each += ascii ? 1 : ply_size(p.list ? p.count_type : p.type);
+    least += each * static_cast<double>(e.n);
+    if (least > static_cast<double>(data.size() - body)) {
+      char b[160];
+      std::snprintf(b, sizeof b,
+                    "needs at least %.0f bytes of data up to its end, the body has %zu", least,
+                    data.size() - body);
+      throw InputError(r.path + ":" + std::to_string(e.header_line),
+                       "PLY element '" + e.name + "' of " + std::to_string(e.n) + " items " + b +
+                           ": truncated or corrupt");
     }
-    int n = size_of(t);
-    if (pos + n > data.size()) throw InputError(r.path, "PLY data ends early (truncated)");
-    unsigned char b[8];
-    std::memcpy(b, data.data() + pos, n);
-    pos += n;
-    if (big) std::reverse(b, b + n);
-    if (t == "float" || t == "float32") {
-      float f;
-      std::memcpy(&f, b, 4);
-      return f;
+  }
+  bool has_indices = false;
+  for (const PlyElem& e : elems) {
+    if (e.name == "vertex") {
+      int xyz = 0;
+      for (const PlyProp& p : e.props)
+        xyz += !p.list && (p.name == "x" || p.name == "y" || p.name == "z");
+      if (xyz != 3)
+        throw InputError(r.path + ":" + std::to_string(e.header_line),
+                         "PLY vertex element without x, y and z properties");
     }
-    if (t == "double" || t == "float64") {
-      double d;
-      std::memcpy(&d, b, 8);
-      return d;
-    }
-    bool sign = t[0] != 'u';
-    long long v = 0;
-    if (n == 1) v = sign ? static_cast<long long>(static_cast<std::int8_t>(b[0])) : b[0];
-    if (n == 2) {
-      std::uint16_t u;
-      std::memcpy(&u, b, 2);
-      v = sign ? static_cast<std::int16_t>(u) : u;
-    }
-    if (n == 4) {
-      std::uint32_t u;
-      std::memcpy(&u, b, 4);
-      v = sign ? static_cast<std::int32_t>(u) : u;
-    }
-    return static_cast<double>(v);
-  };
-  int patch = patch_id(r, "wall");
-  long nv = 0;
-  for (const Elem& e : elems) {
-    for (long i = 0; i < e.n; ++i) {
+    if (e.name == "face")
+      for (const PlyProp& p : e.props)
+        has_indices |= p.list && (p.name == "vertex_indices" || p.name == "vertex_index");
+  }
+  if (!has_indices) throw InputError(r.path, "PLY file has no face element with vertex_indices");
+  PlyValues V(r.path, data, body, H.line() + 1, ascii, big);
+  r.unit = RawSurface::Unit::face;
+  const int patch = R.patch("wall");
+  long long nv = 0;
+  std::vector<int> corners;
+  for (const PlyElem& e : elems) {
+    const bool vertex = e.name == "vertex", face = e.name == "face";
+    if (vertex) r.points.reserve(r.points.size() + e.n);
+    for (long long i = 0; i < e.n; ++i) {
       Vec3 p(0, 0, 0);
-      std::vector<int> face;
-      for (const Prop& pr : e.props) {
-        if (pr.list) {
-          long n = static_cast<long>(read(pr.count_type));
-          if (n < 0 || n > 1000) throw InputError(r.path, "bad PLY list length");
-          for (long k = 0; k < n; ++k) {
-            double v = read(pr.type);
-            if (e.name == "face") {
-              if (v < 0 || v >= nv)
-                throw InputError(r.path, "PLY face " + std::to_string(i) + " index out of range");
-              face.push_back(static_cast<int>(v));
-            }
+      corners.clear();
+      for (const PlyProp& pr : e.props) {
+        const PlyAt at{&e, i, &pr};
+        if (!pr.list) {
+          const double v = V.real(pr.type, at, "");
+          if (vertex && pr.name.size() == 1 && pr.name[0] >= 'x' && pr.name[0] <= 'z')
+            p[pr.name[0] - 'x'] = v;
+          continue;
+        }
+        const long long n = V.integer(pr.count_type, at, " count");
+        if (n < 0 || n > max_corners)
+          V.fail(at.str() + " count " + std::to_string(n) + " is out of range (0 to " +
+                 std::to_string(max_corners) + ")");
+        const bool indices = face && (pr.name == "vertex_indices" || pr.name == "vertex_index");
+        for (long long k = 0; k < n; ++k) {
+          if (!indices) {
+            V.real(pr.type, at, "");
+            continue;
           }
-        } else {
-          double v = read(pr.type);
-          if (pr.name == "x") p.x() = v;
-          if (pr.name == "y") p.y() = v;
-          if (pr.name == "z") p.z() = v;
+          const long long v = V.integer(pr.type, at, "");
+          if (v < 0 || v >= nv)
+            V.fail("PLY face " + std::to_string(i) + ": vertex index " + std::to_string(v) +
+                   " out of range (" + std::to_string(nv) + " vertices before it)");
+          corners.push_back(static_cast<int>(v));
         }
       }
-      if (e.name == "vertex") {
-        r.points.push_back(p);
+      if (vertex) {
+        R.point(p, r.path);
         ++nv;
-      } else if (e.name == "face") {
-        add_polygon(r, face, patch, i, r.path + " (face " + std::to_string(i) + ")");
+      } else if (face) {
+        R.polygon(corners, patch, static_cast<long>(i),
+                  r.path + " (face " + std::to_string(i) + ")");
       }
     }
   }
-  r.unit = RawSurface::Unit::face;
 }
 
 }  // namespace
@@ -424,19 +560,21 @@ std::string RawSurface::where(size_t t) const {
 RawSurface read_surface_file(const std::string& path) {
   RawSurface r;
   r.path = path;
-  const std::string data = slurp(path);
-  if (data.empty()) throw InputError(path, "empty file");
   const std::string ext = extension(path);
+  if (ext != "stl" && ext != "obj" && ext != "off" && ext != "ply")
+    throw InputError(
+        path, "unknown surface format " + quote_token("." + ext) + " (use .stl, .obj, .off, .ply)");
+  const std::string data = read_input_file(path, "surface file", pipe_cap);
+  if (data.empty()) throw InputError(path, "empty file");
+  Reader R{r, {}};
   if (ext == "stl")
-    read_stl(r, data);
+    read_stl(R, data);
   else if (ext == "obj")
-    read_obj(r, data);
+    read_obj(R, data);
   else if (ext == "off")
-    read_off(r, data);
-  else if (ext == "ply")
-    read_ply(r, data);
+    read_off(R, data);
   else
-    throw InputError(path, "unknown surface format '." + ext + "' (use .stl, .obj, .off, .ply)");
+    read_ply(R, data);
   if (r.tris.empty()) throw InputError(path, "surface has no triangles");
   return r;
 }

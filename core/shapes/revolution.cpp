@@ -20,12 +20,14 @@ std::vector<Eigen::Vector2d> sample_piece(const ProfilePiece& f, const Spacing& 
     Eigen::Vector2d m = 0.5 * (p[i] + p[i - 1]);
     s[i] = s[i - 1] + (p[i] - p[i - 1]).norm() / h(m.x(), m.y());
   }
-  const int n = std::max(1, static_cast<int>(std::lround(s[dense])));
+  // Two segments at least: a piece from pole to pole (a sphere coarser than its radius) keeps a
+  // ring between its poles.
+  const int n = std::max(2, static_cast<int>(std::lround(s[dense])));
   std::vector<Eigen::Vector2d> out;
   int j = 0;
   for (int k = 0; k <= n; ++k) {
     double target = s[dense] * k / n;
-    while (j < dense && s[j + 1] < target) ++j;
+    while (j + 1 < dense && s[j + 1] < target) ++j;  // s[dense] n / n may round above s[dense]
     double w = s[j + 1] > s[j] ? (target - s[j]) / (s[j + 1] - s[j]) : 0.0;
     w = std::min(1.0, std::max(0.0, w));
     out.push_back(k == n ? p[dense]
@@ -35,6 +37,21 @@ std::vector<Eigen::Vector2d> sample_piece(const ProfilePiece& f, const Spacing& 
 }
 
 }  // namespace
+
+double revolved_triangles(const std::vector<ProfilePiece>& pieces, const Spacing& h) {
+  const int coarse = 1000;
+  double count = 0;
+  for (const auto& f : pieces) {
+    Eigen::Vector2d a = f(0);
+    for (int i = 1; i <= coarse; ++i) {
+      const Eigen::Vector2d b = f(static_cast<double>(i) / coarse), m = 0.5 * (a + b);
+      const double hm = h(m.x(), m.y());
+      count += 2 * (b - a).norm() / hm * std::max(3.0, 2 * kPi * m.y() / hm);
+      a = b;
+    }
+  }
+  return count;
+}
 
 Triangulation revolve(const std::vector<ProfilePiece>& pieces, const Spacing& h, bool closed) {
   std::vector<Eigen::Vector2d> prof;

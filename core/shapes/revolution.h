@@ -21,6 +21,10 @@ using ProfilePiece = std::function<Eigen::Vector2d(double)>;
 // Spacing at a meridian point (x, rho): the target edge length there.
 using Spacing = std::function<double(double x, double rho)>;
 
+// About how many triangles revolve() makes of the profile (rings of 2 pi rho / h points, one a
+// spacing apart along it), counted on a coarse pre-sampling before any point is made.
+double revolved_triangles(const std::vector<ProfilePiece>& pieces, const Spacing& h);
+
 // Revolves the profile. `closed` joins the last sample to the first (torus); otherwise both
 // ends must lie on the axis (rho = 0) and become poles. Wound outward.
 Triangulation revolve(const std::vector<ProfilePiece>& pieces, const Spacing& h, bool closed);

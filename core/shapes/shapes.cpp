@@ -2,6 +2,7 @@
 #include "core/shapes/shapes.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "core/errors.h"
 #include "core/shapes/box_hole.h"
@@ -10,11 +11,6 @@ namespace prismesh {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-double get(const std::map<std::string, double>& p, const std::string& k, double def) {
-  auto it = p.find(k);
-  return it == p.end() ? def : it->second;
-}
 
 ProfilePiece arc(double xc, double rc, double radius_x, double radius_r, double a0, double a1) {
   return [=](double t) {
@@ -44,45 +40,106 @@ std::string shape_help() {
          "width)\n";
 }
 
-Triangulation make_shape(const std::string& name, const std::map<std::string, double>& p) {
-  const double h = get(p, "spacing", 0.05);
-  if (!(h > 0)) throw InputError("spacing", "must be positive");
-  for (const auto& [k, v] : p)
-    if (!(v > 0) && k != "growth") throw InputError(k, "must be positive");
+namespace {
+
+// Each shape's keys and defaults (shape_help() lists them).
+const std::map<std::string, std::map<std::string, double>>& shape_keys() {
+  static const std::map<std::string, std::map<std::string, double>> keys = {
+      {"sphere", {{"radius", 0.5}, {"spacing", 0.05}}},
+      {"ellipsoid", {{"a", 1.5}, {"b", 0.5}, {"spacing", 0.05}}},
+      {"torus", {{"R", 1.0}, {"r", 0.3}, {"spacing", 0.05}}},
+      {"capsule", {{"radius", 0.5}, {"length", 2.0}, {"spacing", 0.05}}},
+      {"cylinder", {{"radius", 0.5}, {"length", 2.0}, {"spacing", 0.05}}},
+      {"hemisphere_cylinder",
+       {{"radius", 0.5}, {"length", 10.0}, {"spacing", 0.05}, {"nose", 0.05}, {"growth", 0.0}}},
+      {"two_spheres", {{"radius", 0.5}, {"gap", 0.03}, {"spacing", 0.05}}},
+      {"tube", {{"radius", 0.5}, {"hole", 0.1}, {"length", 1.0}, {"spacing", 0.05}}},
+      {"box_hole", {{"size", 1.0}, {"hole", 0.2}, {"spacing", 0.05}}}};
+  return keys;
+}
+
+// Lengths are bounded in magnitude so a body's coordinates, areas and triangle counts stay
+// well inside double precision; the count itself is bounded by max_triangles.
+constexpr double max_length = 1e6;
+constexpr double max_triangles = 2e7;  // a 1 GB binary STL
+
+// The parameters with defaults filled in, every key known and in range.
+std::map<std::string, double> shape_params(const std::string& name,
+                                           const std::map<std::string, double>& given) {
+  auto shape = shape_keys().find(name);
+  if (shape == shape_keys().end()) throw InputError(name, "unknown shape\n" + shape_help());
+  std::map<std::string, double> p = shape->second;
+  for (const auto& [k, v] : given) {
+    if (!p.count(k)) {
+      std::string valid;
+      for (const auto& [key, d] : shape->second) valid += (valid.empty() ? "" : ", ") + key;
+      throw InputError(k, "unknown key for shape '" + name + "' (valid: " + valid + ")");
+    }
+    const bool growth = k == "growth";  // the one key that may be 0
+    if (!std::isfinite(v) || v < 0 || (v == 0 && !growth) || v > max_length)
+      throw InputError(k, growth ? "must be from 0 to 1e6" : "must be positive and at most 1e6");
+    p[k] = v;
+  }
+  if (name == "hemisphere_cylinder" && !given.count("nose")) p["nose"] = p["spacing"];
+  return p;
+}
+
+void refuse_too_many(const std::string& name, double triangles) {
+  if (triangles <= max_triangles) return;
+  char b[160];
+  std::snprintf(b, sizeof b, "would have some %.3g triangles (more than %.0g): raise spacing",
+                triangles, max_triangles);
+  throw InputError(name, b);
+}
+
+Triangulation revolved(const std::string& name, const std::vector<ProfilePiece>& pieces,
+                       const Spacing& h, bool closed) {
+  refuse_too_many(name, revolved_triangles(pieces, h));
+  return revolve(pieces, h, closed);
+}
+
+}  // namespace
+
+Triangulation make_shape(const std::string& name, const std::map<std::string, double>& given) {
+  const std::map<std::string, double> p = shape_params(name, given);
+  const double h = p.at("spacing");
   Spacing uniform = [h](double, double) { return h; };
   if (name == "sphere") {
-    double R = get(p, "radius", 0.5);
-    return revolve({arc(0, 0, R, R, kPi, 0)}, uniform, false);
+    const double R = p.at("radius");
+    return revolved(name, {arc(0, 0, R, R, kPi, 0)}, uniform, false);
   }
   if (name == "ellipsoid") {
-    double a = get(p, "a", 1.5), b = get(p, "b", 0.5);
-    return revolve({arc(0, 0, a, b, kPi, 0)}, uniform, false);
+    const double a = p.at("a"), b = p.at("b");
+    return revolved(name, {arc(0, 0, a, b, kPi, 0)}, uniform, false);
   }
   if (name == "torus") {
-    double R = get(p, "R", 1.0), r = get(p, "r", 0.3);
+    const double R = p.at("R"), r = p.at("r");
     if (r >= R) throw InputError("r", "must be smaller than R");
-    return revolve({arc(0, R, r, r, -kPi / 2, 1.5 * kPi)}, uniform, true);
+    return revolved(name, {arc(0, R, r, r, -kPi / 2, 1.5 * kPi)}, uniform, true);
   }
   if (name == "capsule") {
-    double R = get(p, "radius", 0.5), L = get(p, "length", 2.0);
-    return revolve({arc(0, 0, R, R, kPi, kPi / 2), line(0, R, L, R), arc(L, 0, R, R, kPi / 2, 0)},
-                   uniform, false);
+    const double R = p.at("radius"), L = p.at("length");
+    return revolved(name,
+                    {arc(0, 0, R, R, kPi, kPi / 2), line(0, R, L, R), arc(L, 0, R, R, kPi / 2, 0)},
+                    uniform, false);
   }
   if (name == "cylinder") {
-    double R = get(p, "radius", 0.5), L = get(p, "length", 2.0);
-    return revolve({line(0, 0, 0, R), line(0, R, L, R), line(L, R, L, 0)}, uniform, false);
+    const double R = p.at("radius"), L = p.at("length");
+    return revolved(name, {line(0, 0, 0, R), line(0, R, L, R), line(L, R, L, 0)}, uniform, false);
   }
   if (name == "hemisphere_cylinder") {
-    double R = get(p, "radius", 0.5), L = get(p, "length", 10.0);
+    const double R = p.at("radius"), L = p.at("length");
     // Points packed toward the nose (paper Sec. III, Fig. 18): spacing grows from `nose` at
     // x = 0 by `growth` per unit length up to `spacing`.
-    const double nose = get(p, "nose", h), growth = get(p, "growth", 0.0);
+    const double nose = p.at("nose"), growth = p.at("growth");
     Spacing packed = [=](double x, double) { return std::min(h, nose + growth * x); };
-    return revolve({arc(R, 0, R, R, kPi, kPi / 2), line(R, R, R + L, R), line(R + L, R, R + L, 0)},
-                   packed, false);
+    return revolved(name,
+                    {arc(R, 0, R, R, kPi, kPi / 2), line(R, R, R + L, R), line(R + L, R, R + L, 0)},
+                    packed, false);
   }
   if (name == "two_spheres") {
-    const double R = get(p, "radius", 0.5), gap = get(p, "gap", 0.03);
+    const double R = p.at("radius"), gap = p.at("gap");
+    refuse_too_many(name, 2 * revolved_triangles({arc(0, 0, R, R, kPi, 0)}, uniform));
     Triangulation a = revolve({arc(0, 0, R, R, kPi, 0)}, uniform, false);
     Triangulation b = a;
     const int off = static_cast<int>(a.points.size());
@@ -91,13 +148,14 @@ Triangulation make_shape(const std::string& name, const std::map<std::string, do
     return a;
   }
   if (name == "tube") {
-    const double R = get(p, "radius", 0.5), r = get(p, "hole", 0.1), L = get(p, "length", 1.0);
+    const double R = p.at("radius"), r = p.at("hole"), L = p.at("length");
     if (r >= R) throw InputError("hole", "must be smaller than radius");
-    return revolve({line(0, r, 0, R), line(0, R, L, R), line(L, R, L, r), line(L, r, 0, r)},
-                   uniform, true);
+    return revolved(name, {line(0, r, 0, R), line(0, R, L, R), line(L, R, L, r), line(L, r, 0, r)},
+                    uniform, true);
   }
-  if (name == "box_hole") return box_with_hole(get(p, "size", 1.0), get(p, "hole", 0.2), h);
-  throw InputError(name, "unknown shape\n" + shape_help());
+  const double size = p.at("size"), hole = p.at("hole");
+  refuse_too_many(name, 4 * (6 * size * size + 4 * hole * size) / (h * h));
+  return box_with_hole(size, hole, h);
 }
 
 }  // namespace prismesh

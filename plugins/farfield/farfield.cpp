@@ -27,12 +27,21 @@ class Farfield : public Stage {
     const Vec3 lo = ctx.bbox_lo - Vec3::Constant(d_ * ctx.chord);
     const Vec3 hi = ctx.bbox_hi + Vec3::Constant(d_ * ctx.chord);
     const Vec3 size = hi - lo;
-    int n[3];
-    for (int a = 0; a < 3; ++a) n[a] = std::max(1, static_cast<int>(std::ceil(size[a] / L - 1e-9)));
+    if (!finite(lo) || !finite(hi) || !finite(size) || !std::isfinite(L)) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf,
+                    "D = %.4g chords of %.4g puts the box beyond double precision: lower "
+                    "farfield.D",
+                    d_, ctx.chord);
+      throw InputError("farfield", buf);
+    }
+    // The lattice's steps in floating point first: ceil(size / L) of a tiny L overflows an int.
+    double steps[3];
+    for (int a = 0; a < 3; ++a) steps[a] = std::max(1.0, std::ceil(size[a] / L - 1e-9));
     // TetGen fills the box with tets of about L near it: some five per L^3 cell, at ~300 bytes
     // each (measured, TetGen 1.5), so 2e7 cells is past 30 GB before the fill near the wall.
-    const double cells = static_cast<double>(n[0]) * n[1] * n[2];
-    if (cells > 2e7) {
+    const double cells = steps[0] * steps[1] * steps[2];
+    if (!(cells <= 2e7)) {
       char buf[200];
       std::snprintf(buf, sizeof buf,
                     "L = %.4g is too small for the box (%.4g x %.4g x %.4g): its fill alone "
@@ -40,6 +49,8 @@ class Farfield : public Stage {
                     L, size.x(), size.y(), size.z(), 5 * cells);
       throw InputError("farfield", buf);
     }
+    const int n[3] = {static_cast<int>(steps[0]), static_cast<int>(steps[1]),
+                      static_cast<int>(steps[2])};
     FarfieldBox& F = ctx.farfield;
     F = FarfieldBox{};
     // Lattice points on the box surface only.

@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 
 #include <exception>
+#include <sstream>
 #include <system_error>
 #include <thread>
 
@@ -35,6 +36,13 @@ void build_surface(const RawSurface& raw, const CheckedSurface& s, SurfaceMesh& 
 }
 
 class ReadSurface : public Stage {
+  // A relative path that is not found from the working directory is looked up in the source
+  // tree, so the bundled default geometry works from any directory.
+  std::string resolved() const {
+    const std::string bundled = std::string(PRISMESH_SOURCE_DIR) + "/" + input_;
+    return input_[0] != '/' && !exists(input_) && exists(bundled) ? bundled : input_;
+  }
+
  public:
   explicit ReadSurface(Params& p) {
     input_ = p.text("input", "", "surface file (.stl, .obj, .off, .ply); --input sets it");
@@ -46,17 +54,18 @@ class ReadSurface : public Stage {
     opt_.self_intersection =
         p.flag("check_intersections", true, "reject self-intersecting or intersecting shells");
     where_ = p.where("input");
+    chord_where_ = p.where("chord");
   }
   std::vector<std::string> provides() const override { return {"surface"}; }
+  std::vector<Source> reads() const override {
+    if (input_.empty()) return {};
+    return {{resolved(), "input surface"}};
+  }
 
   void run(Context& ctx) override {
     if (input_.empty())
       throw InputError(where_, "no input surface: give --input SURFACE or read_surface.input");
-    std::string path = input_;
-    // A relative path that is not found from the working directory is looked up in the source
-    // tree, so the bundled default geometry works from any directory.
-    if (path[0] != '/' && !exists(path) && exists(std::string(PRISMESH_SOURCE_DIR) + "/" + path))
-      path = std::string(PRISMESH_SOURCE_DIR) + "/" + path;
+    const std::string path = resolved();
     RawSurface raw = read_surface_file(path);
     const CheckedSurface s = check_topology(raw, opt_);
     // The self-intersection and nesting tests beside the halfedge build: both only read s
@@ -97,6 +106,7 @@ class ReadSurface : public Stage {
     ctx.bbox_lo = lo;
     ctx.bbox_hi = hi;
     ctx.chord = chord_ ? *chord_ : (hi - lo).maxCoeff();
+    refuse_far_chord((hi - lo).maxCoeff());
 
     Json& r = ctx.report["surface"];
     r["file"] = path;
@@ -114,7 +124,18 @@ class ReadSurface : public Stage {
   }
 
  private:
-  std::string input_, where_;
+  // Every default length is a fraction or a multiple of the chord (h1 1e-4, H 0.01, farfield
+  // 20): a chord far from the wall's own size scales them past what the wall can resolve.
+  void refuse_far_chord(double extent) const {
+    if (!chord_ || (*chord_ <= 1e6 * extent && *chord_ >= 1e-6 * extent)) return;
+    std::ostringstream e;
+    e.precision(6);
+    e << "read_surface.chord = " << *chord_ << " is " << *chord_ / extent
+      << " times the wall's largest extent, " << extent << ": give one within 1e-6 to 1e6 times it";
+    throw InputError(chord_where_, e.str());
+  }
+
+  std::string input_, where_, chord_where_;
   std::optional<double> chord_;
   SurfaceCheckOptions opt_;
 };

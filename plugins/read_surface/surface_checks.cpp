@@ -264,16 +264,37 @@ void check_placement(const RawSurface& raw, const CheckedSurface& S,
                                              raw.where(pr[1]) + " near " +
                                              to_string(S.points[S.tris[pr[0]][0]]));
     }
-  // Nested shells: the flow domain is outside every shell.
-  for (int a = 0; a < S.shell_count; ++a)
+  // Nested shells: the flow domain is outside every shell. A few corners of each shell spread
+  // through it are tested (winding numbers) against every shell whose box holds them: all inside
+  // is nesting, some inside and some outside is an intersection the test above did not see (it
+  // is off, or the shells only touch).
+  std::vector<Box> box(S.shell_count, Box::empty());
+  for (size_t t = 0; t < S.tris.size(); ++t)
+    for (int v : S.tris[t]) box[S.shell[t]].extend(S.points[v]);
+  auto contains = [](const Box& b, const Vec3& x) {
+    return (x.array() >= b.lo.array()).all() && (x.array() <= b.hi.array()).all();
+  };
+  constexpr size_t samples = 8;
+  for (int a = 0; a < S.shell_count; ++a) {
+    const std::vector<int>& ta = shell_tris[a];
     for (int b = 0; b < S.shell_count; ++b) {
-      if (a == b) continue;
-      const Vec3& x = S.points[S.tris[shell_tris[a][0]][0]];
-      if (std::abs(winding(S.points, S.tris, shell_tris[b], x)) > 0.5)
-        throw InputError(raw.where(shell_tris[a][0]),
-                         "shell " + std::to_string(a + 1) + " lies inside shell " +
-                             std::to_string(b + 1) + " (nested shells are not a flow domain)");
+      if (a == b || !box[b].overlaps(box[a])) continue;
+      size_t inside = 0, tested = 0;
+      for (size_t k = 0; k < samples && k < ta.size(); ++k, ++tested) {
+        const Vec3& x = S.points[S.tris[ta[k * ta.size() / std::min(samples, ta.size())]][0]];
+        inside +=
+            contains(box[b], x) && std::abs(winding(S.points, S.tris, shell_tris[b], x)) > 0.5;
+      }
+      if (inside == 0) continue;
+      const std::string sa = std::to_string(a + 1), sb = std::to_string(b + 1);
+      if (inside < tested)
+        throw InputError(raw.where(ta[0]), "shells " + sa + " and " + sb +
+                                               " intersect: part of shell " + sa +
+                                               " lies inside shell " + sb);
+      throw InputError(raw.where(ta[0]), "shell " + sa + " lies inside shell " + sb +
+                                             " (nested shells are not a flow domain)");
     }
+  }
 }
 
 CheckedSurface check_surface(const RawSurface& raw, const SurfaceCheckOptions& opt) {

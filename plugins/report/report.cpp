@@ -31,8 +31,13 @@ class Report : public Stage {
   explicit Report(Params& p) {
     json_ = p.text("json", "", "write the report as JSON to this file; --report sets it");
     print_ = p.flag("print", true, "print the summary on stderr");
+    where_ = p.where("json");
   }
   std::vector<std::string> needs() const override { return {"layers"}; }
+  std::vector<Destination> writes() const override {
+    if (json_.empty()) return {};
+    return {{json_, where_, "report"}};
+  }
 
   void run(Context& ctx) override {
     const VolumeMesh& M = ctx.mesh;
@@ -102,16 +107,15 @@ class Report : public Stage {
         o << buf;
       }
     }
-    if (!json_.empty()) {
-      AtomicFile f(json_);
+    if (!json_.empty()) {  // renamed into place with the mesh when the run is done
+      AtomicFile& f = ctx.outputs.add(json_);
       ctx.report.write(f.stream());
       f.stream() << "\n";
-      f.commit();
     }
   }
 
  private:
-  std::string json_;
+  std::string json_, where_;
   bool print_;
 };
 

@@ -27,40 +27,61 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
 
 #include "core/geometry/box_lattice.h"
 
 namespace prismesh {
 
-ShellPoints sizing_shells(const Box& wall, double spacing, const Box& envelope, const Box& farfield,
-                          double L, double grading) {
-  ShellPoints S;
-  for (double d = 4 * spacing / grading;; d *= 4) {
+std::vector<ShellBox> shell_boxes(const Box& wall, double spacing, const Box& envelope,
+                                  const Box& farfield, double L, double grading) {
+  std::vector<ShellBox> boxes;
+  for (double d = 4 * spacing / grading; std::isfinite(d); d *= 4) {
     const double h = std::min(spacing + grading * d, L);
     const Vec3 a = wall.lo - Vec3::Constant(d), b = wall.hi + Vec3::Constant(d);
     if (((a - farfield.lo).array() < 2 * L).any() || ((farfield.hi - b).array() < 2 * L).any())
       break;
     if (((envelope.lo - a).array() < h).any() || ((b - envelope.hi).array() < h).any()) continue;
-    int n[3];
-    for (int k = 0; k < 3; ++k) n[k] = std::max(1, static_cast<int>(std::lround((b - a)[k] / h)));
+    ShellBox s{a, b, h, {}};
+    for (int k = 0; k < 3; ++k) s.steps[k] = std::max(1.0, std::round((b - a)[k] / h));
+    boxes.push_back(s);
+  }
+  return boxes;
+}
+
+ShellPoints shell_points(const std::vector<ShellBox>& boxes) {
+  ShellPoints S;
+  for (const ShellBox& s : boxes) {
+    const int n[3] = {static_cast<int>(s.steps[0]), static_cast<int>(s.steps[1]),
+                      static_cast<int>(s.steps[2])};
+    const Vec3 &a = s.lo, &b = s.hi;
     const bool first = S.points.empty();
-    std::vector<int> id(first ? (n[0] + 1) * (n[1] + 1) * (n[2] + 1) : 0, -1);
+    // The first shell's lattice ids, for its faces: only its surface points are numbered.
+    std::unordered_map<long long, int> id;
+    auto key = [&](int i, int j, int k) {
+      return (static_cast<long long>(i) * (n[1] + 1) + j) * (n[2] + 1) + k;
+    };
     for (int i = 0; i <= n[0]; ++i)
       for (int j = 0; j <= n[1]; ++j)
-        for (int k = 0; k <= n[2]; ++k) {
-          if (i != 0 && i != n[0] && j != 0 && j != n[1] && k != 0 && k != n[2]) continue;
-          if (first) id[(i * (n[1] + 1) + j) * (n[2] + 1) + k] = static_cast<int>(S.points.size());
+        for (int k = 0; k <= n[2];) {
+          const bool inner = i != 0 && i != n[0] && j != 0 && j != n[1];
+          if (first) id[key(i, j, k)] = static_cast<int>(S.points.size());
           S.points.emplace_back(a.x() + (b.x() - a.x()) * i / n[0],
                                 a.y() + (b.y() - a.y()) * j / n[1],
                                 a.z() + (b.z() - a.z()) * k / n[2]);
-          S.target.push_back(h);
+          S.target.push_back(s.target);
+          k = inner && k == 0 ? n[2] : k + 1;  // inside the box's side faces: the two caps only
         }
     if (first)
-      S.first = S.points.size(), S.first_faces = box_lattice_triangles(n, [&](int i, int j, int k) {
-                                   return id[(i * (n[1] + 1) + j) * (n[2] + 1) + k];
-                                 });
+      S.first = S.points.size(), S.first_faces = box_lattice_triangles(
+                                     n, [&](int i, int j, int k) { return id.at(key(i, j, k)); });
   }
   return S;
+}
+
+ShellPoints sizing_shells(const Box& wall, double spacing, const Box& envelope, const Box& farfield,
+                          double L, double grading) {
+  return shell_points(shell_boxes(wall, spacing, envelope, farfield, L, grading));
 }
 
 }  // namespace prismesh

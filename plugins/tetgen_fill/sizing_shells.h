@@ -10,6 +10,14 @@
 
 namespace prismesh {
 
+// One shell: its box, spacing (TetGen's target on it) and lattice steps per axis. Planned before
+// any point is made, so the fill's size can be estimated (fill_estimate.h) and refused first.
+struct ShellBox {
+  Vec3 lo, hi;
+  double target = 0;
+  std::array<double, 3> steps{};  // in floating point: a tiny grading makes billions
+};
+
 struct ShellPoints {
   std::vector<Vec3> points;
   std::vector<double> target;  // the shell's spacing, TetGen's -m target there
@@ -25,6 +33,11 @@ struct ShellPoints {
 // h = min(spacing + grading d, L) (L: the farfield's edge length and target). A shell is kept
 // only where it clears the envelope's bounding box by h and stays 2 L inside the farfield box,
 // so no point lies in the layers or near a facet TetGen keeps (-Y).
+std::vector<ShellBox> shell_boxes(const Box& wall, double spacing, const Box& envelope,
+                                  const Box& farfield, double L, double grading);
+// The lattice points of planned shells (each shell's steps must fit an int).
+ShellPoints shell_points(const std::vector<ShellBox>& boxes);
+// Both in one.
 ShellPoints sizing_shells(const Box& wall, double spacing, const Box& envelope, const Box& farfield,
                           double L, double grading);
 

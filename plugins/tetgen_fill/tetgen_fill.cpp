@@ -20,6 +20,7 @@
 #include "core/mesh_check.h"
 #include "core/parallel.h"
 #include "core/stage.h"
+#include "plugins/tetgen_fill/fill_estimate.h"
 #include "plugins/tetgen_fill/sizing_shells.h"
 #include "plugins/tetgen_fill/split_fill.h"
 #include "plugins/tetgen_fill/tetgen_job.h"
@@ -71,8 +72,16 @@ class TetgenFill : public Stage {
     save_input_ = p.text("save_input", "",
                          "also write TetGen's input as PATH.node/.poly/.mtr (to inspect a "
                          "failure, or to time TetGen alone: bench/family.sh)");
+    save_where_ = p.where("save_input");
   }
   std::vector<std::string> needs() const override { return {"envelope", "farfield"}; }
+  std::vector<Destination> writes() const override {
+    if (save_input_.empty()) return {};
+    std::vector<Destination> d;
+    for (const char* ext : {".node", ".poly", ".mtr"})
+      d.push_back({save_input_ + ext, save_where_, "TetGen input"});
+    return d;
+  }
   std::vector<std::string> provides() const override { return {"volume"}; }
 
   // TetGen starts here when the envelope and the farfield are ready before the stages between
@@ -88,7 +97,8 @@ class TetgenFill : public Stage {
     std::vector<int> global;
     std::vector<Vec3> shells;
     FillLayout layout;
-    const TetgenInput in = input(ctx, &global, &shells, &layout);
+    double estimate = 0;
+    const TetgenInput in = input(ctx, &global, &shells, &layout, &estimate);
     std::vector<FillPart> P = parts(in, layout);
     // A part whose input is as it was started ahead keeps its worker; the others start again.
     const bool ahead = !jobs_.empty();
@@ -239,6 +249,7 @@ class TetgenFill : public Stage {
     r["waited_s"] = Json(waited_s);         // for TetGen, after that check
     r["worker_peak_mb"] = Json(worker_mb);  // the worker's own high-water mark
     r["inviscid_tets"] = Json(static_cast<long>(n));
+    r["estimated_tets"] = Json(estimate);  // before TetGen (fill_estimate.h)
     r["steiner_points"] = Json(static_cast<long>(new_points));
     r["shell_points"] = Json(static_cast<long>(shells.size()));
     if (P.size() > 1) r["cut_distance"] = Json(layout.cut_distance);
@@ -265,7 +276,7 @@ class TetgenFill : public Stage {
   // tets for the same targets. A few sparse boxes of points, the sizing shells, do help (on by
   // default: sizing_shells.cpp).
   TetgenInput input(const Context& ctx, std::vector<int>* global, std::vector<Vec3>* shells,
-                    FillLayout* layout) const {
+                    FillLayout* layout, double* estimate = nullptr) const {
     const VolumeMesh& M = ctx.mesh;
     const FarfieldBox& F = ctx.farfield;
     const int first = static_cast<int>(M.points.size());
@@ -310,11 +321,18 @@ class TetgenFill : public Stage {
     layout->envelope_points = n_envelope;
     layout->envelope_triangles = ctx.envelope.size();
     layout->cut.clear();
+    const double spacing = *std::max_element(in.target.begin(), in.target.begin() + n_envelope);
+    const Box wall{ctx.bbox_lo, ctx.bbox_hi};
+    const std::vector<ShellBox> boxes =
+        grading_ > 0 ? shell_boxes(wall, spacing, envelope, far, F.target, grading_)
+                     : std::vector<ShellBox>{};
+    const double tets = estimate_fill_tets(in, layout->envelope_triangles, envelope, spacing, boxes,
+                                           far, F.target, grading_);
+    refuse_oversized_fill(tets, F.target, grading_);
+    if (estimate) *estimate = tets;
     if (grading_ > 0) {
       // Free points after the box's, numbered so in the mesh too (run appends them there).
-      const double spacing = *std::max_element(in.target.begin(), in.target.begin() + n_envelope);
-      const Box wall{ctx.bbox_lo, ctx.bbox_hi};
-      ShellPoints S = sizing_shells(wall, spacing, envelope, far, F.target, grading_);
+      ShellPoints S = shell_points(boxes);
       if (S.first) {
         const Vec3& p = S.points[0];
         layout->cut_distance = (wall.lo - p).cwiseMax(p - wall.hi).maxCoeff();
@@ -369,7 +387,7 @@ class TetgenFill : public Stage {
 
   double ratio_, angle_, size_scale_, grading_;
   bool split_;
-  std::string save_input_;
+  std::string save_input_, save_where_;
   std::vector<std::unique_ptr<TetgenJob>> jobs_;  // TetGen started ahead, on ahead_parts_
   std::vector<FillPart> ahead_parts_;
 };

@@ -74,6 +74,7 @@ class Reader {
   Reader& operator=(const Reader&) = delete;
   void bytes(void* p, size_t n) {
     if (n > size_ - at_) throw GeometryError("TetGen worker: its data is cut short");
+    if (n == 0) return;  // an empty array's data() may be null, which memcpy must not get
     std::memcpy(p, b_ + at_, n);
     at_ += n;
   }

@@ -1,8 +1,9 @@
 // prismesh — stage write: validates the mesh (the same checks as `prismesh check`, plus wall =
-// input surface) and writes it; nothing is written unless the mesh is valid, and every file is
-// written under a temporary name and renamed. The files are written beside the check (both read
-// the finished mesh only) and renamed only when it passed: the write of a large binary mesh is
-// as long as half the check, and both come after TetGen, where nothing else can overlap them.
+// input surface) and writes it; nothing is written unless the mesh is valid. The files are
+// written as temporaries beside the check (both read the finished mesh only: the write of a
+// large binary mesh is as long as half the check, and both come after TetGen, where nothing else
+// can overlap them), and the pipeline renames them into place with the report's when the run is
+// done (Context::outputs).
 #include <chrono>
 #include <cstdio>
 #include <exception>
@@ -29,19 +30,29 @@ class Write : public Stage {
         p.fail("output", std::string("has an unknown mesh format: ") + o);
       }
     }
+    where_ = p.where("output");
   }
   std::vector<std::string> needs() const override { return {"volume"}; }
   std::vector<std::string> provides() const override { return {"written"}; }
+  std::vector<Destination> writes() const override {
+    std::vector<Destination> d;
+    for (const auto& o : outputs_) {
+      const std::vector<std::string> files = mesh_files(o);
+      d.push_back({files[0], where_, "mesh"});
+      for (size_t k = 1; k < files.size(); ++k)
+        d.push_back({files[k], where_, "boundary-condition file of " + o});
+    }
+    return d;
+  }
 
   void run(Context& ctx) override {
     const std::vector<std::array<Vec3, 3>> wall = face_triangles(ctx.surface);
     CheckOptions opt;
     opt.surface = &wall;
-    StagedFiles staged;
     std::exception_ptr write_error;
     std::thread writer([&] {
       try {
-        for (const auto& o : outputs_) write_mesh(ctx.mesh, o, staged);
+        for (const auto& o : outputs_) write_mesh(ctx.mesh, o, ctx.outputs);
       } catch (...) {
         write_error = std::current_exception();
       }
@@ -79,8 +90,6 @@ class Write : public Stage {
                   r.min_scaled_jacobian, r.cell_volume, check_s);
     ctx.out() << "      " << buf << "\n";
     if (write_error) std::rethrow_exception(write_error);
-    staged.commit();
-    for (const auto& o : outputs_) ctx.out() << "      wrote " << o << "\n";
     Json files = Json::array();
     for (const auto& o : outputs_) files.push_back(o);
     ctx.report["outputs"] = files;
@@ -88,6 +97,7 @@ class Write : public Stage {
 
  private:
   std::vector<std::string> outputs_;
+  std::string where_;
 };
 
 }  // namespace

@@ -38,6 +38,13 @@ TEST(Intersect, Triangles) {
   // Sharing vertex 0 and folding through the other's interior.
   std::array<Vec3, 3> D = {Vec3(0, 0, 0), Vec3(0.5, 0.3, -1), Vec3(0.3, 0.5, 1)};
   EXPECT_TRUE(triangles_intersect(A, D, 0, 0));
+  // In one plane: edges crossing, a corner inside, and apart but for a shared corner.
+  std::array<Vec3, 3> E = {Vec3(0.5, -0.2, 0), Vec3(0.6, 0.8, 0), Vec3(1.5, 0.5, 0)};
+  EXPECT_TRUE(triangles_intersect(A, E));
+  std::array<Vec3, 3> F = {Vec3(0.1, 0.1, 0), Vec3(2, 0.1, 0), Vec3(2, 2, 0)};
+  EXPECT_TRUE(triangles_intersect(A, F));
+  std::array<Vec3, 3> G = {Vec3(0, 0, 0), Vec3(-1, 0, 0), Vec3(0, -1, 0)};
+  EXPECT_FALSE(triangles_intersect(A, G, 0, 0));
 }
 
 TEST(Intersect, BroadPhaseMatchesBruteForce) {

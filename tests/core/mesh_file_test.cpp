@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdint>
 #include <fstream>
 
 #include "core/errors.h"
@@ -98,6 +99,62 @@ TEST(MeshFile, UnknownFormatAndFailedWriteLeaveNothing) {
   EXPECT_THROW(write_mesh(m, ::testing::TempDir() + "/m.foo"), InputError);
   EXPECT_THROW(write_mesh(m, "/nonexistent-dir/m.msh"), InputError);
   EXPECT_NE(access("/nonexistent-dir/m.msh", F_OK), 0);
+}
+
+namespace {
+
+std::string read_error(const std::string& name, const std::string& data) {
+  const std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream(path, std::ios::binary) << data;
+  try {
+    read_mesh(path);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+// A header's counts are checked against the file's size before anything is allocated for them
+// (a 28-byte .lb8.ugrid claiming 5e7 nodes reached 1.2 GB before "file ends early").
+TEST(MeshFile, CountsBeyondTheFileAreRefusedFirst) {
+  const std::string dir = ::testing::TempDir() + "/";
+  const std::int32_t header[7] = {50000000, 0, 0, 0, 0, 0, 0};
+  EXPECT_EQ(read_error("big.lb8.ugrid", std::string(reinterpret_cast<const char*>(header), 28)),
+            dir +
+                "big.lb8.ugrid: UGRID header declares 50000000 nodes, 0 + 0 boundary faces and "
+                "0 cells, at least 1200000000 bytes; the file has 0 after it: truncated or "
+                "corrupt");
+  EXPECT_EQ(read_error("big.ugrid", "50000000 0 0 0 0 0 0\n"),
+            dir +
+                "big.ugrid: UGRID header declares 50000000 nodes, 0 + 0 boundary faces and 0 "
+                "cells, at least 150000000 bytes; the file has 1 after it: truncated or corrupt");
+  const std::string head = "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n";
+  EXPECT_EQ(read_error("big.msh", head + "$Nodes\n50000000\n"),
+            dir +
+                "big.msh:5: node count 50000000 needs at least 400000000 bytes, the file has 1 "
+                "left: truncated or corrupt");
+  // "internal error: vector::_M_default_append" named no file.
+  EXPECT_EQ(read_error("neg.msh", head + "$Nodes\n-1\n"),
+            dir + "neg.msh:5: node count -1 is out of range (0 to 2147483647)");
+}
+
+TEST(MeshFile, EveryErrorNamesTheFileAndTheRecord) {
+  const std::string dir = ::testing::TempDir() + "/";
+  EXPECT_EQ(read_error("garbage.msh", "\x7f\x45\x4c\x46 not a mesh"),
+            dir + "garbage.msh: not a Gmsh MSH file (it does not begin with $MeshFormat)");
+  const std::string head = "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n";
+  EXPECT_EQ(read_error("dup.msh", head + "$Nodes\n2\n1 0 0 0\n1 1 0 0\n$EndNodes\n$Elements\n0\n"
+                                         "$EndElements\n"),
+            dir + "dup.msh: duplicate node id 1 in $Nodes");
+  EXPECT_EQ(read_error("unknown.msh", head + "$Nodes\n1\n1 0 0 0\n$EndNodes\n$Elements\n1\n"
+                                             "1 15 2 0 0 7\n$EndElements\n"),
+            dir + "unknown.msh:10: element 1 references unknown node 7");
+  EXPECT_EQ(read_error("idx.ugrid", "4 0 0 1 0 0 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n1 2 3 99\n"),
+            dir + "idx.ugrid:6: tet 1: node index 99 out of range (1 to 4)");
+  EXPECT_EQ(read_error("nan.ugrid", "1 0 0 0 0 0 0\n0 nan 0\n"),
+            dir + "nan.ugrid:2: node 1 has a non-finite coordinate");
 }
 
 }  // namespace prismesh

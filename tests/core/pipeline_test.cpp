@@ -78,6 +78,41 @@ TEST(Pipeline, BadTopLevelAndSyntax) {
   EXPECT_NE(load_error("stages: []\n").find("non-empty list"), std::string::npos);
 }
 
+// yaml-cpp keeps a repeated key and finds only the first: refused wherever it is.
+TEST(Pipeline, DuplicateKeysAndStagesAreRefused) {
+  EXPECT_EQ(load_error("stages:\n  - classify: {ridge_angle: 20, ridge_angle: 40}\n"),
+            "p.yaml:2: duplicate key 'ridge_angle' (first at line 2)");
+  EXPECT_EQ(load_error("stages:\n  - read_surface\nstages:\n  - classify\n"),
+            "p.yaml:3: duplicate key 'stages' (first at line 1)");
+  EXPECT_EQ(load_error("stages:\n  - read_surface\n  - classify\n  - classify: {}\n"),
+            "p.yaml:4: stage 'classify' appears twice (first at line 3)");
+  EXPECT_EQ(load_error("stages:\n  - read_surface\n",
+                       {{"read_surface", "input", "{a: 1, a: 2}", "--input"}}),
+            "--input:1: duplicate key 'a' (first at line 1)");
+}
+
+TEST(Pipeline, BinaryAndExplodingYamlAreRefused) {
+  EXPECT_EQ(load_error(std::string("stages:\n  - read_surface\0\n", 25)),
+            "p.yaml:2: NUL byte: not a YAML pipeline");
+  // Nine levels of ten aliases each: a billion nodes when expanded.
+  std::string laughs = "a0: &a0 [x]\n";
+  for (int k = 1; k <= 9; ++k) {
+    laughs += "a" + std::to_string(k) + ": &a" + std::to_string(k) + " [";
+    for (int j = 0; j < 10; ++j)
+      laughs += std::string(j ? ", " : "") + "*a" + std::to_string(k - 1);
+    laughs += "]\n";
+  }
+  EXPECT_EQ(load_error(laughs),
+            "p.yaml: more than 100000 YAML nodes (aliases expanded): not a pipeline");
+}
+
+// A value from --output is named as --output, not as --set write.output.
+TEST(Pipeline, CommandLineValuesAreNamedByTheirOption) {
+  const std::string e =
+      load_error("stages:\n  - write\n", {{"write", "output", "mesh.stl", "--output"}});
+  EXPECT_EQ(e.rfind("--output: write.output has an unknown mesh format: mesh.stl", 0), 0u) << e;
+}
+
 TEST(Registry, DuplicateNameIsFatalAndNamesBothPlaces) {
   Registry<int> r("template");
   r.add({"ridge", "a", "a.cpp", 10, 1});

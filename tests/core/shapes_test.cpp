@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 
 #include "core/errors.h"
@@ -54,6 +55,35 @@ TEST(Shapes, BadParametersFail) {
   EXPECT_THROW(make_shape("cube", {}), InputError);
   EXPECT_THROW(make_shape("sphere", {{"spacing", -1}}), InputError);
   EXPECT_THROW(make_shape("torus", {{"R", 1}, {"r", 2}}), InputError);
+}
+
+// Every key known and in range, and the body's size known before any point is made: these
+// wrote NaN coordinates, 16.5M triangles or ran out of memory, all with exit 0.
+TEST(Shapes, KeysRangesAndSizeAreCheckedFirst) {
+  auto error = [](const std::string& name, const std::map<std::string, double>& p) {
+    try {
+      make_shape(name, p);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error("sphere", {{"radus", 1}}),
+            "radus: unknown key for shape 'sphere' (valid: radius, spacing)");
+  for (double bad : {1e308, HUGE_VAL, -1.0, 0.0})
+    EXPECT_EQ(error("sphere", {{"radius", bad}}), "radius: must be positive and at most 1e6")
+        << bad;
+  EXPECT_EQ(error("hemisphere_cylinder", {{"growth", -1}}), "growth: must be from 0 to 1e6");
+  EXPECT_EQ(error("sphere", {{"spacing", 1e-300}}),
+            "sphere: would have some inf triangles (more than 2e+07): raise spacing");
+  EXPECT_EQ(error("sphere", {{"spacing", 1e-5}}),
+            "sphere: would have some 6.28e+10 triangles (more than 2e+07): raise spacing");
+  EXPECT_NE(error("box_hole", {{"spacing", 1e-4}}).find("box_hole: would have some"),
+            std::string::npos);
+  // A spacing coarser than the body still gives a closed body (a ring between the poles).
+  const Triangulation coarse = make_shape("sphere", {{"spacing", 100}});
+  EXPECT_TRUE(closed_and_consistent(coarse));
+  EXPECT_GT(volume(coarse), 0);
 }
 
 }  // namespace prismesh

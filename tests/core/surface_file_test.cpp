@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -153,6 +154,122 @@ TEST(SurfaceFile, DirectoryIsNamedAndPipeIsRead) {
   const RawSurface r = read_surface_file(pipe);
   feed.join();
   expect_same(r);
+}
+
+namespace {
+
+std::string read_error(const std::string& name, const std::string& data) {
+  { std::ofstream(path(name), std::ios::binary) << data; }
+  try {
+    read_surface_file(path(name));
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string ply_head(const std::string& format, const std::string& vertex_count,
+                     const std::string& index_type) {
+  return "ply\nformat " + format + " 1.0\nelement vertex " + vertex_count +
+         "\nproperty float x\nproperty float y\nproperty float z\nelement face 1\n"
+         "property list uchar " +
+         index_type + " vertex_indices\nend_header\n";
+}
+
+}  // namespace
+
+// Every integer of a file is read as an integer and range-checked: a NaN face index compared as
+// a double passed `v < 0 || v >= nv` and crashed (SIGSEGV), in ASCII and binary PLY alike.
+TEST(SurfaceFile, PlyIndicesAreIntegersInRange) {
+  const std::string verts = "0 0 0\n1 0 0\n0 1 0\n";
+  EXPECT_EQ(read_error("nan.ply", ply_head("ascii", "3", "float") + verts + "3 0 1 nan\n"),
+            path("nan.ply") + ":13: PLY face 0 vertex_indices must be an integer, got 'nan'");
+  EXPECT_EQ(read_error("frac.ply", ply_head("ascii", "3", "int") + verts + "3 0 1 1.5\n"),
+            path("frac.ply") + ":13: PLY face 0 vertex_indices must be an integer, got '1.5'");
+  std::string bin = ply_head("binary_little_endian", "3", "float");
+  const float xyz[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  bin.append(reinterpret_cast<const char*>(xyz), sizeof xyz);
+  const float face[3] = {0, 1, std::nanf("")};
+  bin += '\3';
+  bin.append(reinterpret_cast<const char*>(face), sizeof face);
+  EXPECT_NE(
+      read_error("nan_bin.ply", bin).find("PLY face 0 vertex_indices must be an integer, got nan"),
+      std::string::npos);
+  EXPECT_EQ(
+      read_error("range.ply", ply_head("ascii", "3", "int") + verts + "3 0 1 3\n"),
+      path("range.ply") + ":13: PLY face 0: vertex index 3 out of range (3 vertices before it)");
+  for (const char* count : {"4e9", "abc", "-5", "4294967296"})
+    EXPECT_EQ(read_error("count.ply", ply_head("ascii", count, "int") + verts),
+              path("count.ply") + ":3: PLY element 'vertex' count '" + count +
+                  "' is not a count (an integer from 0 to 2147483647)")
+        << count;
+  // A header claiming more than the body holds is refused before anything is allocated.
+  EXPECT_EQ(read_error("big.ply", ply_head("binary_little_endian", "50000000", "int")),
+            path("big.ply") +
+                ":3: PLY element 'vertex' of 50000000 items needs at least "
+                "600000000 bytes of data up to its end, the body has 0: truncated or "
+                "corrupt");
+}
+
+TEST(SurfaceFile, ControlBytesAndCountsInTextFormats) {
+  write_stl_ascii(path("ctl.stl"), body().points, body().tris, "hull");
+  std::string stl;
+  {
+    std::ifstream in(path("ctl.stl"), std::ios::binary);
+    stl.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  stl[stl.find("vertex") + 8] = '\x07';
+  EXPECT_EQ(read_error("ctl.stl", stl),
+            path("ctl.stl") +
+                ":4: control byte \\x07 in ASCII STL (a binary STL is 84 + 50 n "
+                "bytes long)");
+  EXPECT_EQ(read_error("nan.off", "OFF\nnan 1 0\n"),
+            path("nan.off") + ":2: OFF vertex count must be an integer, got 'nan'");
+  EXPECT_EQ(read_error("big.off", "OFF\n50000000 1 0\n"),
+            path("big.off") +
+                ":2: OFF vertex count 50000000 needs at least 150000000 bytes, the "
+                "file has 1 left: truncated or corrupt");
+  EXPECT_EQ(read_error("idx.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99999999999999999999\n"),
+            path("idx.obj") + ":4: bad OBJ face index '99999999999999999999'");
+  // Control bytes stay in the message as they are here; main prints them escaped.
+  EXPECT_EQ(read_error("ctl.obj", std::string("v 0 0 0\n\x01\x02 x\n")),
+            path("ctl.obj") + ":2: unexpected '\\x01\\x02' in OBJ");
+}
+
+// A concave polygon is cut into ears whatever corner it starts at (a fan from its first corner
+// folded onto itself); one that crosses itself is refused.
+TEST(SurfaceFile, ConcavePolygonsAreCutNotFolded) {
+  const std::string v = "v 2 0 0\nv 1 0.5 0\nv 1 2 0\nv 0 0 0\n";
+  std::ofstream(path("concave.obj")) << v << "f 1 2 3 4\n";
+  const RawSurface r = read_surface_file(path("concave.obj"));
+  ASSERT_EQ(r.tris.size(), 2u);
+  for (const auto& t : r.tris)
+    EXPECT_GT(triangle_normal(r.points[t[0]], r.points[t[1]], r.points[t[2]]).z(), 0);
+  EXPECT_EQ(r.where(1), path("concave.obj") + ":5");
+  std::string star;
+  for (int k = 0; k < 5; ++k)
+    star += "v " + std::to_string(std::cos(4 * M_PI * k / 5)) + " " +
+            std::to_string(std::sin(4 * M_PI * k / 5)) + " 0\n";
+  EXPECT_EQ(read_error("star.obj", star + "f 1 2 3 4 5\n"),
+            path("star.obj") +
+                ":6: polygon face of 5 corners crosses itself (cannot be cut into "
+                "triangles)");
+}
+
+// Patch names are found by hash: 100,000 groups read in linear time (41 s when each name was
+// searched for in a list).
+TEST(SurfaceFile, ManyGroupsAndSolids) {
+  std::string obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\n", stl;
+  for (int g = 0; g < 100000; ++g) {
+    obj += "g part" + std::to_string(g) + "\nf 1 2 3\n";
+    stl += "solid s" + std::to_string(g) +
+           "\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n"
+           "endloop\nendfacet\nendsolid\n";
+  }
+  std::ofstream(path("groups.obj")) << obj;
+  std::ofstream(path("solids.stl")) << stl;
+  EXPECT_EQ(read_surface_file(path("groups.obj")).patch_names.size(), 100000u);
+  EXPECT_EQ(read_surface_file(path("solids.stl")).patch_names.size(), 100000u);
 }
 
 }  // namespace prismesh

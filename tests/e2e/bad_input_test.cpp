@@ -2,6 +2,7 @@
 // no output file, no crash.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <fstream>
 #include <random>
 
@@ -71,6 +72,13 @@ std::string make_case(const std::string& name, const std::string& dir, std::stri
     write_text(input, d);
   } else if (name == "missing_input_file") {
     input = dir + "/does_not_exist.stl";
+  } else if (name == "ply_nan_index") {
+    input = dir + "/in.ply";
+    write_text(input,
+               "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+               "property float z\nelement face 4\nproperty list uchar float vertex_indices\n"
+               "end_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 nan\n3 0 1 3\n3 0 3 2\n"
+               "3 1 2 3\n");
   } else {
     stl(s);
     const std::string yaml = dir + "/p.yaml";
@@ -90,6 +98,25 @@ std::string make_case(const std::string& name, const std::string& dir, std::stri
       return "--set layers.N=500";  // r = 1.2: H = 6e36
     else if (name == "farfield_beyond_precision")
       return "--set farfield.D=1e12";
+    else if (name == "farfield_edge_tiny")
+      return "--set farfield.L=1e-12";  // ceil(size / L) overflowed an int: TetGen grew for ever
+    else if (name == "height_unreachable")
+      return "--set layers.H=1e308";  // gave N = 1, exit 0
+    else if (name == "ratio_below_one")
+      return "--set layers.r=0.5";  // gave N = 1, exit 0
+    else if (name == "farfield_box_overflow")
+      return "--set farfield.D=1e308";
+    else if (name == "chord_far_from_wall")
+      return "--set read_surface.chord=1e300";
+    else if (name == "fill_beyond_memory")
+      return "--set farfield.D=400 --set tetgen_fill.grading=0.003";  // a shell of 0.65 at 173
+    else if (name == "duplicate_key")
+      write_text(
+          yaml,
+          "stages:\n  - read_surface: {}\n  - classify: {ridge_angle: 20, ridge_angle: 40}\n" +
+              tail);
+    else if (name == "duplicate_stage")
+      write_text(yaml, "stages:\n  - read_surface: {}\n  - classify\n  - classify\n" + tail);
     else if (name == "layer_ids_overflow") {  // 2.5 billion prisms: refused before any is made
       const Triangulation fine = make_shape("sphere", {{"radius", 1}, {"spacing", 0.01}});
       write_stl_binary(input, fine.points, fine.tris);
@@ -148,11 +175,23 @@ INSTANTIATE_TEST_SUITE_P(
              "r = 1.2, N = 500 give a total height H = 1.94802e+36, beyond the farfield box"},
         Case{"farfield_beyond_precision",
              "TetGen cannot tell points that close apart in double precision; lower farfield.D"},
-        Case{"layer_ids_overflow", "more than a mesh's 32-bit ids number: lower N"}),
+        Case{"layer_ids_overflow", "more than a mesh's 32-bit ids number: lower N"},
+        Case{"ply_nan_index", "in.ply:14: PLY face 0 vertex_indices must be an integer, got 'nan'"},
+        Case{"farfield_edge_tiny", "farfield: L = 1e-12 is too small for the box"},
+        Case{"height_unreachable", "give an infinite total height (r^N overflows)"},
+        Case{"ratio_below_one", "layers: layers growing by r = 0.5 from h1 = 0.0001 never reach H"},
+        Case{"farfield_box_overflow",
+             "farfield: D = 1e+308 chords of 1 puts the box beyond double"},
+        Case{"chord_far_from_wall",
+             "--set read_surface.chord: read_surface.chord = 1e+300 is 1e+300 "
+             "times the wall's largest extent"},
+        Case{"fill_beyond_memory", "tetgen_fill: the inviscid fill would need some"},
+        Case{"duplicate_key", "p.yaml:3: duplicate key 'ridge_angle' (first at line 3)"},
+        Case{"duplicate_stage", "p.yaml:4: stage 'classify' appears twice (first at line 3)"}),
     [](const auto& info) { return info.param.name; });
 
-// Files are written beside the final check and renamed together: an output that cannot be
-// written leaves none of the others behind, nor any temporary.
+// An output that cannot be written is found before meshing starts; none of the others is
+// written, nor any temporary.
 TEST(Cli, AnUnwritableOutputWritesNoneOfTheOutputs) {
   const std::string dir = testing::temp_dir("bad_unwritable_output");
   const std::string input = dir + "/in.stl";
@@ -164,11 +203,101 @@ TEST(Cli, AnUnwritableOutputWritesNoneOfTheOutputs) {
                                " --set write.output=[" + good + "," + bad + "]");
   EXPECT_FALSE(r.crashed) << r.err;
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_NE(r.err.find("prismesh: error: " + bad + ": cannot open for writing"), std::string::npos)
+  EXPECT_NE(r.err.find("prismesh: error: --set write.output: " + bad + ": cannot write into " +
+                       dir + "/missing_dir (No such file or directory)"),
+            std::string::npos)
       << r.err;
   EXPECT_FALSE(testing::file_exists(good));
   const testing::Run ls = run_command("ls -A " + dir);
   EXPECT_EQ(ls.out, "in.stl\n");
+}
+
+// The readers of `check`, `slice` and the inputs of `run`: the defects of the hostile-input
+// campaign, each with its message.
+TEST(Cli, HostileFilesGetOneLineNamingTheFile) {
+  const std::string dir = testing::temp_dir("hostile_files");
+  auto last_line = [](const testing::Run& r) {
+    std::string err = r.err;
+    while (!err.empty() && err.back() == '\n') err.pop_back();
+    return err.substr(err.find_last_of('\n') + 1);
+  };
+  auto expect = [&](const std::string& cmd, const std::string& message) {
+    const testing::Run r = run_command(testing::prismesh_bin() + " " + cmd);
+    EXPECT_FALSE(r.crashed) << cmd << "\n" << r.err;
+    EXPECT_EQ(r.exit_code, 1) << cmd << "\n" << r.err;
+    EXPECT_EQ(last_line(r), "prismesh: error: " + message) << cmd;
+  };
+  const std::int32_t header[7] = {50000000, 0, 0, 0, 0, 0, 0};
+  write_text(dir + "/big.lb8.ugrid", std::string(reinterpret_cast<const char*>(header), 28));
+  expect("check " + dir + "/big.lb8.ugrid",
+         dir +
+             "/big.lb8.ugrid: UGRID header declares 50000000 nodes, 0 + 0 boundary faces and 0 "
+             "cells, at least 1200000000 bytes; the file has 0 after it: truncated or corrupt");
+  write_text(dir + "/garbage.msh", "hello world\n");
+  expect("check " + dir + "/garbage.msh",
+         dir + "/garbage.msh: not a Gmsh MSH file (it does not begin with $MeshFormat)");
+  write_text(dir + "/neg.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n-1\n");
+  expect("check " + dir + "/neg.msh",
+         dir + "/neg.msh:5: node count -1 is out of range (0 to 2147483647)");
+  // The NaN index crashed `check --surface` too.
+  write_text(dir + "/nan.ply",
+             "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+             "property float z\nelement face 1\nproperty list uchar float vertex_indices\n"
+             "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 nan\n");
+  write_text(dir + "/m.ugrid",
+             "4 4 0 1 0 0 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n1 3 2\n1 2 4\n2 3 4\n"
+             "1 4 3\n1\n1\n1\n1\n1 2 3 4\n");
+  expect("check " + dir + "/m.ugrid --surface " + dir + "/nan.ply",
+         dir + "/nan.ply:13: PLY face 0 vertex_indices must be an integer, got 'nan'");
+  // /dev/zero read for ever as an input or a pipeline.
+  ASSERT_EQ(
+      run_command("ln -sf /dev/zero " + dir + "/zero.stl && ln -sf /dev/zero " + dir + "/zero.yaml")
+          .exit_code,
+      0);
+  expect("run " + testing::source_dir() + "/pipelines/default.yaml --input " + dir + "/zero.stl",
+         dir + "/zero.stl: is a device or socket, not a surface file");
+  expect("run " + dir + "/zero.yaml",
+         dir + "/zero.yaml: is a device or socket, not a pipeline file");
+  // Control bytes of a file are shown escaped, never printed raw.
+  write_text(dir + "/ctl.obj", "v 0 0 0\n\x01\x1b[2J x\n");
+  const testing::Run ctl = run_command(testing::prismesh_bin() + " run " + testing::source_dir() +
+                                       "/pipelines/default.yaml --input " + dir + "/ctl.obj");
+  EXPECT_EQ(last_line(ctl),
+            "prismesh: error: " + dir + "/ctl.obj:2: unexpected '\\x01\\x1b[2J' in OBJ");
+  EXPECT_EQ(ctl.err.find('\x1b'), std::string::npos);
+}
+
+TEST(Cli, ShapeAndSliceRefuseWhatTheyCannotDo) {
+  const std::string dir = testing::temp_dir("shape_slice");
+  auto error = [](const std::string& cmd) {
+    const testing::Run r = run_command(testing::prismesh_bin() + " " + cmd);
+    EXPECT_EQ(r.exit_code, 1) << cmd;
+    return r.err;
+  };
+  EXPECT_NE(error("shape sphere spacing=0.1 spacing=0.2 --output " + dir + "/s.stl")
+                .find("spacing=0.2: key given twice"),
+            std::string::npos);
+  EXPECT_NE(error("shape sphere radus=1 --output " + dir + "/s.stl")
+                .find("radus: unknown key for shape 'sphere' (valid: radius, spacing)"),
+            std::string::npos);
+  EXPECT_NE(error("shape sphere spacing=1e-5 --output " + dir + "/s.stl")
+                .find("sphere: would have some 6.28e+10 triangles"),
+            std::string::npos);
+  EXPECT_FALSE(testing::file_exists(dir + "/s.stl"));
+  ASSERT_EQ(
+      run_command(testing::prismesh_bin() + " shape sphere spacing=0.2 --output " + dir + "/s.stl")
+          .exit_code,
+      0);
+  EXPECT_NE(error("slice " + dir + "/m.msh --plane z=0 --output " + dir + "/cut.png")
+                .find("cut.png: slice output must be .svg (it writes SVG)"),
+            std::string::npos);
+  EXPECT_NE(
+      error("slice " + dir + "/m.msh --plane z=0 --window 0,1,0,1junk --output " + dir + "/cut.svg")
+          .find("--window 0,1,0,1junk: expected four finite numbers"),
+      std::string::npos);
+  EXPECT_NE(error("slice " + dir + "/m.msh --plane z=0x --output " + dir + "/cut.svg")
+                .find("--plane z=0x: value must be a finite number"),
+            std::string::npos);
 }
 
 TEST(Cli, ListHelpVersionAndUnknownCommand) {

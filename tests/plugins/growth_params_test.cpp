@@ -51,4 +51,39 @@ TEST(GrowthParams, ContradictionsFail) {
   EXPECT_NO_THROW(resolve_growth(overflow, 1));
 }
 
+// A growth law that cannot give what was asked is an error naming h1, r, N and H, never one
+// layer of h1 (lround of an infinite or NaN layer count used to give N = 1, exit 0).
+TEST(GrowthParams, AnUnreachableHeightIsNamed) {
+  auto error = [](GrowthRequest q) {
+    try {
+      resolve_growth(q, 1);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  GrowthRequest shrinking;
+  shrinking.r = 0.5;
+  EXPECT_EQ(error(shrinking),
+            "layers: layers growing by r = 0.5 from h1 = 0.0001 never reach H = 0.01 (they "
+            "approach h1 / (1 - r) = 0.0002): raise r or h1, or lower H");
+  GrowthRequest tall;
+  tall.H = 1e308;
+  EXPECT_NE(error(tall).find("give an infinite total height"), std::string::npos) << error(tall);
+  GrowthRequest slow;
+  slow.r = 1, slow.h1 = 1e-12;
+  EXPECT_EQ(error(slow),
+            "layers: reaching H = 0.01 from h1 = 1e-12 at r = 1 takes more than 10000 layers: "
+            "raise h1 or r, or lower H");
+  GrowthRequest one;
+  one.n = 1, one.H = 1;
+  EXPECT_EQ(error(one),
+            "layers: no growth ratio up to 10 reaches H from h1 in N layers (h1 = 0.0001, r = 10, "
+            "N = 1, H = 1): lower H or raise h1 or N");
+  // What is met is met exactly.
+  GrowthRequest ok;
+  ok.r = 1.15, ok.H = 0.02;
+  EXPECT_NEAR(resolve_growth(ok, 1).law.total(), 0.02, 1e-12);
+}
+
 }  // namespace prismesh

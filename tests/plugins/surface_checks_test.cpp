@@ -113,6 +113,16 @@ TEST(SurfaceChecks, IntersectingAndNestedShells) {
   both.patch.resize(both.tris.size(), 0);
   both.source.resize(both.tris.size(), 0);
   EXPECT_NE(error_of(both).find("shells 1 and 2 intersect"), std::string::npos) << error_of(both);
+  // Without the crossing test the nesting test still tells an intersection from a nesting.
+  SurfaceCheckOptions unchecked;
+  unchecked.self_intersection = false;
+  try {
+    check_surface(both, unchecked);
+    FAIL() << "intersecting shells passed";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("intersect: part of shell"), std::string::npos)
+        << e.what();
+  }
 
   RawSurface nested = a;
   for (auto t : a.tris) nested.tris.push_back({t[0] + off, t[1] + off, t[2] + off});
@@ -127,6 +137,25 @@ TEST(SurfaceChecks, IntersectingAndNestedShells) {
   apart.patch.resize(apart.tris.size(), 0);
   apart.source.resize(apart.tris.size(), 0);
   EXPECT_EQ(check_surface(apart, {}).shell_count, 2);
+}
+
+// Two tetrahedra whose bases lie in one plane and overlap there, one above it and one below: no
+// edge crosses the other's faces strictly, so this passed read_surface and failed later.
+TEST(SurfaceChecks, CoplanarOverlapIsAnIntersection) {
+  RawSurface r;
+  r.path = "t.stl";
+  auto tet = [&](const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& apex) {
+    const int n = static_cast<int>(r.points.size());
+    for (const Vec3& p : {a, b, c, apex}) r.points.push_back(p);
+    for (std::array<int, 3> t : {std::array<int, 3>{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {2, 0, 3}})
+      r.tris.push_back({n + t[0], n + t[1], n + t[2]});
+  };
+  tet(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0.2, 0.2, 1));
+  tet(Vec3(0.3, 0.3, 0), Vec3(0.3, -0.5, 0), Vec3(-0.5, 0.3, 0), Vec3(0, 0, -1));
+  r.patch.assign(r.tris.size(), 0);
+  r.patch_names = {"wall"};
+  for (size_t i = 0; i < r.tris.size(); ++i) r.source.push_back(static_cast<long>(i) + 1);
+  EXPECT_NE(error_of(r).find("shells 1 and 2 intersect"), std::string::npos) << error_of(r);
 }
 
 }  // namespace prismesh

@@ -1,0 +1,26 @@
+// prismesh — how many tetrahedra TetGen will make, estimated before it starts, so a fill that
+// cannot finish in this machine's memory is refused up front (a farfield edge of 1e-12 once grew
+// TetGen by 45 MB/s toward it) rather than ended by the OOM killer or never. The region between
+// nested boxes (the envelope's, the sizing shells', the farfield's) is taken at the larger
+// target bounding each shell of it: TetGen's targets interpolate between them.
+#pragma once
+#include <vector>
+
+#include "core/geometry/intersect.h"
+#include "plugins/tetgen_fill/sizing_shells.h"
+#include "plugins/tetgen_fill/tetgen_call.h"
+
+namespace prismesh {
+
+// Tetrahedra of the fill of `in`, whose first `envelope_triangles` triangles are the envelope's
+// (of bounding box `envelope` and largest target `envelope_target`); `grading`: the shells'
+// (0, or no shells: TetGen's own interpolation).
+double estimate_fill_tets(const TetgenInput& in, size_t envelope_triangles, const Box& envelope,
+                          double envelope_target, const std::vector<ShellBox>& shells,
+                          const Box& farfield, double L, double grading);
+
+// Throws InputError("tetgen_fill", ...) when `tets` would need more memory than this machine
+// has, naming the estimate and what sets it.
+void refuse_oversized_fill(double tets, double L, double grading);
+
+}  // namespace prismesh
