@@ -10,6 +10,16 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 add_compile_options(-Wall -Wextra -Wpedantic -ffile-prefix-map=${PROJECT_SOURCE_DIR}/=)
+# The reliability build of .ci/run (with CMAKE_BUILD_TYPE=Debug, so Eigen's asserts are on):
+# AddressSanitizer, LeakSanitizer and UBSan with out-of-range float-to-int casts (a count computed
+# in doubles and cast to an int once let TetGen run for ever), any report fatal; -O1 keeps the
+# tests' meshes quick.
+option(PRISMESH_SANITIZE "Build with the sanitizers" OFF)
+if(PRISMESH_SANITIZE)
+  set(sanitizers -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all)
+  add_compile_options(-O1 -g1 -fno-omit-frame-pointer ${sanitizers})
+  add_link_options(${sanitizers})
+endif()
 
 find_package(OpenMesh CONFIG REQUIRED)
 find_package(Eigen3 3.3 CONFIG REQUIRED)

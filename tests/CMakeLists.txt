@@ -2,13 +2,13 @@ find_package(GTest 1.12 CONFIG REQUIRED)
 include(GoogleTest)
 
 add_library(prismesh_fixtures STATIC fixtures/fan_fixture.cpp fixtures/volume_fixture.cpp
-  fixtures/layer_run.cpp)
+  fixtures/layer_run.cpp fixtures/mutate.cpp)
 target_link_libraries(prismesh_fixtures PUBLIC prismesh_core GTest::gtest)
 
 add_executable(unit_tests
   core/node_class_test.cpp core/growth_test.cpp core/pipeline_test.cpp core/mesh_check_test.cpp
   core/mesh_file_test.cpp core/intersect_test.cpp core/shapes_test.cpp core/surface_file_test.cpp
-  core/parallel_test.cpp core/face_index_test.cpp
+  core/parallel_test.cpp core/face_index_test.cpp core/readers_fuzz_test.cpp
   core/input_file_test.cpp core/polygon_test.cpp core/atomic_file_test.cpp core/destinations_test.cpp
   plugins/classify_test.cpp plugins/normals_test.cpp plugins/growth_params_test.cpp
   plugins/surface_checks_test.cpp plugins/tetgen_call_test.cpp plugins/tetgen_fill_test.cpp
@@ -17,7 +17,13 @@ add_executable(unit_tests
   plugins/blend_templates_test.cpp plugins/collisions_fold_test.cpp)
 target_link_libraries(unit_tests PRIVATE prismesh_plugins prismesh_fixtures GTest::gtest_main)
 add_dependencies(unit_tests prismesh-tetgen)  # the fill runs TetGen in it
-gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
+if(PRISMESH_SANITIZE)
+  set(sanitizer_env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/lsan.supp")
+  gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600
+    ENVIRONMENT "${sanitizer_env}")
+else()
+  gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
+endif()
 
 # End-to-end tests run the real executable. The independent validator and the OpenFOAM tools
 # come from ../shared, which CI puts beside the checkout (the product never needs it).
@@ -35,18 +41,30 @@ else()
 endif()
 
 add_executable(e2e_tests e2e/cli.cpp e2e/smooth_bodies_test.cpp e2e/bad_input_test.cpp
-  e2e/sharp_bodies_test.cpp e2e/collisions_test.cpp e2e/corners_test.cpp e2e/outputs_test.cpp)
-target_link_libraries(e2e_tests PRIVATE prismesh_core GTest::gtest_main)
+  e2e/sharp_bodies_test.cpp e2e/collisions_test.cpp e2e/corners_test.cpp e2e/fuzz_cli_test.cpp
+  e2e/outputs_test.cpp)
+target_link_libraries(e2e_tests PRIVATE prismesh_fixtures GTest::gtest_main)
 target_compile_definitions(e2e_tests PRIVATE
   PRISMESH_BIN="$<TARGET_FILE:prismesh>" MESHCHECK_BIN="${meshcheck_bin}"
-  PRISMESH_SHARED_DIR="${PRISMESH_SHARED_DIR}" PRISMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  PRISMESH_SHARED_DIR="${PRISMESH_SHARED_DIR}" PRISMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  $<$<BOOL:${PRISMESH_SANITIZE}>:PRISMESH_SANITIZE>)
 add_dependencies(e2e_tests prismesh)
 if(TARGET meshcheck)
   add_dependencies(e2e_tests meshcheck)
 endif()
-gtest_discover_tests(e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+if(PRISMESH_SANITIZE)
+  # The sanitizer build runs the unit tests, the end-to-end tests of hostile input and outputs,
+  # and a few meshes that pass through every stage (smooth, ridged, cornered, saddled, colliding,
+  # on one and two threads); the rest of the catalog and OpenFOAM's checks stay in the Release
+  # build.
+  gtest_discover_tests(e2e_tests DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT 600 ENVIRONMENT "${sanitizer_env}"
+    TEST_FILTER "*BadInput*:Cli.*:FuzzCli.*:Outputs.*:*SmoothBody*capsule:Determinism.*:*SharpBody*flat_cylinder:Corners/Catalog.DefaultPipelineIsValid/0:Corners/Catalog.DefaultPipelineIsValid/5:Collisions.ReducesDownToTheSmallestScaleNotPastIt")
+else()
+  gtest_discover_tests(e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endif()
 
-if(EXISTS "${PRISMESH_SHARED_DIR}/tools/openfoam/env.sh")
+if(EXISTS "${PRISMESH_SHARED_DIR}/tools/openfoam/env.sh" AND NOT PRISMESH_SANITIZE)
   set(catalog "${PRISMESH_SHARED_DIR}/geometry/catalog")
   set(bodies "sphere|shape:sphere radius=0.5 spacing=0.05"
              "flat_cylinder|shape:cylinder radius=0.5 length=2 spacing=0.05")

@@ -60,18 +60,38 @@ std::string read_input_file(const std::string& path, const std::string& what, si
   return data;
 }
 
+namespace {
+
+// Length of the valid UTF-8 sequence at s[i] (0: not one): names in other scripts are kept.
+size_t utf8_length(std::string_view s, size_t i) {
+  const unsigned char c = static_cast<unsigned char>(s[i]);
+  const size_t n = c >= 0xc2 && c <= 0xdf   ? 2
+                   : c >= 0xe0 && c <= 0xef ? 3
+                   : c >= 0xf0 && c <= 0xf4 ? 4
+                                            : 0;
+  if (n == 0 || i + n > s.size()) return 0;
+  for (size_t k = 1; k < n; ++k)
+    if ((static_cast<unsigned char>(s[i + k]) & 0xc0) != 0x80) return 0;
+  return n;
+}
+
+}  // namespace
+
 std::string escape_controls(std::string_view s) {
   std::string out;
   out.reserve(s.size());
-  for (char c : s) {
-    const unsigned char u = static_cast<unsigned char>(c);
-    if (u < 0x20 || u == 0x7f) {
-      char b[8];
-      std::snprintf(b, sizeof b, "\\x%02x", u);
-      out += b;
-    } else {
-      out += c;
+  for (size_t i = 0; i < s.size();) {
+    const unsigned char u = static_cast<unsigned char>(s[i]);
+    const size_t n = u < 0x80 ? (u < 0x20 || u == 0x7f ? 0 : 1) : utf8_length(s, i);
+    if (n > 0) {
+      out.append(s.substr(i, n));
+      i += n;
+      continue;
     }
+    char b[8];
+    std::snprintf(b, sizeof b, "\\x%02x", u);
+    out += b;
+    ++i;
   }
   return out;
 }

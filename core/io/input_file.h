@@ -15,9 +15,10 @@ namespace prismesh {
 // role in messages ("surface file").
 std::string read_input_file(const std::string& path, const std::string& what, size_t cap);
 
-// A token fit to quote in a one-line message: control bytes escaped (\xNN), at most 40 bytes.
+// A token fit to quote in a one-line message: escaped as below, at most 40 bytes.
 std::string quote_token(std::string_view s);
-// Every control byte of a message escaped as \xNN (main prints errors on one line).
+// Every control byte, and every byte that is not part of valid UTF-8, of a message escaped as
+// \xNN (main prints errors on one line, and garbage must not reach the user's terminal raw).
 std::string escape_controls(std::string_view s);
 
 // Strict number tokens: the whole token, nothing before or after.

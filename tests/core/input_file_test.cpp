@@ -103,6 +103,7 @@ TEST(InputFile, CountsMustFitTheBytesLeft) {
 
 TEST(InputFile, MessagesShowControlBytes) {
   EXPECT_EQ(escape_controls(std::string("a\x01\0b\n", 5)), "a\\x01\\x00b\\x0a");
+  EXPECT_EQ(escape_controls("fl\xc3\xbcgel \xff\xc3"), "fl\xc3\xbcgel \\xff\\xc3");  // UTF-8 kept
   EXPECT_EQ(quote_token(std::string(50, 'y')), "'" + std::string(40, 'y') + "...'");
 }
 
