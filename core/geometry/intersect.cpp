@@ -80,13 +80,16 @@ bool triangles_intersect(const std::array<Vec3, 3>& A, const std::array<Vec3, 3>
   // In one plane no edge crosses the other's plane strictly: compared in that plane instead.
   const double L = std::max({(A[1] - A[0]).norm(), (A[2] - A[0]).norm(), (A[2] - A[1]).norm(),
                              (B[1] - B[0]).norm(), (B[2] - B[0]).norm(), (B[2] - B[1]).norm()});
-  const double eps = 1e-12 * L * L * L;
+  // One plane: every corner of each within 1e-12 L of the other's plane (orient3d is the
+  // distance times the other's doubled area). A dead band in orient3d's own units would call the
+  // upper and lower span-long slivers at an aerofoil's trailing edge, 1e-7 apart, coplanar.
   const double area_eps = 1e-9 * L * L;  // a sliver has no plane to compare in
-  bool coplanar = triangle_normal(A[0], A[1], A[2]).norm() > area_eps &&
-                  triangle_normal(B[0], B[1], B[2]).norm() > area_eps;
+  const double nA = triangle_normal(A[0], A[1], A[2]).norm();
+  const double nB = triangle_normal(B[0], B[1], B[2]).norm();
+  bool coplanar = nA > area_eps && nB > area_eps;
   for (int k = 0; k < 3 && coplanar; ++k)
-    coplanar = sign(orient3d(A[0], A[1], A[2], B[k]), eps) == 0 &&
-               sign(orient3d(B[0], B[1], B[2], A[k]), eps) == 0;
+    coplanar = std::abs(orient3d(A[0], A[1], A[2], B[k])) <= 1e-12 * L * nA &&
+               std::abs(orient3d(B[0], B[1], B[2], A[k])) <= 1e-12 * L * nB;
   if (coplanar) return coplanar_overlap(A, B, sa, sb, 1e-12 * L * L);
   for (int k = 0; k < 3; ++k) {
     if (sa >= 0 && (k == sa || (k + 1) % 3 == sa)) continue;

@@ -1,29 +1,25 @@
 // prismesh — stage report: Table-3-style counts (paper Sec. III), stage timings, layer coverage
-// and node classes; a human summary on stderr and, if asked, JSON.
+// (coverage.h: by faces and by area, per patch) and node classes; a human summary on stderr
+// and, if asked, JSON.
 #include <array>
 #include <cstdio>
 
 #include "core/io/atomic_file.h"
 #include "core/mesh_check.h"
 #include "core/stage.h"
+#include "plugins/report/coverage.h"
 
 namespace prismesh {
 namespace {
 
-// Fraction of wall faces whose curves all carry N layers at full height (ALGORITHM.md Sec. 8).
-double coverage(Context& ctx) {
-  SurfaceMesh& m = ctx.surface;
-  auto corner = OpenMesh::getProperty<OpenMesh::HalfedgeHandle, int>(m, prop::corner_curve);
-  long full = 0;
-  for (auto f : m.faces()) {
-    bool ok = true;
-    for (auto h : m.fh_range(f)) {
-      int c = corner[h];
-      ok &= ctx.curves.points[c] == ctx.law.n && ctx.curves.scale[c] == 1.0;
-    }
-    full += ok;
-  }
-  return m.n_faces() ? static_cast<double>(full) / m.n_faces() : 0.0;
+Json coverage_json(const Coverage& c) {
+  Json j = Json::object();
+  j["faces_full"] = Json(c.faces_full);
+  j["area_full"] = Json(c.area_full);
+  j["mean_height_ratio"] = Json(c.mean_ratio);
+  j["min_height_ratio"] = Json(c.min_ratio);
+  j["area_stopped"] = Json(c.area_stopped);
+  return j;
 }
 
 class Report : public Stage {
@@ -76,8 +72,18 @@ class Report : public Stage {
       }
       if (total) by_kind[name(static_cast<CellKind>(k))] = entry;
     }
-    const double cov = coverage(ctx);
-    ctx.report["layers"]["coverage"] = Json(cov);
+    const std::vector<Coverage> covered = layer_coverage(ctx);
+    const Coverage& wall = covered.front();
+    Json& layers = ctx.report["layers"];
+    layers["coverage"] = Json(wall.faces_full);  // by faces, as always
+    layers["area_coverage"] = Json(wall.area_full);
+    layers["mean_height_ratio"] = Json(wall.mean_ratio);
+    layers["min_height_ratio"] = Json(wall.min_ratio);
+    layers["area_stopped"] = Json(wall.area_stopped);
+    Json& patches = layers["patches"];
+    patches = Json::object();
+    for (size_t k = 1; k < covered.size(); ++k)
+      patches[covered[k].patch] = coverage_json(covered[k]);
     const double total =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - ctx.started).count();
     ctx.report["timings_s"]["total"] = Json(total);
@@ -93,8 +99,10 @@ class Report : public Stage {
                     static_cast<long>(M.pyramids.size()), layer_tets, inviscid);
       o << buf;
       std::snprintf(buf, sizeof buf,
-                    "  layers: N = %d, h1 = %.6g, r = %.6g, H = %.6g, coverage %.4f\n", ctx.law.n,
-                    ctx.law.h1, ctx.law.r, ctx.law.total(), cov);
+                    "  layers: N = %d, h1 = %.6g, r = %.6g, H = %.6g, coverage %.4f (area %.4f, "
+                    "mean height %.4f, min %.4f, stopped %.4f)\n",
+                    ctx.law.n, ctx.law.h1, ctx.law.r, ctx.law.total(), wall.faces_full,
+                    wall.area_full, wall.mean_ratio, wall.min_ratio, wall.area_stopped);
       o << buf;
       if (const Json* t = ctx.report.find("timings_s")) {
         o << "  seconds:";

@@ -45,6 +45,14 @@ TEST(Intersect, Triangles) {
   EXPECT_TRUE(triangles_intersect(A, F));
   std::array<Vec3, 3> G = {Vec3(0, 0, 0), Vec3(-1, 0, 0), Vec3(0, -1, 0)};
   EXPECT_FALSE(triangles_intersect(A, G, 0, 0));
+  // The upper and lower span-long slivers at the trailing edge of OpenFOAM's NACA0012.obj:
+  // 1.8e-7 apart, over the same strip, not in one plane (a dead band in orient3d's own units
+  // called them coplanar and overlapping).
+  std::array<Vec3, 3> upper = {Vec3(0.999999, 0.5, 8.97489e-08), Vec3(0.999999, -0.5, 8.97489e-08),
+                               Vec3(1.0, 0.5, -1.66533e-17)};
+  std::array<Vec3, 3> lower = {Vec3(1.0, -0.5, -1.66533e-17), Vec3(0.999999, -0.5, -8.97489e-08),
+                               Vec3(0.999999, 0.5, -8.97489e-08)};
+  EXPECT_FALSE(triangles_intersect(upper, lower));
 }
 
 TEST(Intersect, BroadPhaseMatchesBruteForce) {

@@ -102,6 +102,20 @@ TEST_P(TwoSpheres, FrontsKeepAGap) {
     EXPECT_GT(rep["collisions"]["nodes_reduced"].as<long>(), 0);
     EXPECT_LT(rep["layers"]["coverage"].as<double>(), 1.0);
   }
+  // By area: the reduced faces are the small ones near the gap, so the area at full height is
+  // at least the fraction of faces; the mean height lies between the least and the full height,
+  // which is the least the collisions left; nothing stops short of N layers.
+  const YAML::Node L = rep["layers"];
+  const double area = L["area_coverage"].as<double>(), mean = L["mean_height_ratio"].as<double>();
+  const double least = L["min_height_ratio"].as<double>();
+  EXPECT_GE(area, L["coverage"].as<double>());
+  EXPECT_LE(area, 1.0);
+  EXPECT_GE(mean, least);
+  EXPECT_LE(mean, 1.0);
+  EXPECT_NEAR(least, rep["collisions"]["min_height_ratio"].as<double>(), 1e-12);
+  EXPECT_EQ(L["area_stopped"].as<double>(), 0.0);
+  EXPECT_EQ(L["patches"]["wall"]["area_full"].as<double>(), area);  // the one patch is the wall
+  if (area < 1) EXPECT_LT(mean, 1.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Gaps, TwoSpheres, ::testing::Values(1.0, 0.1, 0.03, 0.01, 0.005));
