@@ -43,6 +43,8 @@ struct Context {
   GrowthLaw law;
   VolumeMesh mesh;        // layer cells first, TetGen cells appended by tetgen_fill
   long layer_points = 0;  // points of the curves; Steiner points follow
+  // face f's wall prisms: mesh.prisms[face_prisms[f], face_prisms[f + 1]), layer 1 first
+  std::vector<size_t> face_prisms;
   std::vector<std::array<int, 3>> envelope;  // outer boundary of the layers, wound outward
   std::vector<Vec3> holes;                   // one point inside each envelope
   // farfield: the box, apart from the mesh (tetgen_fill appends it)

@@ -2,6 +2,7 @@
 #include "core/growth.h"
 
 #include <cmath>
+#include <limits>
 
 namespace prismesh {
 
@@ -16,6 +17,7 @@ int GrowthCurves::add(int base_node, const Vec3& dir, int n_points) {
   direction.push_back(dir.normalized());
   scale.push_back(1.0);
   points.push_back(n_points);
+  limit.push_back(std::numeric_limits<int>::max());
   return size() - 1;
 }
 

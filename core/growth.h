@@ -22,7 +22,10 @@ struct GrowthCurves {
   std::vector<int> base;
   std::vector<Vec3> direction;
   std::vector<double> scale;
-  std::vector<int> points;         // layer points on the curve (N, fewer only if stopped early)
+  std::vector<int> points;  // layer points on the curve (N, fewer only if stopped early)
+  // The most layers the curve may carry: N unless the last resort stopped it short (ALGORITHM.md
+  // Sec. 9: a region that no height reduction makes valid keeps fewer layers).
+  std::vector<int> limit;
   std::vector<long> first_vertex;  // id of the curve's layer-1 point, set by assign_vertex_ids
 
   int add(int base_node, const Vec3& dir, int n_points);

@@ -59,7 +59,7 @@ if(PRISMESH_SANITIZE)
   # build.
   gtest_discover_tests(e2e_tests DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 600 ENVIRONMENT "${sanitizer_env}"
-    TEST_FILTER "*BadInput*:Cli.*:FuzzCli.*:Outputs.*:*SmoothBody*capsule:Determinism.*:*SharpBody*flat_cylinder:Corners/Catalog.DefaultPipelineIsValid/0:Corners/Catalog.DefaultPipelineIsValid/5:Collisions.ReducesDownToTheSmallestScaleNotPastIt")
+    TEST_FILTER "*BadInput*:Cli.*:FuzzCli.*:Outputs.*:*SmoothBody*capsule:Determinism.*:*SharpBody*flat_cylinder:Corners/Catalog.DefaultPipelineIsValid/0:Corners/Catalog.DefaultPipelineIsValid/5:Collisions.ReducesDownToTheSmallestScaleNotPastIt:Collisions.StopsLayersShortWhereHeightRunsOut")
 else()
   gtest_discover_tests(e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endif()

@@ -56,7 +56,8 @@ void BlendBuilder::finish() {
     std::vector<std::array<int, 2>> edges;
     for (; i < wall_splits_.size() && wall_splits_[i].first == f; ++i)
       edges.push_back(wall_splits_[i].second);
-    const size_t cell = static_cast<size_t>(f) * layers();  // layer 1 of face f (face_prisms)
+    const size_t cell = ctx.face_prisms[f];        // layer 1 of face f (face_prisms)
+    if (ctx.face_prisms[f + 1] == cell) continue;  // no layers there: nothing to split
     const auto nodes = M.prisms[cell];
     Vec3 centre = Vec3::Zero();
     for (int v : nodes) centre += M.points[v];

@@ -28,13 +28,21 @@ class BlendBuilder {
   Context& ctx;
   SurfaceMesh& m;
   int layers() const { return ctx.law.n; }
-  // Vertex of point i (0 = the wall node) of growth curve c.
-  int vertex(int curve, int i) const { return static_cast<int>(ctx.curves.vertex(curve, i)); }
+  // Vertex of point i (0 = the wall node) of growth curve c; -1 above a curve stopped short of
+  // N layers (ALGORITHM.md Sec. 9), and add() skips a cell with such a vertex, so every
+  // template's stacks end where their curves do.
+  int vertex(int curve, int i) const {
+    return i <= ctx.curves.points[curve] ? static_cast<int>(ctx.curves.vertex(curve, i)) : -1;
+  }
   const Vec3& p(int id) const { return ctx.mesh.points[id]; }
   int add_point(const Vec3& x);
   bool valid(CellType t, const int* nodes) const;
   double quality(CellType t, const int* nodes) const;  // min scaled Jacobian
-  void add(CellType t, const int* nodes, CellInfo info) { ctx.mesh.add(t, nodes, info); }
+  void add(CellType t, const int* nodes, CellInfo info) {
+    for (int k = 0; k < cell_nodes(t); ++k)
+      if (nodes[k] < 0) return;
+    ctx.mesh.add(t, nodes, info);
+  }
   const EdgeFan& fan(EH e) const { return fan_[e]; }
   // Marks the layer-1 wall prism of face f to be split so its side quad on the wall edge
   // (corner, other) faces its neighbour as two triangles through `corner` (cusp stacks).

@@ -45,6 +45,8 @@ class Collisions : public Stage {
     r["smoothing_moves"] = Json(m.moves);
     r["nodes_reduced"] = Json(m.nodes_reduced);
     r["min_height_ratio"] = Json(m.min_scale);
+    r["nodes_stopped"] = Json(m.nodes_stopped);
+    r["layers_removed"] = Json(m.layers_removed);
     char buf[240];
     std::snprintf(buf, sizeof buf,
                   "%ld crossing curves, %ld envelope folds, %ld invalid cells; %d rounds; %ld "
@@ -52,6 +54,7 @@ class Collisions : public Stage {
                   m.crossings, m.folds, m.invalid, m.rounds, m.nodes_smoothed, m.nodes_reduced,
                   m.min_scale);
     ctx.out() << "      " << buf << "\n";
+    if (m.nodes_stopped > 0) ctx.out() << "      " << stopped_summary(m) << "\n";
   }
 
  private:

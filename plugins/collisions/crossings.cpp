@@ -143,7 +143,7 @@ void find_crossings(const Context& ctx, const std::vector<int>& base, double gap
   for (int g = 0; g < nodes * column_blocks; ++g)
     if (groups.start[g + 1] > groups.start[g]) boxes.push_back(groups.box[g]), ids.push_back(g);
   const AlternatingDigitalTree adt(boxes, ids);
-  const double outer = ctx.law.height(ctx.law.n) - ctx.law.height(ctx.law.n - 1);
+  const GrowthLaw& law = ctx.law;
   // Threads over fixed ranges of curves; their faults are joined in curve order.
   constexpr size_t chunk = 2048;
   std::vector<std::vector<Fault>> parts(range_count(C.size(), chunk));
@@ -151,8 +151,13 @@ void find_crossings(const Context& ctx, const std::vector<int>& base, double gap
     std::vector<char> near(nodes, 0);
     std::vector<int> cand, ring, hit;
     for (int j = static_cast<int>(begin); j < static_cast<int>(end); ++j) {
+      // The curve to its outer point (N, or fewer where the last resort stopped it) and a gap of
+      // its outer layer beyond; a curve with no layers has nothing to guard.
+      const int top = C.points[j];
+      if (top == 0) continue;
+      const double outer = law.height(top) - law.height(top - 1);
       const Vec3 p0 = M.points[C.base[j]];
-      const Vec3 p1 = p0 + C.direction[j] * (C.scale[j] * (ctx.law.total() + gap * outer));
+      const Vec3 p1 = p0 + C.direction[j] * (C.scale[j] * (law.height(top) + gap * outer));
       // The node's own two rings touch its curve by construction.
       ring = {C.base[j]};
       near[C.base[j]] = 1;

@@ -54,6 +54,11 @@ std::string where(const Context& ctx, const Faults& f) {
   return o.str();
 }
 
+int layer_of(const VolumeMesh& M, long cell) {
+  const auto [t, c] = cell_of(M, cell);
+  return M.info[static_cast<int>(t)][c].layer;
+}
+
 }  // namespace
 
 MendResult mend_layers(Context& ctx, const MendOptions& o, const std::function<Faults()>& find) {
@@ -62,6 +67,8 @@ MendResult mend_layers(Context& ctx, const MendOptions& o, const std::function<F
   const Reduction& r = o.reduction;
   std::vector<double> s = node_scales(ctx);
   std::vector<int> tries(nodes, 0), stamp(nodes, 0);
+  // The layers each node may keep: N until the last resort stops it (ALGORITHM.md Sec. 9).
+  std::vector<int> keep(nodes, ctx.law.n);
   int stamp_id = 0;
   const std::vector<char> single = single_curve_nodes(ctx);
   MendResult out;
@@ -72,11 +79,18 @@ MendResult mend_layers(Context& ctx, const MendOptions& o, const std::function<F
       out.folds = static_cast<long>(f.folds.size()),
       out.invalid = static_cast<long>(f.invalid.size());
     if (f.empty()) break;
-    if (out.rounds == r.rounds)
-      throw GeometryError(where(ctx, f) + " after " + std::to_string(r.rounds) + " rounds");
+    // Past the rounds, every node of every fault keeps no layers: each such round leaves one
+    // more node bare, and a wall with no layers has no fault (it is a valid surface).
+    const bool exhausted = out.rounds >= r.rounds;
     std::vector<char> smooth(nodes, 0), reduce(nodes, 0);
+    std::vector<int> stop(nodes, ctx.law.n + 1);  // a node's new layer count, where it stops
     for (const auto* list : {&f.crossings, &f.folds, &f.invalid})
       for (const Fault& x : *list) {
+        if (exhausted) {
+          for (const auto* side : {&x.a, &x.b})
+            for (int v : *side) stop[v] = 0;
+          continue;
+        }
         // Smoothing can only unfold a front whose directions may all move.
         bool movable = true;
         for (const auto* side : {&x.a, &x.b})
@@ -86,34 +100,60 @@ MendResult mend_layers(Context& ctx, const MendOptions& o, const std::function<F
             for (int v : *side) smooth[v] = 1;
           continue;
         }
-        for (int v : x.a) reduce[v] = 1;
-        if (list != &f.crossings)
-          for (int v : x.b) reduce[v] = 1;
+        // An invalid cell's nodes that cannot be reduced further stop just below it.
+        const int below = x.cell >= 0 ? layer_of(ctx.mesh, x.cell) - 1 : -1;
+        for (const auto* side : {&x.a, &x.b}) {
+          if (side == &x.b && list == &f.crossings) continue;
+          for (int v : *side) {
+            if (s[v] > r.min_scale) {
+              reduce[v] = 1;
+              continue;
+            }
+            // At the smallest scale and still at fault: fewer layers, the most that may mend
+            // it (0.6 of them a round for a crossing or a fold, whose layer is not known).
+            const int k = below >= 0 ? below : keep[v] * 3 / 5;
+            if (keep[v] > 0) stop[v] = std::min(stop[v], std::clamp(k, 0, keep[v] - 1));
+          }
+        }
       }
     std::vector<VH> seeds;
-    bool reduced = false;
+    bool reduced = false, stopped = false;
     for (int v = 0; v < nodes; ++v) {
       if (smooth[v]) seeds.push_back(m.vertex_handle(v)), ++tries[v];
+      if (stop[v] < keep[v]) keep[v] = stop[v], stopped = true;
       if (!reduce[v]) continue;
-      // Down to the smallest scale and no further: a node still at fault there is the error
-      // (by factor alone 0.7^11 = 0.0198 stepped past 0.02 and gave up on a gap it closes).
-      if (s[v] <= r.min_scale) {
-        char buf[96];
-        std::snprintf(buf, sizeof buf, " even at %g of the layer height (min_scale)", r.min_scale);
-        throw GeometryError(where(ctx, f) + buf);
-      }
+      // Down to the smallest scale and no further (by factor alone 0.7^11 = 0.0198 stepped past
+      // 0.02); a node still at fault there is stopped instead.
       s[v] = std::max(s[v] * r.factor, r.min_scale), reduced = true;
     }
+    if (exhausted && !stopped)  // every node of the faults is bare already: cannot happen
+      throw GeometryError(where(ctx, f) + " with no layers left there");
     if (!seeds.empty())
       out.moves +=
           smooth_directions(ctx, with_rings(m, single, seeds, o.rings), o.iterations, o.visibility);
     if (reduced) apply_scales(ctx, s, r.grade);
+    if (stopped) {
+      GrowthCurves& C = ctx.curves;
+      for (int j = 0; j < C.size(); ++j) C.limit[j] = std::min(C.limit[j], keep[C.base[j]]);
+    }
     rebuild_layers(ctx);
   }
   for (int t : tries) out.nodes_smoothed += t > 0;
   for (double x : node_scales(ctx))
     out.min_scale = std::min(out.min_scale, x), out.nodes_reduced += x < 1;
+  const GrowthCurves& C = ctx.curves;
+  std::vector<char> short_node(nodes, 0);
+  for (int j = 0; j < C.size(); ++j)
+    if (C.points[j] < ctx.law.n)
+      out.layers_removed += ctx.law.n - C.points[j], short_node[C.base[j]] = 1;
+  for (char c : short_node) out.nodes_stopped += c;
   return out;
+}
+
+std::string stopped_summary(const MendResult& m) {
+  return "last resort: layers stopped short at " + std::to_string(m.nodes_stopped) + " nodes (" +
+         std::to_string(m.layers_removed) +
+         " curve layers fewer; the report's layers.area_stopped gives the wall's share)";
 }
 
 }  // namespace prismesh

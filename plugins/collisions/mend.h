@@ -8,10 +8,12 @@
 // - otherwise the total height of the curves is reduced, graded to their neighbours, N layers
 //   kept: a crossing curve is shortened itself (the other front's curves are shortened where
 //   they cross in turn, so a short curve is not cut again by its neighbours' crossings), a fold
-//   or an invalid cell at all its nodes.
+//   or an invalid cell at all its nodes; a node already at the smallest scale keeps fewer layers
+//   instead (the last resort, below).
 // The layers are rebuilt and everything found again until nothing is wrong.
 #pragma once
 #include <functional>
+#include <string>
 
 #include "plugins/collisions/crossings.h"
 #include "plugins/heights/rebuild.h"
@@ -29,12 +31,20 @@ struct MendResult {
   int rounds = 0;
   long crossings = 0, folds = 0, invalid = 0;  // found in the first round
   long nodes_smoothed = 0, moves = 0;
-  long nodes_reduced = 0;  // nodes whose curves end below full height
-  double min_scale = 1;    // the smallest height scale
+  long nodes_reduced = 0;   // nodes whose curves end below full height
+  double min_scale = 1;     // the smallest height scale
+  long nodes_stopped = 0;   // nodes whose curves keep fewer than N layers (the last resort)
+  long layers_removed = 0;  // over all curves, the layers they keep fewer than N
 };
 
-// Throws GeometryError naming a node of the first fault, its point, the counts and, for an
-// invalid cell, what made it, when the rounds run out or a node falls below the smallest scale.
+// Where a node is still at fault at the smallest scale, the last resort (ALGORITHM.md Sec. 9):
+// its layers stop short, just below an invalid cell, or to 0.6 of them a round for a crossing
+// or a fold; when the rounds run out, every node of every fault keeps none. A wall with no
+// layers has no fault, so this ends; it throws GeometryError (naming a node of the first fault,
+// its point, the counts and, for an invalid cell, what made it) only if faults remain with
+// every node of them bare, which a valid surface cannot give.
 MendResult mend_layers(Context& ctx, const MendOptions& o, const std::function<Faults()>& find);
+// The line that tells the user where layers stopped short (the report's coverage gives the area).
+std::string stopped_summary(const MendResult& m);
 
 }  // namespace prismesh

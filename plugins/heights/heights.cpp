@@ -26,11 +26,14 @@ class Heights : public Stage {
     r["rounds"] = Json(m.rounds);
     r["nodes_scaled"] = Json(m.nodes_reduced);
     r["min_scale"] = Json(m.min_scale);
+    r["nodes_stopped"] = Json(m.nodes_stopped);
+    r["layers_removed"] = Json(m.layers_removed);
     char buf[160];
     std::snprintf(buf, sizeof buf,
                   "%d reduction rounds; %ld nodes with reduced height (min scale %.3g)", m.rounds,
                   m.nodes_reduced, m.min_scale);
     ctx.out() << "      " << buf << "\n";
+    if (m.nodes_stopped > 0) ctx.out() << "      " << stopped_summary(m) << "\n";
   }
 
  private:

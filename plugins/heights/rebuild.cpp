@@ -11,9 +11,11 @@
 namespace prismesh {
 
 void rebuild_layers(Context& ctx) {
-  place_points(ctx);
-  face_prisms(ctx);
-  emit_blends(ctx);
+  do {
+    place_points(ctx);
+    face_prisms(ctx);
+    emit_blends(ctx);
+  } while (layers_stopped(ctx) && trim_unused_layers(ctx));
   split_outer(ctx);
 }
 
@@ -48,9 +50,12 @@ Reduction Reduction::read(Params& p, const std::string& what, int rounds) {
                       Range{0, 1, true, true});
   r.grade = p.number("grade", r.grade, "largest scale increase from a node to its neighbour",
                      Range{0, 1, true, false});
-  r.min_scale = p.number("min_scale", r.min_scale, "smallest height scale before giving up",
+  r.min_scale = p.number("min_scale", r.min_scale,
+                         "smallest height scale; a node still at fault there keeps fewer layers",
                          Range{0, 1, true, true});
-  r.rounds = p.integer("rounds", rounds, "most reduction rounds", Range{1, 1000});
+  r.rounds = p.integer("rounds", rounds,
+                       "rounds of mending, after which every node at fault keeps no layers",
+                       Range{1, 1000});
   return r;
 }
 

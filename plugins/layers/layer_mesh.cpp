@@ -11,7 +11,7 @@ void place_points(Context& ctx) {
   SurfaceMesh& m = ctx.surface;
   GrowthCurves& C = ctx.curves;
   const GrowthLaw& law = ctx.law;
-  for (int j = 0; j < C.size(); ++j) C.points[j] = law.n;
+  for (int j = 0; j < C.size(); ++j) C.points[j] = std::min(law.n, C.limit[j]);
   const long nv = C.assign_vertex_ids(static_cast<long>(m.n_vertices()));
   VolumeMesh& M = ctx.mesh;
   M.clear();
@@ -40,16 +40,25 @@ void face_prisms(Context& ctx) {
   const int n = ctx.law.n;
   auto corner = OpenMesh::getProperty<OpenMesh::HalfedgeHandle, int>(m, prop::corner_curve);
   auto patch = OpenMesh::getProperty<OpenMesh::FaceHandle, int>(m, prop::patch);
-  // Face f owns prisms f n .. f n + n - 1 and wall triangle f (after those already there):
-  // threads over ranges of faces.
+  // Face f owns prisms face_prisms[f] .. face_prisms[f + 1] - 1 (f n .. f n + n - 1 when no curve
+  // is stopped) and wall triangle f (after those already there): threads over ranges of faces.
   const size_t nf = m.n_faces();
   const int P = static_cast<int>(CellType::prism);
   const size_t p0 = M.prisms.size(), t0 = M.tris.size();
+  std::vector<size_t>& first = ctx.face_prisms;
+  first.assign(nf + 1, p0);
+  for (size_t fi = 0; fi < nf; ++fi) {
+    int k = n;
+    for (auto hh : m.fh_range(m.face_handle(static_cast<int>(fi))))
+      k = std::min(k, C.points[corner[hh]]);
+    first[fi + 1] = first[fi] + static_cast<size_t>(k);
+  }
+  const size_t np = first[nf] - p0;
   // Room for the blend prisms likewise.
-  M.prisms.reserve(p0 + nf * n + nf * n / 16 + 1024);
+  M.prisms.reserve(p0 + np + np / 16 + 1024);
   M.info[P].reserve(M.prisms.capacity());
-  M.prisms.resize(p0 + nf * n);
-  M.info[P].resize(p0 + nf * n);
+  M.prisms.resize(p0 + np);
+  M.info[P].resize(p0 + np);
   M.tris.resize(t0 + nf);
   M.tri_tags.resize(t0 + nf);
   parallel_ranges(nf, 4096, [&](size_t, size_t begin, size_t end) {
@@ -57,14 +66,14 @@ void face_prisms(Context& ctx) {
       const auto f = m.face_handle(static_cast<int>(fi));
       int c[3], k = 0;
       for (auto hh : m.fh_range(f)) c[k++] = corner[hh];  // curve at each halfedge's target
-      for (int i = 1; i <= n; ++i) {
-        auto& v = M.prisms[p0 + fi * n + i - 1];
+      const int layers = static_cast<int>(first[fi + 1] - first[fi]);
+      for (int i = 1; i <= layers; ++i) {
+        auto& v = M.prisms[first[fi] + i - 1];
         for (int a = 0; a < 3; ++a) {
           v[a] = static_cast<int>(C.vertex(c[a], i - 1));
           v[a + 3] = static_cast<int>(C.vertex(c[a], i));
         }
-        M.info[P][p0 + fi * n + i - 1] =
-            CellInfo{static_cast<std::int16_t>(i), CellKind::layer, -1};
+        M.info[P][first[fi] + i - 1] = CellInfo{static_cast<std::int16_t>(i), CellKind::layer, -1};
       }
       M.tris[t0 + fi] = {static_cast<int>(C.vertex(c[0], 0)), static_cast<int>(C.vertex(c[1], 0)),
                          static_cast<int>(C.vertex(c[2], 0))};
@@ -74,6 +83,34 @@ void face_prisms(Context& ctx) {
   M.tags.clear();
   for (size_t p = 0; p < ctx.patch_names.size(); ++p)
     M.tags.push_back({static_cast<int>(p) + 1, ctx.patch_names[p], BoundaryKind::wall});
+}
+
+bool trim_unused_layers(Context& ctx) {
+  GrowthCurves& C = ctx.curves;
+  const VolumeMesh& M = ctx.mesh;
+  std::vector<int> owner(static_cast<size_t>(ctx.layer_points), -1), layer(owner.size(), 0);
+  for (int j = 0; j < C.size(); ++j)
+    for (int i = 1; i <= C.points[j]; ++i) owner[C.vertex(j, i)] = j, layer[C.vertex(j, i)] = i;
+  std::vector<int> used(C.size(), 0);
+  for (int t = 0; t < cell_type_count; ++t) {
+    const CellType ct = static_cast<CellType>(t);
+    for (size_t c = 0; c < M.count(ct); ++c) {
+      const int* v = M.cell(ct, c);
+      for (int k = 0; k < cell_nodes(ct); ++k)
+        if (v[k] < ctx.layer_points && owner[v[k]] >= 0)
+          used[owner[v[k]]] = std::max(used[owner[v[k]]], layer[v[k]]);
+    }
+  }
+  bool changed = false;
+  for (int j = 0; j < C.size(); ++j)
+    if (used[j] < C.points[j]) C.limit[j] = used[j], changed = true;
+  return changed;
+}
+
+bool layers_stopped(const Context& ctx) {
+  for (int l : ctx.curves.limit)
+    if (l < ctx.law.n) return true;
+  return false;
 }
 
 }  // namespace prismesh

@@ -1,7 +1,8 @@
 // prismesh — stage normals: the blend template of each node's class groups its faces and gives
 // one growth direction per group (ALGORITHM.md Sec. 3, paper Fig. 4 lines 9-14); each direction
-// becomes a growth curve. Classes without a template yet are refused with a clear error naming
-// the class and node, never meshed badly.
+// becomes a growth curve. A template that finds no configuration for a node falls back to one
+// normal there (fallback_groups), counted in the report by class and reason. Classes without a
+// template (a pipeline's `refuse`) are refused with a clear error naming the class and node.
 #include <exception>
 #include <map>
 #include <sstream>
@@ -12,6 +13,30 @@
 
 namespace prismesh {
 namespace {
+
+// Where a node's template finds no configuration (no second dividing edge, a group seen from no
+// direction), the node falls back to one group, as a cusp does where one direction sees every
+// face: the most visible direction at the visibility margin, else at any visibility, else the
+// faces' mean normal, whose invalid cells the collisions stage reduces or stops (ALGORITHM.md
+// Sec. 9). One bad node never stops the run; `reason` gets what the template said.
+NodeGroups fallback_groups(const SurfaceMesh& m, const NodeStar& s, const NormalOptions& o) {
+  NodeGroups g;
+  g.face_group.assign(s.size(), 0);
+  std::vector<FH> faces;
+  for (const HH h : s.in) faces.push_back(m.face_handle(h));
+  for (const NormalOptions& margin : {o, NormalOptions{1e-9, 1.0}}) try {
+      g.direction = {group_direction(m, faces, margin, s.v)};
+      return g;
+    } catch (const GeometryError&) {
+    }
+  Vec3 mean = Vec3::Zero();
+  for (FH f : faces) mean += face_normal(m, f);  // area-weighted
+  g.direction = {mean.normalized()};
+  return g;
+}
+
+// A template's message without the node it names, for counting fallbacks by reason.
+std::string reason_of(const std::string& what) { return what.substr(0, what.find(" at node")); }
 
 class Normals : public Stage {
  public:
@@ -57,6 +82,7 @@ class Normals : public Stage {
     const size_t nv = m.n_vertices();
     std::vector<NodeStar> stars(nv);
     std::vector<NodeGroups> groups(nv);
+    std::vector<std::string> fell_back(nv);  // the template's reason, where it fell back
     constexpr size_t chunk = 1024;
     std::vector<std::exception_ptr> failed(range_count(nv, chunk));
     parallel_ranges(nv, chunk, [&](size_t k, size_t b, size_t e) {
@@ -64,7 +90,12 @@ class Normals : public Stage {
         for (size_t i = b; i < e; ++i) {
           const auto v = m.vertex_handle(static_cast<int>(i));
           stars[i] = node_star(m, v);
-          groups[i] = choice_.of(cls[v])->groups(m, stars[i], opt_);
+          try {
+            groups[i] = choice_.of(cls[v])->groups(m, stars[i], opt_);
+          } catch (const GeometryError& x) {
+            groups[i] = fallback_groups(m, stars[i], opt_);
+            fell_back[i] = reason_of(x.what());
+          }
         }
       } catch (...) {
         failed[k] = std::current_exception();
@@ -100,6 +131,20 @@ class Normals : public Stage {
       ctx.out() << " " << count << " nodes with " << n;
     }
     ctx.out() << "\n";
+    std::map<std::string, std::map<std::string, long>> fallbacks;  // class -> reason -> nodes
+    for (auto v : m.vertices())
+      if (!fell_back[v.idx()].empty()) ++fallbacks[name(cls[v])][fell_back[v.idx()]];
+    Json& fj = r["fallbacks"];
+    fj = Json::object();
+    for (const auto& [c, reasons] : fallbacks) {
+      Json& cj = fj[c];
+      cj = Json::object();
+      for (const auto& [why, n] : reasons) {
+        cj[why] = Json(n);
+        ctx.out() << "      fallback to one normal at " << n << " " << c << " nodes: " << why
+                  << "\n";
+      }
+    }
   }
 
  private:

@@ -7,6 +7,7 @@
 #include "core/face_index.h"
 #include "core/parallel.h"
 #include "plugins/blend/builder.h"
+#include "plugins/layers/layer_mesh.h"
 
 namespace prismesh {
 namespace {
@@ -16,11 +17,26 @@ namespace {
 // boundary is the wall plus such faces, so only they are indexed, not every face of every layer
 // cell, in about as many buckets as there are outer points (per-point arrays over all points
 // were most of the index's time: 0.05-0.09 of 0.09-0.14 s on mesh 2).
+// Where the last resort stopped curves short (ALGORITHM.md Sec. 9), the columns end at different
+// layers and their tops and the sides of the taller ones are exposed too: every point of the
+// curves at the stopped nodes and their neighbours is a candidate then.
 std::vector<FaceRec> exposed_faces(const Context& ctx) {
   const VolumeMesh& M = ctx.mesh;
   const GrowthCurves& C = ctx.curves;
   std::vector<char> outer(M.points.size(), 0);
   for (int j = 0; j < C.size(); ++j) outer[C.vertex(j, C.points[j])] = 1;
+  if (layers_stopped(ctx)) {
+    const SurfaceMesh& m = ctx.surface;
+    std::vector<char> near(m.n_vertices(), 0);
+    for (int j = 0; j < C.size(); ++j)
+      if (C.points[j] < ctx.law.n) {
+        near[C.base[j]] = 1;
+        for (auto u : m.vv_range(m.vertex_handle(C.base[j]))) near[u.idx()] = 1;
+      }
+    for (int j = 0; j < C.size(); ++j)
+      if (near[C.base[j]])
+        for (int i = 0; i <= C.points[j]; ++i) outer[C.vertex(j, i)] = 1;
+  }
   FaceSelection sel;
   sel.listed = false;
   sel.only = &outer;
@@ -30,6 +46,12 @@ std::vector<FaceRec> exposed_faces(const Context& ctx) {
     int shared = 0;  // the cells of the range's first face used by more than two (0: none)
   };
   const FaceIndex index(M, sel);
+  // The wall's own triangles are exposed too (the layer-1 prisms' bottoms) where wall nodes are
+  // candidates; they bound the layers on the wall's side, not the fill's.
+  const int wall_nodes = static_cast<int>(ctx.surface.n_vertices());
+  auto on_wall = [&](const std::array<int, 4>& c) {
+    return c[3] < 0 && c[0] < wall_nodes && c[1] < wall_nodes && c[2] < wall_nodes;
+  };
   // The groups on threads, in bucket ranges (each face's cell is a cache miss: family mesh 2's
   // 80k outer faces took 0.02-0.04 s on one); the sort below settles the order, and a fault is
   // reported from the first range that has one.
@@ -39,7 +61,7 @@ std::vector<FaceRec> exposed_faces(const Context& ctx) {
     Part& P = parts[c];
     index.for_each_group(
         [&](const FaceRec* f, int n) {
-          if (n == 1)
+          if (n == 1 && !on_wall(f[0].cycle))
             P.found.push_back({face_key(f[0].cycle), f[0]});
           else if (n > 2 && !P.shared)
             P.shared = n;
@@ -60,24 +82,45 @@ std::vector<FaceRec> exposed_faces(const Context& ctx) {
   return out;
 }
 
+// One hole point per shell, inside its envelope: the centroid of a first-layer wall prism; where
+// a shell has none left (the last resort stopped all its layers), a point just inside its
+// largest wall triangle.
+std::vector<Vec3> hole_points(Context& ctx) {
+  SurfaceMesh& m = ctx.surface;
+  const VolumeMesh& M = ctx.mesh;
+  auto shell = OpenMesh::getProperty<OpenMesh::FaceHandle, int>(m, prop::shell);
+  std::vector<int> with_prism(ctx.shell_count, -1), largest(ctx.shell_count, -1);
+  std::vector<double> area(ctx.shell_count, -1);
+  for (auto f : m.faces()) {
+    const int s = shell[f];
+    const size_t i = static_cast<size_t>(f.idx());
+    if (with_prism[s] < 0 && ctx.face_prisms[i + 1] > ctx.face_prisms[i]) with_prism[s] = f.idx();
+    const auto& t = M.tris[i];
+    const double a = triangle_normal(M.points[t[0]], M.points[t[1]], M.points[t[2]]).norm();
+    if (a > area[s]) area[s] = a, largest[s] = f.idx();
+  }
+  std::vector<Vec3> holes;
+  for (int s = 0; s < ctx.shell_count; ++s) {
+    Vec3 c = Vec3::Zero();
+    if (with_prism[s] >= 0) {
+      for (int v : M.prisms[ctx.face_prisms[with_prism[s]]]) c += M.points[v];
+      holes.push_back(c / 6);
+      continue;
+    }
+    const auto& t = M.tris[largest[s]];
+    const Vec3 a = M.points[t[0]], b = M.points[t[1]], d = M.points[t[2]];
+    const double shortest = std::min({(b - a).norm(), (d - b).norm(), (a - d).norm()});
+    holes.push_back((a + b + d) / 3 - 1e-3 * shortest * triangle_normal(a, b, d).normalized());
+  }
+  return holes;
+}
+
 }  // namespace
 
 SplitCounts split_outer(Context& ctx) {
   VolumeMesh& M = ctx.mesh;
   SplitCounts counts;
-  // One hole point per shell: the centroid of a first-layer wall prism lies inside its envelope.
-  {
-    auto shell = OpenMesh::getProperty<OpenMesh::FaceHandle, int>(ctx.surface, prop::shell);
-    std::vector<int> first(ctx.shell_count, -1);
-    for (auto f : ctx.surface.faces())
-      if (first[shell[f]] < 0) first[shell[f]] = f.idx();
-    ctx.holes.clear();
-    for (int f : first) {
-      Vec3 c = Vec3::Zero();
-      for (int v : M.prisms[static_cast<size_t>(f) * ctx.law.n]) c += M.points[v];
-      ctx.holes.push_back(c / 6);
-    }
-  }
+  ctx.holes = hole_points(ctx);
   auto exposed = exposed_faces(ctx);
   // Cells with an exposed quad.
   std::vector<std::pair<int, int>> split;  // (type, cell)
@@ -229,10 +272,13 @@ SplitCounts split_outer(Context& ctx) {
   for (size_t i = 0; i < pieces.size(); ++i)
     b.add(pieces[i].first, pieces[i].second.data(), piece_info[i]);
 
-  // The envelope: the exposed triangles and those of the splits.
+  // The envelope: the exposed triangles, those of the splits, and the wall triangles whose
+  // layers the last resort stopped at none (wound as the wall, into the fluid).
   ctx.envelope.clear();
   for (const FaceRec& f : exposed)
     if (f.size() == 3) ctx.envelope.push_back({f.cycle[0], f.cycle[1], f.cycle[2]});
+  for (size_t f = 0; f + 1 < ctx.face_prisms.size(); ++f)
+    if (ctx.face_prisms[f + 1] == ctx.face_prisms[f]) ctx.envelope.push_back(M.tris[f]);
   if (new_envelope.size() != 2 * exposed_quads.size() + 2 * capped)
     throw GeometryError("the outer split left " + std::to_string(exposed_quads.size()) +
                         " exposed quads incompletely covered");

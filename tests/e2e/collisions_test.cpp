@@ -20,7 +20,9 @@ namespace {
 
 using testing::run_command;
 
-YAML::Node mesh(const std::string& stl, const std::string& out) {
+// Meshes stl with the default pipeline and checks it twice (prismesh check, meshcheck); with
+// `all_layers`, that every wall face carries N layer prisms.
+YAML::Node mesh(const std::string& stl, const std::string& out, bool all_layers = true) {
   testing::Run r = run_command(testing::prismesh_bin() + " run " + testing::source_dir() +
                                "/pipelines/default.yaml --input " + stl + " --output " + out +
                                " --report " + out + ".json");
@@ -33,9 +35,10 @@ YAML::Node mesh(const std::string& stl, const std::string& out) {
     EXPECT_EQ(mc.exit_code, 0) << mc.out;
   }
   YAML::Node rep = YAML::LoadFile(out + ".json");
-  EXPECT_EQ(rep["cells_by_kind"]["layer"]["prism"].as<long>(),
-            rep["layers"]["N"].as<long>() * rep["surface"]["triangles"].as<long>())
-      << "N layers on every wall face";
+  if (all_layers)
+    EXPECT_EQ(rep["cells_by_kind"]["layer"]["prism"].as<long>(),
+              rep["layers"]["N"].as<long>() * rep["surface"]["triangles"].as<long>())
+        << "N layers on every wall face";
   return rep;
 }
 
@@ -157,17 +160,33 @@ TEST(Collisions, ReducesDownToTheSmallestScaleNotPastIt) {
 
 // Spheres 1e-4 apart need less than the smallest height scale: a clear error naming the place,
 // and no mesh.
-TEST(Collisions, FailsNamingTheRegionWhenHeightRunsOut) {
-  const std::string dir = testing::temp_dir("too_close");
-  const std::string stl = shape(dir, "s", "two_spheres radius=0.5 gap=0.0001 spacing=0.04");
-  const std::string out = dir + "/m.lb8.ugrid";
-  testing::Run r = run_command(testing::prismesh_bin() + " run " + testing::source_dir() +
-                               "/pipelines/default.yaml --input " + stl + " --output " + out);
-  EXPECT_NE(r.exit_code, 0);
-  EXPECT_NE(r.err.find("error: collisions: near node "), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("layers still collide"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("even at 0.02 of the layer height"), std::string::npos) << r.err;
-  EXPECT_FALSE(std::ifstream(out).good());
+// Where fronts still meet at the smallest scale (two spheres 1e-4 and 1e-6 of a diameter apart,
+// layers 0.01 tall), the last resort stops their layers short there (ALGORITHM.md Sec. 9): the
+// run meshes, valid, and says where and how much. It used to fail naming the region. At 1e-6
+// the nodes in the gap keep no layers: their wall faces meet the fill.
+TEST(Collisions, StopsLayersShortWhereHeightRunsOut) {
+  for (const char* gap : {"0.0001", "0.000001"}) {
+    const std::string dir = testing::temp_dir(std::string("too_close_") + gap);
+    const std::string stl =
+        shape(dir, "s", std::string("two_spheres radius=0.5 gap=") + gap + " spacing=0.04");
+    const std::string out = dir + "/m.lb8.ugrid";
+    YAML::Node rep = mesh(stl, out, false);
+    ASSERT_TRUE(rep.IsMap()) << gap;
+    const YAML::Node c = rep["collisions"], L = rep["layers"];
+    EXPECT_GT(c["nodes_stopped"].as<long>(), 0) << gap;
+    EXPECT_GT(c["layers_removed"].as<long>(), c["nodes_stopped"].as<long>()) << gap;
+    // Only the few faces in the gap: some of the area, far from all of it.
+    EXPECT_GT(L["area_stopped"].as<double>(), 0.0) << gap;
+    EXPECT_LT(L["area_stopped"].as<double>(), 0.02) << gap;
+    EXPECT_LT(L["area_coverage"].as<double>(), 1.0) << gap;
+    EXPECT_GT(L["area_coverage"].as<double>(), 0.9) << gap;
+    EXPECT_LT(rep["cells_by_kind"]["layer"]["prism"].as<long>(),
+              L["N"].as<long>() * rep["surface"]["triangles"].as<long>())
+        << gap;
+    EXPECT_NEAR(c["min_height_ratio"].as<double>(), 0.02, 1e-12) << gap;  // reduced, then stopped
+    EXPECT_GT(rep["fill"]["inviscid_tets"].as<long>(), 0) << gap;
+    if (std::string(gap) == "0.000001") EXPECT_EQ(L["min_height_ratio"].as<double>(), 0.0);
+  }
 }
 
 // A cube with a square hole 1.5% of its size wide: the facing hole walls, the hole's sharp rims

@@ -94,22 +94,34 @@ TEST(Outputs, MeshAndReportAppearTogetherUnderLongNames) {
 }
 
 // SIGTERM while the files are being written: no temporary is left, the previous output stays.
+// The signal races the run's end (a temporary seen just before the renames, the run gone when
+// the signal is sent): then the outputs are whole and new, and the case is tried again.
 TEST(Outputs, AnInterruptedRunLeavesNoTemporary) {
   const Fixture f = fixture("signal");
   const Triangulation s = make_shape("sphere", {{"spacing", 0.03}});
   write_stl_binary(f.input, s.points, s.tris);
-  std::ofstream(f.dir + "/m.ugrid") << "previous";
-  // Polls for a temporary and sends SIGTERM as soon as one exists.
-  const testing::Run r = run_command(
-      "cd " + f.dir + " && (" + testing::prismesh_bin() + " run " + f.pipeline + " --input " +
-      f.input +
-      " --set write.output=[m.ugrid,m.vtu] & pid=$!; "
-      "while kill -0 $pid 2>/dev/null && ! ls .prismesh-* >/dev/null 2>&1; do sleep 0.002; done; "
-      "kill -TERM $pid 2>/dev/null && echo sent; wait $pid; echo status $?)");
-  ASSERT_NE(r.out.find("sent"), std::string::npos) << "the run ended before its temporaries";
-  EXPECT_NE(r.out.find("status 143"), std::string::npos) << r.out;  // ended by SIGTERM
-  EXPECT_EQ(run_command("ls -A " + f.dir).out, "in.stl\nm.ugrid\np.yaml\n");
-  EXPECT_EQ(testing::read_file(f.dir + "/m.ugrid"), "previous");
+  bool interrupted = false;
+  for (int attempt = 0; attempt < 5 && !interrupted; ++attempt) {
+    run_command("rm -f " + f.dir + "/m.vtu");
+    std::ofstream(f.dir + "/m.ugrid") << "previous";
+    // Polls for a temporary and sends SIGTERM as soon as one exists.
+    const testing::Run r = run_command(
+        "cd " + f.dir + " && (" + testing::prismesh_bin() + " run " + f.pipeline + " --input " +
+        f.input +
+        " --set write.output=[m.ugrid,m.vtu] & pid=$!; "
+        "while kill -0 $pid 2>/dev/null && ! ls .prismesh-* >/dev/null 2>&1; do sleep 0.002; "
+        "done; kill -TERM $pid 2>/dev/null && echo sent; wait $pid; echo status $?)");
+    interrupted =
+        r.out.find("sent") != std::string::npos && r.out.find("status 143") != std::string::npos;
+    if (interrupted) {
+      EXPECT_EQ(run_command("ls -A " + f.dir).out, "in.stl\nm.ugrid\np.yaml\n");
+      EXPECT_EQ(testing::read_file(f.dir + "/m.ugrid"), "previous");
+    } else {  // the run finished first: everything new, nothing half-done
+      EXPECT_NE(r.out.find("status 0"), std::string::npos) << r.out;
+      EXPECT_EQ(run_command("ls -A " + f.dir).out, "in.stl\nm.mapbc\nm.ugrid\nm.vtu\np.yaml\n");
+    }
+  }
+  EXPECT_TRUE(interrupted) << "five runs ended before the signal reached them";
 }
 
 }  // namespace prismesh

@@ -6,8 +6,10 @@
 #include "core/geometry/node_normal.h"
 #include "core/shapes/shapes.h"
 #include "core/stage.h"
+#include "plugins/blend/single_curve.h"
 #include "plugins/classify/classify_surface.h"
 #include "tests/fixtures/fan_fixture.h"
+#include "tests/fixtures/layer_run.h"
 
 namespace prismesh {
 
@@ -31,6 +33,18 @@ TEST(NodeNormal, MostVisibleImprovesTheWorstFace) {
 }
 
 namespace {
+
+// A template that never finds a configuration: what the normals stage does then. (Every real
+// template emits a cusp stack where a fan ends at its node: SingleCurveTemplate.)
+class FindsNothing : public SingleCurveTemplate {
+ public:
+  NodeGroups groups(const SurfaceMesh&, const NodeStar& s, const NormalOptions&) const override {
+    throw GeometryError("no configuration found (test) at node " + std::to_string(s.v.idx()));
+  }
+};
+PRISMESH_TEMPLATE(FindsNothing, NodeClass::pure_convex_corner, "finds_nothing",
+                  "test only: throws for every node", false);
+
 std::unique_ptr<Stage> normals_stage() {
   YAML::Node params = YAML::Load("{templates: {complex_corner: refuse}}");
   Params p(params, "normals", "test.yaml");
@@ -70,6 +84,36 @@ TEST(NormalsStage, OneVisibleNormalPerSmoothNode) {
       OpenMesh::getProperty<OpenMesh::VertexHandle, NormalSet>(ctx.surface, prop::normal_set);
   for (auto v : ctx.surface.vertices()) {
     ASSERT_EQ(set[v].directions.size(), 1u);
+    for (auto f : ctx.surface.vf_range(v))
+      EXPECT_GT(set[v].directions[0].dot(face_normal(ctx.surface, f).normalized()), 0.5);
+  }
+}
+
+// A template that cannot find a configuration never stops the run: the node falls back to one
+// normal (the cube's corners then end their ridges as cusps), the layers stay valid, and the
+// report counts the fallbacks by class and reason ("normals: no second dividing edge" stopped a
+// genus-4 CAD body).
+TEST(NormalsStage, ATemplateThatFindsNothingFallsBackToOneNormal) {
+  Context ctx;
+  try {
+    ctx = testing::run_layers(testing::cube(4), "cube_fallback", "{h1: 0.004, N: 3, H: 0.3}",
+                              "{pure_convex_corner: finds_nothing}");
+  } catch (const Error& e) {
+    FAIL() << e.what();
+  }
+  EXPECT_EQ(testing::layer_mesh_problem(ctx), "");
+  const Json* n = ctx.report.find("normals")->find("fallbacks")->find("pure_convex_corner");
+  ASSERT_NE(n, nullptr);
+  const Json* count = n->find("no configuration found (test)");
+  ASSERT_NE(count, nullptr);
+  EXPECT_EQ(count->number(), 8);  // the cube's corners
+  auto cls =
+      OpenMesh::getProperty<OpenMesh::VertexHandle, NodeClass>(ctx.surface, prop::node_class);
+  auto set =
+      OpenMesh::getProperty<OpenMesh::VertexHandle, NormalSet>(ctx.surface, prop::normal_set);
+  for (auto v : ctx.surface.vertices()) {
+    if (cls[v] != NodeClass::pure_convex_corner) continue;
+    EXPECT_EQ(set[v].curves.size(), 1u);
     for (auto f : ctx.surface.vf_range(v))
       EXPECT_GT(set[v].directions[0].dot(face_normal(ctx.surface, f).normalized()), 0.5);
   }
