@@ -8,9 +8,11 @@
 #   changed   a failed run changed a file that was there before, or left a temporary
 #   unmet     exit 0 with a mesh meshcheck rejects, or a report that is not what was asked
 #   unclear   exit 1 without exactly one `prismesh: error:` line as its last line
-# and prints one table row per category of cases.
+# and prints one table row per category of cases. `--only ranges` tries values inside every
+# numeric parameter's range on catalog bodies instead (about an hour on two cores).
 #
 #   python3 tests/hostile/sweep.py [--bin build/bin/prismesh] [--meshcheck build/bin/meshcheck]
+#                                  [--only readers,parameters,outputs,signals|ranges] [-v]
 import argparse
 import json
 import math
@@ -369,6 +371,61 @@ def parameters(P, MC, work, bodies):
             shutil.rmtree(d)
 
 
+# Values inside every numeric parameter's range, on catalog bodies (the wing also at y+ ~ 1, as
+# a CFD user runs it): each must mesh valid or be refused before meshing (issue 18 item 5). A run
+# that meshes and then fails its own final check, or runs out of mending, is a late refusal.
+IN_RANGE = {
+    "classify.ridge_angle": ["5", "15", "45", "60", "90", "150"],
+    "classify.concave_angle": ["0.5", "2", "10", "30"],
+    "normals.visibility": ["0.01", "0.3", "0.6"],
+    "normals.improve_below": ["0.1", "0.9"],
+    "smooth_normals.rings": ["1", "5", "20"],
+    "smooth_normals.iterations": ["1", "100"],
+    "layers.fan_aspect": ["2", "50", "2000", "5000", "1e5", "1e9"],
+    "layers.N": ["3", "60"],
+    "layers.r": ["1.05", "1.5", "2"],
+    "collisions.gap": ["0.1", "5"],
+    "collisions.factor": ["0.3", "0.95"],
+    "collisions.grade": ["0.05", "0.9"],
+    "collisions.min_scale": ["0.001", "0.5"],
+    "tetgen_fill.grading": ["0.05", "0.5"],
+    "tetgen_fill.size_scale": ["0.3", "5"],
+    "tetgen_fill.min_dihedral": ["5", "25"],
+}
+CFD_WING = ["read_surface.chord=1", "layers.h1=8.5e-6", "layers.r=1.2", "layers.N=35"]
+LATE = ("failed validation", "still collide", "template", "no second dividing edge")
+
+
+def ranges(P, MC, work, catalog):
+    cases = [(os.path.join(catalog, "11_naca0012_wing.stl"), CFD_WING)]
+    cases += [(os.path.join(catalog, n), []) for n in
+              ("11_naca0012_wing.stl", "10a_payload_sharp_rim.stl", "03_cube_missing_octant.stl",
+               "06_two_cubes_saddle.stl", "10b_double_cone.stl")]
+    for key, values in IN_RANGE.items():
+        for value in values:
+            for body, base in cases:
+                if key == "layers.r" and base:
+                    continue  # the CFD wing fixes r
+                d = tempfile.mkdtemp(dir=work)
+                shutil.copy(body, os.path.join(d, "s.stl"))
+                sets = [a for kv in base + [f"{key}={value}"] for a in ("--set", kv)]
+                before = snapshot(d)
+                rc, out, err, dt = run([P, "run", os.path.join(ROOT, "pipelines/default.yaml"), "--input",
+                                        "s.stl", "--output", "m.lb8.ugrid", "--report", "r.json"] + sets, d)
+                detail = f"{os.path.basename(body)}{' (y+ 1)' if base else ''} {key}={value} ({dt:.1f} s)"
+                last = err.strip().splitlines()[-1:] or [""]
+                if rc == 1 and any(w in last[0] for w in LATE):
+                    record("in-range values", "unmet", f"{detail}: late refusal: {last[0][:200]}")
+                    shutil.rmtree(d)
+                    continue
+
+                def check():
+                    c = subprocess.run([MC, "--surface", "s.stl", "m.lb8.ugrid"], cwd=d, capture_output=True)
+                    return None if c.returncode == 0 else "meshcheck: " + c.stdout.decode(errors="replace")[-300:]
+                judge("in-range values", rc, out, err, before, snapshot(d), detail, check_mesh=check)
+                shutil.rmtree(d)
+
+
 def outputs(P, work, body):
     cases = [
         ("--set", "write.output=[keep.msh,a_dir.vtu]"), ("--set", "write.output=[t.msh,t.msh]"),
@@ -481,6 +538,8 @@ def main():
     ap.add_argument("--meshcheck", default=os.path.join(ROOT, "build/bin/meshcheck"))
     ap.add_argument("--seed", type=int, default=17)
     ap.add_argument("--only", default="readers,parameters,outputs,signals")
+    ap.add_argument("--catalog", default=os.path.join(ROOT, "../shared/geometry/catalog"),
+                    help="catalog surfaces for the in-range values (--only ranges)")
     ap.add_argument("-v", action="store_true", help="print every case")
     a = ap.parse_args()
     global verbose
@@ -500,6 +559,9 @@ def main():
     if "parameters" in only:
         print("parameters ...", flush=True)
         parameters(P, MC, work, [body, rims])
+    if "ranges" in only:
+        print("in-range values ...", flush=True)
+        ranges(P, MC, work, a.catalog)
     if "outputs" in only:
         print("outputs ...", flush=True)
         outputs(P, work, body)

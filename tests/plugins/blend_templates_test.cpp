@@ -212,3 +212,56 @@ TEST(CornerCaps, SphereCapRingsVersusCentroidFan) {
 }
 
 }  // namespace prismesh
+
+namespace prismesh {
+namespace {
+
+// A sharp wedge along y (apex edge at x = 0, 8 deg included angle, back face at x = 1), its long
+// faces split in n strips: the apex ridge turns 172 deg, the end caps' ridges 90 deg.
+SurfaceMesh wedge(int n) {
+  std::vector<Vec3> p;
+  const double t = std::tan(4 * M_PI / 180);
+  for (int j = 0; j <= n; ++j) {
+    const double y = double(j) / n;
+    p.push_back({0, y, 0}), p.push_back({1, y, t}), p.push_back({1, y, -t});
+  }
+  std::vector<std::array<int, 3>> f;
+  for (int j = 0; j < n; ++j) {
+    const int a = 3 * j, b = 3 * (j + 1);
+    for (int s = 0; s < 3; ++s) {  // sides apex-top, top-bottom (back), bottom-apex
+      const int u = s, w = (s + 1) % 3;
+      f.push_back({a + u, b + u, b + w}), f.push_back({a + u, b + w, a + w});
+    }
+  }
+  f.push_back({0, 1, 2}), f.push_back({3 * n, 3 * n + 2, 3 * n + 1});
+  return testing::from_triangulation(p, f);
+}
+
+}  // namespace
+
+// A corner whose polygon of fans is very uneven (the apex ridge's fan in many segments, the end
+// caps' in one): the sphere cap's rings must keep every corner of the polygon, or a ring cuts
+// across one inside the next ring's point there and the corner's tets overlap (the catalog
+// wing's trailing-edge root at fan_aspect 5000 did; here the old rings gave 40-120 inverted
+// cells, which reduction could not mend, and the corners lost their layers).
+TEST(CornerCaps, UnevenFansGiveAFoldFreeCap) {
+  for (const char* aspect : {"600", "900", "1200"}) {
+    Context ctx = testing::run_layers(
+        wedge(10), std::string("wedge_cap_") + aspect,
+        std::string("{h1: 0.001, N: 20, H: 5, fan_aspect: ") + aspect + "}");
+    EXPECT_EQ(testing::layer_mesh_problem(ctx), "") << "fan_aspect " << aspect;
+    const Json* chains = ctx.report.find("layers")->find("fans")->find("chains_by_segments");
+    int most = 0;
+    for (const auto& [seg, n] : chains->members()) most = std::max(most, std::stoi(seg));
+    EXPECT_GE(most, 8) << "the apex fan is fine";
+    long corner_tets = 0;
+    for (const auto& i : ctx.mesh.info[static_cast<int>(CellType::tet)])
+      corner_tets += i.kind == CellKind::corner_blend;
+    EXPECT_GT(corner_tets, 4 * most) << "the caps have rings";
+    const Json& coll = *ctx.report.find("collisions");
+    EXPECT_EQ(coll.find("invalid_cells_first_round")->number(), 0) << "fan_aspect " << aspect;
+    EXPECT_EQ(coll.find("nodes_stopped")->number(), 0) << "fan_aspect " << aspect;
+  }
+}
+
+}  // namespace prismesh

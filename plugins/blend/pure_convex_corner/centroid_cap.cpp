@@ -4,7 +4,8 @@
 // Under each cap triangle: a tet in layer 1, prisms above.
 #include "plugins/blend/pure_convex_corner/centroid_cap.h"
 
-#include <sstream>
+#include <algorithm>
+#include <cmath>
 
 #include "core/errors.h"
 #include "plugins/blend/edge_stacks.h"
@@ -30,17 +31,38 @@ std::vector<int> corner_polygon(SurfaceMesh& m, VH v) {
   return poly;
 }
 
+Vec3 cap_centre(const GrowthCurves& C, const std::vector<int>& poly) {
+  Vec3 c = Vec3::Zero();
+  for (size_t k = 0; k < poly.size(); ++k) {
+    const Vec3 &a = C.direction[poly[k]], &b = C.direction[poly[(k + 1) % poly.size()]];
+    c += std::acos(std::clamp(a.dot(b), -1.0, 1.0)) * (a + b);
+  }
+  return c.normalized();
+}
+
+void refuse_folded_cap(const GrowthCurves& C, const Cap& cap, VH v) {
+  int folds = 0;
+  for (const auto& t : cap.triangles) {
+    const Vec3 &a = C.direction[t[0]], &b = C.direction[t[1]], &e = C.direction[t[2]];
+    folds += (b - a).cross(e - a).dot(a + b + e) >= 0;
+  }
+  if (folds > 0)
+    throw GeometryError("corner cap at node " + std::to_string(v.idx()) + " folds: " +
+                        std::to_string(folds) + " of its " + std::to_string(cap.triangles.size()) +
+                        " triangles face the wall (a polygon of fans not star-shaped from its "
+                        "centre)");
+}
+
 void CentroidCap::cavity_curves(Context& ctx, VH v) const {
   std::vector<int> poly = corner_polygon(ctx.surface, v);
   if (poly.size() < 3)
     throw GeometryError("corner cap at node " + std::to_string(v.idx()) + " has " +
                         std::to_string(poly.size()) + " directions");
-  Vec3 c = Vec3::Zero();
-  for (int k : poly) c += ctx.curves.direction[k];
-  const int centre = ctx.curves.add(v.idx(), c.normalized(), 0);
+  const int centre = ctx.curves.add(v.idx(), cap_centre(ctx.curves, poly), 0);
   Cap cap;
   for (size_t k = 0; k < poly.size(); ++k)
     cap.triangles.push_back({centre, poly[k], poly[(k + 1) % poly.size()]});
+  refuse_folded_cap(ctx.curves, cap, v);
   OpenMesh::getOrMakeProperty<OpenMesh::VertexHandle, Cap>(ctx.surface, prop::cap)[v] = cap;
 }
 void CentroidCap::node_elements(BlendBuilder& b, VH v) const {

@@ -17,4 +17,14 @@ class CentroidCap : public ConvexGroupsTemplate {
 // seen from the fluid).
 std::vector<int> corner_polygon(SurfaceMesh& m, VH v);
 
+// The polygon's perimeter centroid: the mean of its edges' midpoints weighted by their arcs. The
+// mean of its points is not used: a fan in many segments beside fans in few (a 164 deg
+// trailing edge beside 90 deg ridges) pulls it onto the fine fan's arc.
+Vec3 cap_centre(const GrowthCurves& C, const std::vector<int>& poly);
+
+// Refuses a cap with a triangle not clockwise seen from the fluid: one folded over its
+// neighbours, whose tets would overlap theirs. A triangle's sense is judged from its own
+// direction, not from the centre: near the rim of a wide cap the two disagree.
+void refuse_folded_cap(const GrowthCurves& C, const Cap& cap, VH v);
+
 }  // namespace prismesh
