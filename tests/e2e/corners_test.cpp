@@ -1,6 +1,6 @@
 // prismesh tests — end to end on the whole catalog (corner issue): every surface, with the
 // default pipeline, gives a mesh valid by `prismesh check` and meshcheck --surface; the ridge
-// angle is a parameter (20, 30, 60 degrees all valid); real CAD from Debian's openfoam-examples
+// angle is a parameter (20, 30, 60 degrees all valid; 90 on cubes); real CAD from Debian's openfoam-examples
 // (multi-patch flange, a bullet, a car with two shells); the slice picture.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
@@ -80,6 +80,23 @@ TEST(RidgeAngle, TwentyThirtySixtyDegreesAllValid) {
     EXPECT_LE(ridges, ridges_prev) << "fewer edges are ridges at a larger angle";
     ridges_prev = ridges;
   }
+}
+
+// The cube edges (90 deg) are no ridges at ridge_angle=90: one normal each, layers reduced and
+// stopped at 12 nodes. Debian's TetGen 1.5.0 then aborts on the inner part of the split fill
+// (an assertion in its segment recovery) though it fills the whole: the fill must fall back to
+// one call and still mesh. If a TetGen upgrade stops failing here, the first expectation says
+// so and this test needs another input that makes a part fail.
+TEST(RidgeAngle, NinetyOnCubesFillsWholeWhereThePartsFail) {
+  const std::string dir = testing::temp_dir("ridge_angle_90");
+  YAML::Node rep =
+      mesh_and_check(testing::shared_dir() + "/geometry/catalog/06_two_cubes_saddle.stl",
+                     dir + "/m.lb8.ugrid", true, "--set classify.ridge_angle=90");
+  ASSERT_TRUE(rep.IsMap());
+  EXPECT_NE(rep["fill"]["split_failed"].as<std::string>().find("TetGen failed"),
+            std::string::npos);
+  EXPECT_EQ(rep["fill"]["tetgen_parts_tets"].size(), 1u);
+  EXPECT_GT(rep["layers"]["area_coverage"].as<double>(), 0.95);
 }
 
 TEST(RealCad, OpenFoamExampleSurfaces) {

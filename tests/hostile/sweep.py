@@ -393,7 +393,7 @@ IN_RANGE = {
     "tetgen_fill.min_dihedral": ["5", "25"],
 }
 CFD_WING = ["read_surface.chord=1", "layers.h1=8.5e-6", "layers.r=1.2", "layers.N=35"]
-LATE = ("failed validation", "still collide", "template", "no second dividing edge")
+LATE = ("failed validation", "still collide", "template", "no second dividing edge", "TetGen failed")
 
 
 def ranges(P, MC, work, catalog):
