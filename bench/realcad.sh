@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Bench (not in the test suite): the default pipeline on real CAD surfaces nobody here made
 # (../shared/geometry/realcad, Debian's openfoam-examples surfaces), one row each: triangles,
-# valid (prismesh check and meshcheck --surface), OpenFOAM checkMesh's verdict, seconds, the
-# layers' coverage by area, the mean and least height ratio, the area whose layers stop short
-# of N, the nodes stopped short, the nodes whose template fell back to one normal, and the error
-# of a run that wrote no mesh.
+# valid (prismesh check and meshcheck --surface), OpenFOAM checkMesh's verdict (and what failed),
+# seconds, the layers' coverage by area, the mean and least height ratio, the area whose layers
+# stop short of N, the nodes stopped short, the nodes whose template fell back to one normal,
+# and the error of a run that wrote no mesh.
 # usage: bench/realcad.sh [NAME_FILTER] [TIMEOUT_S=300]
 set -uo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -27,7 +27,7 @@ surfaces=("$shared"/geometry/realcad/*.stl
   "$foam/heatTransfer/buoyantSimpleFoam/simpleCarSolarPanel/constant/triSurface/simpleCar.stl.gz"
   "$foam/compressible/rhoSimpleFoam/aerofoilNACA0012/constant/geometry/NACA0012.obj.gz")
 
-printf '%-28s %8s %6s %-10s %7s %7s %7s %7s %7s %6s %6s  %s\n' surface tris valid checkMesh \
+printf '%-28s %8s %6s %-12s %7s %7s %7s %7s %7s %6s %6s  %s\n' surface tris valid checkMesh \
   seconds area mean min stopped nodes fallbk error
 for src in "${surfaces[@]}"; do
   name=$(basename "$src"); name=${name%.gz}
@@ -44,7 +44,7 @@ for src in "${surfaces[@]}"; do
   if [ $rc -ne 0 ]; then
     why=$(grep -v '^[[:space:]]*$' "$d/run.log" | tail -1 | cut -c1-110)
     [ $rc -eq 124 ] && why="no mesh within ${limit} s"
-    printf '%-28s %8s %6s %-10s %7.1f %7s %7s %7s %7s %6s %6s  %s\n' "$name" - no - "$seconds" - - - - \
+    printf '%-28s %8s %6s %-12s %7.1f %7s %7s %7s %7s %6s %6s  %s\n' "$name" - no - "$seconds" - - - - \
       - - "$why"
     rm -rf "$d"
     continue
@@ -55,7 +55,19 @@ for src in "${surfaces[@]}"; do
   cp -r "$shared/tools/openfoam/case-skeleton" "$d/case" && chmod -R u+w "$d/case"
   verdict=-
   if gmshToFoam -case "$d/case" -keepOrientation "$d/m.msh" > "$d/foam.log" 2>&1; then
-    verdict=$(bash "$shared/tools/openfoam/check_mesh_verdict.sh" "$d/case" 2>/dev/null | cut -d' ' -f1)
+    # The verdict, and for a SOFT-FAIL the checks that failed: A aspect ratio, N severe
+    # non-orthogonality, S skewness, D small determinant, W interpolation weight, V volume ratio,
+    # C concave cells.
+    full=$(bash "$shared/tools/openfoam/check_mesh_verdict.sh" "$d/case" 2>/dev/null)
+    verdict=${full%% *}
+    if [ "$verdict" = SOFT-FAIL ]; then
+      codes=
+      for k in "A:High aspect" "N:severely non-orth" "S:skewness" "D:small determinant" \
+        "W:interpolation weight" "V:volume ratio" "C:Concave"; do
+        [[ $full == *"${k#*:}"* ]] && codes+=${k%%:*}
+      done
+      verdict="SOFT:$codes"
+    fi
   fi
   python3 - "$d/r.json" "$name" "$valid" "$verdict" "$seconds" <<'PY'
 import json, sys
@@ -63,7 +75,7 @@ r = json.load(open(sys.argv[1]))
 L = r["layers"]
 stopped = r.get("collisions", {}).get("nodes_stopped", 0) + r.get("heights", {}).get("nodes_stopped", 0)
 fallbacks = sum(n for c in r["normals"]["fallbacks"].values() for n in c.values())
-print(f"{sys.argv[2]:<28} {r['counts']['wall_triangles']:8d} {sys.argv[3]:>6} {sys.argv[4]:<10} "
+print(f"{sys.argv[2]:<28} {r['counts']['wall_triangles']:8d} {sys.argv[3]:>6} {sys.argv[4]:<12} "
       f"{float(sys.argv[5]):7.1f} {L['area_coverage']:7.4f} {L['mean_height_ratio']:7.4f} "
       f"{L['min_height_ratio']:7.4f} {L['area_stopped']:7.4f} {stopped:6d} {fallbacks:6d}")
 PY
