@@ -42,7 +42,7 @@ endif()
 
 add_executable(e2e_tests e2e/cli.cpp e2e/smooth_bodies_test.cpp e2e/bad_input_test.cpp
   e2e/sharp_bodies_test.cpp e2e/collisions_test.cpp e2e/corners_test.cpp e2e/fuzz_cli_test.cpp
-  e2e/outputs_test.cpp)
+  e2e/outputs_test.cpp e2e/realcad_test.cpp)
 target_link_libraries(e2e_tests PRIVATE prismesh_fixtures GTest::gtest_main)
 target_compile_definitions(e2e_tests PRIVATE
   PRISMESH_BIN="$<TARGET_FILE:prismesh>" MESHCHECK_BIN="${meshcheck_bin}"
@@ -73,6 +73,10 @@ if(EXISTS "${PRISMESH_SHARED_DIR}/tools/openfoam/env.sh" AND NOT PRISMESH_SANITI
                10a_payload_sharp_rim 10b_double_cone 11_naca0012_wing 12a_thin_plate_rounded
                12b_thin_plate_sharp)
     list(APPEND bodies "${name}|${catalog}/${name}.stl")
+  endforeach()
+  # Real CAD whose meshes checkMesh passes (bench/realcad.sh has the rest and why they do not).
+  foreach(name 06_screw 08_flange_io1 09_wrench)
+    list(APPEND bodies "${name}|${PRISMESH_SHARED_DIR}/geometry/realcad/${name}.stl")
   endforeach()
   foreach(body ${bodies})
     string(REPLACE "|" ";" parts "${body}")

@@ -91,13 +91,17 @@ MendResult mend_layers(Context& ctx, const MendOptions& o, const std::function<F
             for (int v : *side) stop[v] = 0;
           continue;
         }
-        // Smoothing can only unfold a front whose directions may all move.
-        bool movable = true;
+        // Smoothing first, while some of the fault's directions may move: the single-curve ones
+        // with tries left (a ridge's group directions stay). On real CAD most invalid prisms
+        // join a convex ridge node to a concave one across a narrow face (crankshaft: 3809 of
+        // 3809 have a multi-group node), so waiting for all of a fault's nodes to be movable
+        // reduced them all.
+        bool movable = false;
         for (const auto* side : {&x.a, &x.b})
-          for (int v : *side) movable &= single[v] && tries[v] < o.smooth_tries;
+          for (int v : *side) movable |= single[v] && tries[v] < o.smooth_tries;
         if (movable && contiguous(m, x, o.contiguous_rings, stamp, stamp_id)) {
           for (const auto* side : {&x.a, &x.b})
-            for (int v : *side) smooth[v] = 1;
+            for (int v : *side) smooth[v] |= single[v] && tries[v] < o.smooth_tries;
           continue;
         }
         // An invalid cell's nodes that cannot be reduced further stop just below it.

@@ -40,6 +40,7 @@ bool better_direction(const Vec3& next, const Vec3& current, const std::vector<V
 long smooth_directions(Context& ctx, const std::vector<VH>& region, int iterations, double margin) {
   SurfaceMesh& m = ctx.surface;
   auto set = OpenMesh::getProperty<OpenMesh::VertexHandle, NormalSet>(m, prop::normal_set);
+  auto corner = OpenMesh::getProperty<OpenMesh::HalfedgeHandle, int>(m, prop::corner_curve);
   long moved = 0;
   std::vector<Vec3> next(region.size());
   std::vector<Vec3> fn;
@@ -47,8 +48,21 @@ long smooth_directions(Context& ctx, const std::vector<VH>& region, int iteratio
     for (size_t i = 0; i < region.size(); ++i) {
       const VH v = region[i];
       Vec3 sum = ctx.curves.direction[set[v].curves[0]];
-      for (auto u : m.vv_range(v))
-        if (set[u].curves.size() == 1) sum += ctx.curves.direction[set[u].curves[0]];
+      // A neighbour with several groups counts with the directions it grows on the two faces
+      // beside the edge (corner[h] is to(h)'s curve in face(h)): the prisms v shares with it
+      // stand on those, and leaving them out lets v turn against a ridge's side.
+      for (auto h : m.voh_range(v)) {
+        const VH u = m.to_vertex_handle(h);
+        if (set[u].curves.size() == 1) {
+          sum += ctx.curves.direction[set[u].curves[0]];
+          continue;
+        }
+        const HH o = m.opposite_halfedge_handle(h);
+        Vec3 d = Vec3::Zero();
+        if (!m.is_boundary(h)) d += ctx.curves.direction[corner[h]];
+        if (!m.is_boundary(o)) d += ctx.curves.direction[corner[m.prev_halfedge_handle(o)]];
+        if (d.squaredNorm() > 0) sum += d.normalized();
+      }
       next[i] = sum.normalized();
     }
     for (size_t i = 0; i < region.size(); ++i) {

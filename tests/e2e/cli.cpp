@@ -52,4 +52,19 @@ std::string temp_dir(const std::string& name) {
   return d;
 }
 
+YAML::Node mesh_and_check(const std::string& stl, const std::string& out, bool one_patch,
+                          const std::string& extra) {
+  Run r = run_command(prismesh_bin() + " run " + source_dir() + "/pipelines/default.yaml --input " +
+                      stl + " --output " + out + " --report " + out + ".json " + extra);
+  EXPECT_EQ(r.exit_code, 0) << stl << ": " << r.err.substr(r.err.rfind('\n', r.err.size() - 2));
+  if (r.exit_code) return YAML::Node();
+  Run own = run_command(prismesh_bin() + " check " + out + " --surface " + stl);
+  EXPECT_EQ(own.exit_code, 0) << own.out;
+  if (!meshcheck_bin().empty()) {
+    Run mc = run_command(meshcheck_bin() + (one_patch ? " --surface " + stl : "") + " " + out);
+    EXPECT_EQ(mc.exit_code, 0) << mc.out;
+  }
+  return YAML::LoadFile(out + ".json");
+}
+
 }  // namespace prismesh::testing

@@ -1,5 +1,7 @@
 // prismesh tests — running the real executable (the CLI contract) from end-to-end tests.
 #pragma once
+#include <yaml-cpp/yaml.h>
+
 #include <string>
 
 namespace prismesh::testing {
@@ -20,5 +22,10 @@ std::string source_dir();
 std::string temp_dir(const std::string& name);
 std::string read_file(const std::string& path);
 bool file_exists(const std::string& path);
+// Meshes `stl` with the default pipeline plus `extra` (e.g. "--set a.b=c"), checks the mesh by
+// `prismesh check --surface` and by meshcheck (--surface too when `one_patch`: meshcheck
+// compares one wall tag with the input) and returns the report, or a null node if it failed.
+YAML::Node mesh_and_check(const std::string& stl, const std::string& out, bool one_patch,
+                          const std::string& extra = "");
 
 }  // namespace prismesh::testing

@@ -1,7 +1,7 @@
 // prismesh tests — end to end on the whole catalog (corner issue): every surface, with the
 // default pipeline, gives a mesh valid by `prismesh check` and meshcheck --surface; the ridge
-// angle is a parameter (20, 30, 60 degrees all valid; 90 on cubes); real CAD from Debian's openfoam-examples
-// (multi-patch flange, a bullet, a car with two shells); the slice picture.
+// angle is a parameter (20, 30, 60 degrees all valid; 90 on cubes); real CAD from Debian's
+// openfoam-examples (multi-patch flange, a bullet, a car with two shells); the slice picture.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -10,26 +10,8 @@
 namespace prismesh {
 namespace {
 
+using testing::mesh_and_check;
 using testing::run_command;
-
-// Meshes `stl` with the default pipeline plus `extra`; checks it both ways. meshcheck compares
-// one wall tag with the input, so multi-patch inputs are compared by prismesh check alone.
-YAML::Node mesh_and_check(const std::string& stl, const std::string& out, bool one_patch,
-                          const std::string& extra = "") {
-  testing::Run r = run_command(testing::prismesh_bin() + " run " + testing::source_dir() +
-                               "/pipelines/default.yaml --input " + stl + " --output " + out +
-                               " --report " + out + ".json " + extra);
-  EXPECT_EQ(r.exit_code, 0) << stl << ": " << r.err.substr(r.err.rfind('\n', r.err.size() - 2));
-  if (r.exit_code) return YAML::Node();
-  testing::Run own = run_command(testing::prismesh_bin() + " check " + out + " --surface " + stl);
-  EXPECT_EQ(own.exit_code, 0) << own.out;
-  if (!testing::meshcheck_bin().empty()) {
-    testing::Run mc =
-        run_command(testing::meshcheck_bin() + (one_patch ? " --surface " + stl : "") + " " + out);
-    EXPECT_EQ(mc.exit_code, 0) << mc.out;
-  }
-  return YAML::LoadFile(out + ".json");
-}
 
 class Catalog : public ::testing::TestWithParam<std::string> {};
 

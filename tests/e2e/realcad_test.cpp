@@ -1,0 +1,46 @@
+// prismesh tests — the fast part of the real-CAD corpus (issue 18; bench/realcad.sh runs it
+// all): CAD solids nobody here made mesh valid with the default pipeline (prismesh check and
+// meshcheck --surface) and keep full layers on the area the issue asks for. Each body stands
+// for a cause of lost height that was fixed; the bound is what the fix reached.
+#include <gtest/gtest.h>
+
+#include <ostream>
+
+#include "tests/e2e/cli.h"
+
+namespace prismesh {
+namespace {
+
+struct Body {
+  const char* name;
+  double min_area;  // least area fraction at full height
+  bool stops;       // the last resort stops layers short somewhere on it
+};
+void PrintTo(const Body& b, std::ostream* os) { *os << b.name; }
+
+class RealCad : public ::testing::TestWithParam<Body> {};
+
+TEST_P(RealCad, MeshesValidWithFullLayers) {
+  const Body& b = GetParam();
+  const std::string stl = testing::shared_dir() + "/geometry/realcad/" + b.name + ".stl";
+  ASSERT_TRUE(testing::file_exists(stl)) << stl;
+  const std::string dir = testing::temp_dir(std::string("realcad_") + b.name);
+  YAML::Node rep = testing::mesh_and_check(stl, dir + "/m.lb8.ugrid", true);
+  ASSERT_TRUE(rep.IsMap());
+  EXPECT_GE(rep["layers"]["area_coverage"].as<double>(), b.min_area) << b.name;
+  EXPECT_EQ(rep["collisions"]["nodes_stopped"].as<long>() > 0, b.stops) << b.name;
+}
+
+// The crankshaft's invalid prisms joined convex ridge nodes to concave ones across narrow faces:
+// smoothing left the ridges' directions out and never ran on them (area 0.863 before). The
+// flange's likewise (0.967). The block-slot plate's slot needs the last resort (it failed
+// before it existed); the screw and wrench were full before and stay so.
+INSTANTIATE_TEST_SUITE_P(
+    Corpus, RealCad,
+    ::testing::Values(Body{"02_crankshaft_4a", 0.95, false}, Body{"08_flange_io1", 0.99, false},
+                      Body{"11_block_slot_plate", 0.95, true}, Body{"06_screw", 0.98, false},
+                      Body{"09_wrench", 1.0, false}),
+    [](const ::testing::TestParamInfo<Body>& i) { return std::string(i.param.name).substr(3); });
+
+}  // namespace
+}  // namespace prismesh
