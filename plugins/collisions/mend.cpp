@@ -93,9 +93,8 @@ MendResult mend_layers(Context& ctx, const MendOptions& o, const std::function<F
         }
         // Smoothing first, while some of the fault's directions may move: the single-curve ones
         // with tries left (a ridge's group directions stay). On real CAD most invalid prisms
-        // join a convex ridge node to a concave one across a narrow face (crankshaft: 3809 of
-        // 3809 have a multi-group node), so waiting for all of a fault's nodes to be movable
-        // reduced them all.
+        // join a convex ridge node to a concave one across a narrow face, so waiting for all of
+        // a fault's nodes to be movable reduced them all.
         bool movable = false;
         for (const auto* side : {&x.a, &x.b})
           for (int v : *side) movable |= single[v] && tries[v] < o.smooth_tries;

@@ -17,8 +17,10 @@ std::vector<double> node_scales(const Context& ctx);
 // gives every curve its node's scale.
 void apply_scales(Context& ctx, std::vector<double>& s, double grade);
 // Local height reduction (ALGORITHM.md Sec. 6, 9): the parameters shared by the stages that use it.
+// grade 0.5, not 0.25: a quarter step spread each reduction over four rings of nodes, the most
+// area real CAD lost, for no better cells by checkMesh (bench/RESULTS.md, 2026-12-20).
 struct Reduction {
-  double factor = 0.7, grade = 0.25, min_scale = 0.02;
+  double factor = 0.7, grade = 0.5, min_scale = 0.02;
   int rounds = 40;
   // Reads factor, grade, min_scale, rounds; `what` says which nodes are scaled.
   static Reduction read(Params& p, const std::string& what, int rounds);

@@ -65,15 +65,17 @@ TEST(RidgeAngle, TwentyThirtySixtyDegreesAllValid) {
 }
 
 // The cube edges (90 deg) are no ridges at ridge_angle=90: one normal each, layers reduced and
-// stopped at 12 nodes. Debian's TetGen 1.5.0 then aborts on the inner part of the split fill
-// (an assertion in its segment recovery) though it fills the whole: the fill must fall back to
-// one call and still mesh. If a TetGen upgrade stops failing here, the first expectation says
-// so and this test needs another input that makes a part fail.
+// stopped at 12 nodes. With the reduction graded by quarters, Debian's TetGen 1.5.0 then aborts
+// on the inner part of the split fill (an assertion in its segment recovery) though it fills
+// the whole: the fill must fall back to one call and still mesh. If a change of the envelope or
+// of TetGen stops the failure, the first expectation says so and this test needs another input
+// that makes a part fail.
 TEST(RidgeAngle, NinetyOnCubesFillsWholeWhereThePartsFail) {
   const std::string dir = testing::temp_dir("ridge_angle_90");
   YAML::Node rep =
       mesh_and_check(testing::shared_dir() + "/geometry/catalog/06_two_cubes_saddle.stl",
-                     dir + "/m.lb8.ugrid", true, "--set classify.ridge_angle=90");
+                     dir + "/m.lb8.ugrid", true,
+                     "--set classify.ridge_angle=90 --set collisions.grade=0.25");
   ASSERT_TRUE(rep.IsMap());
   EXPECT_NE(rep["fill"]["split_failed"].as<std::string>().find("TetGen failed"),
             std::string::npos);
