@@ -8,7 +8,8 @@
 # 78, 100 ring edges of 13, 17, 20 fan segments. A near-uniform wall spacing of 0.05 (packed to
 # 0.024 at the nose, reaching 0.05 about 1 unit back) gives its surface vertex counts and 63 ring
 # edges; a fan of 13 segments there needs H = 0.42 (angle step ~ edge / H, paper Sec. II-B), and
-# the paper caps no fan (layers.fan_aspect lifted). Prints our counts and seconds beside the
+# the paper caps no fan (layers.fan_aspect lifted) and splits every outer hex at its centroid
+# (outer_split.cap=false). Prints our counts and seconds beside the
 # paper's, peak memory, per-stage times, and TetGen alone: the run
 # saves TetGen's input (tetgen_fill.save_input) and Debian's tetgen program (the same TetGen 1.5)
 # meshes it right after, in a process of its own, with the same switches; its own "Total running
@@ -87,7 +88,7 @@ for i in $members; do
   /usr/bin/time -v "$bin" run "$top/pipelines/default.yaml" --input "$work/hc$i.stl" \
     --output "$work/hc$i.lb8.ugrid" --report "$work/hc$i.json" \
     --set read_surface.chord=1 --set farfield.D=50 --set layers.N="$n" --set layers.H=0.42 \
-    --set layers.fan_aspect=1e9 \
+    --set layers.fan_aspect=1e9 --set outer_split.cap=false \
     --set layers.h1="$(python3 -c "print(2e-5 * $s)")" --set tetgen_fill.save_input="$work/in$i" \
     --set tetgen_fill.grading="$g" "${fill[@]}" "${far[@]}" >/dev/null 2>"$work/hc$i.log" &
   run=$!

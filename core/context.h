@@ -47,6 +47,7 @@ struct Context {
   std::vector<size_t> face_prisms;
   std::vector<std::array<int, 3>> envelope;  // outer boundary of the layers, wound outward
   std::vector<Vec3> holes;                   // one point inside each envelope
+  bool cap_outer = true;  // outer_split: a pyramid on an exposed quad before splitting its cell
   // farfield: the box, apart from the mesh (tetgen_fill appends it)
   FarfieldBox farfield;
   // tetgen_fill: the cells before TetGen's, checked on another core while TetGen ran; write

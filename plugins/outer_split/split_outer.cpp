@@ -5,6 +5,7 @@
 
 #include "core/errors.h"
 #include "core/face_index.h"
+#include "core/geometry/crossing_triangles.h"
 #include "core/parallel.h"
 #include "plugins/blend/builder.h"
 #include "plugins/layers/layer_mesh.h"
@@ -154,13 +155,13 @@ SplitCounts split_outer(Context& ctx) {
   // each moving only its own point (its pieces use no other cell's), and their pieces and
   // envelope triangles are gathered in order: the same mesh as one cell after the other.
   std::vector<int> steiner(split.size());
+  std::vector<Vec3> centre(split.size(), Vec3::Zero());
   for (size_t k = 0; k < split.size(); ++k) {
     const auto [t, c] = split[k];
     const CellType ct = static_cast<CellType>(t);
     const int* v = M.cell(ct, c);
-    Vec3 centre = Vec3::Zero();
-    for (int j = 0; j < cell_nodes(ct); ++j) centre += M.points[v[j]];
-    steiner[k] = b.add_point(centre / cell_nodes(ct));
+    for (int j = 0; j < cell_nodes(ct); ++j) centre[k] += M.points[v[j]] / cell_nodes(ct);
+    steiner[k] = b.add_point(centre[k]);
   }
   struct Outcome {
     std::vector<Piece> pieces;
@@ -168,17 +169,49 @@ SplitCounts split_outer(Context& ctx) {
     bool capped = false;  // the cell kept, a pyramid on its exposed quad
   };
   std::vector<Outcome> outcome(split.size());
-  parallel_for(split.size(), [&](size_t k) {
+  auto close = [&](size_t k, bool may_cap) {
     const auto [t, c] = split[k];
     const CellType ct = static_cast<CellType>(t);
     const int* v = M.cell(ct, c);
     const int s = steiner[k];
     Outcome& o = outcome[k];
-    const Vec3 mid = M.points[s];
-    // The centroid (paper Sec. II-F) and the shorter diagonal of the exposed quad, unless a
-    // twisted outer cell needs the other diagonal or the point moved away from the exposed face:
-    // of these candidates the one whose worst piece is best is taken.
+    o = Outcome{};
+    const Vec3 mid = centre[k];
     const auto outer_quads = exposed_quads_of(ct, v);
+    // A pyramid standing on the exposed quad (paper Sec. II-F): the cell stays whole and four
+    // triangles shield its quad. Its apex `rise` times the quad's shortest (or mean) side above
+    // it; false if no such pyramid is valid.
+    auto cap = [&](bool shortest) {
+      const auto& q = outer_quads[0];
+      Vec3 qc = Vec3::Zero();
+      double len = shortest ? 1e300 : 0;
+      for (int j = 0; j < 4; ++j) {
+        const double side = (M.points[q[j]] - M.points[q[(j + 1) % 4]]).norm();
+        qc += M.points[q[j]] / 4, len = shortest ? std::min(len, side) : len + side / 4;
+      }
+      const Vec3 normal =
+          (M.points[q[2]] - M.points[q[0]]).cross(M.points[q[3]] - M.points[q[1]]).normalized();
+      for (double rise : {0.5, 1.0, 0.25, 2.0, 4.0}) {
+        M.points[s] = qc + rise * len * normal;
+        const int pyr[5] = {q[0], q[1], q[2], q[3], s};
+        if (b.valid(CellType::pyramid, pyr)) {
+          o.pieces.push_back({CellType::pyramid, {q[0], q[1], q[2], q[3], s}});
+          for (int j = 0; j < 4; ++j) o.envelope.push_back({q[j], q[(j + 1) % 4], s});
+          o.capped = true;
+          return true;
+        }
+      }
+      return false;
+    };
+    // The cap first, and low (half the quad's shortest side: a fan hex's outer quad is long
+    // along the ridge and narrow across it, and a taller cap reaches into the fronts beside it).
+    // Splitting a thin outer cell at its centroid makes flat pyramids, whose shared faces were
+    // most of the faces checkMesh finds severely non-orthogonal on real CAD.
+    if (may_cap && outer_quads.size() == 1 && cap(true)) return;
+    // Otherwise (two exposed quads, or no valid cap) the cell is split: the centroid (Sec. II-F)
+    // and the shorter diagonal of the exposed quad, unless a twisted outer cell needs the other
+    // diagonal or the point moved away from the exposed face: of these candidates the one whose
+    // worst piece is best is taken.
     Vec3 outer = Vec3::Zero();
     int n_outer = 0;
     for (const auto& q : outer_quads)
@@ -204,27 +237,8 @@ SplitCounts split_outer(Context& ctx) {
         if (q > best + 1e-12) best = q, best_pieces = ps, best_s = M.points[s];
       }
     }
-    if (best <= 0 && outer_quads.size() == 1) {
-      // A cell too twisted to split: the paper's other option, a pyramid standing on the
-      // exposed quad (Sec. II-F), keeps the cell and shields the quad with four triangles.
-      const auto& q = outer_quads[0];
-      Vec3 qc = Vec3::Zero();
-      double len = 0;
-      for (int j = 0; j < 4; ++j)
-        qc += M.points[q[j]] / 4, len += (M.points[q[j]] - M.points[q[(j + 1) % 4]]).norm() / 4;
-      const Vec3 normal =
-          (M.points[q[2]] - M.points[q[0]]).cross(M.points[q[3]] - M.points[q[1]]).normalized();
-      for (double h : {0.5, 1.0, 0.25, 2.0, 4.0}) {
-        M.points[s] = qc + h * len * normal;
-        const int pyr[5] = {q[0], q[1], q[2], q[3], s};
-        if (b.valid(CellType::pyramid, pyr)) {
-          o.pieces.push_back({CellType::pyramid, {q[0], q[1], q[2], q[3], s}});
-          for (int j = 0; j < 4; ++j) o.envelope.push_back({q[j], q[(j + 1) % 4], s});
-          o.capped = true;
-          return;
-        }
-      }
-    }
+    // A cell too twisted to split: the cap after all, as tall as the quad is wide on average.
+    if (best <= 0 && outer_quads.size() == 1 && cap(false)) return;
     M.points[s] = best_s;
     o.pieces = best_pieces;
     // A tet on half an exposed quad: its base, the other way round, faces the fill.
@@ -236,7 +250,25 @@ SplitCounts split_outer(Context& ctx) {
             std::count(q.begin(), q.end(), p.nodes[2]))
           o.envelope.push_back({p.nodes[0], p.nodes[2], p.nodes[1]});
     }
-  });
+  };
+  parallel_for(split.size(), [&](size_t k) { close(k, ctx.cap_outer); });
+  // A cap must not cross the envelope beside it (at a saddle or a concave junction its slopes
+  // can): such cells are split instead, as the collisions stage would otherwise reduce them.
+  if (ctx.cap_outer) {
+    std::vector<std::array<int, 3>> E;
+    std::vector<long> cap_of;  // the cell whose cap each triangle is, or -1
+    for (const FaceRec& f : exposed)
+      if (f.size() == 3) E.push_back({f.cycle[0], f.cycle[1], f.cycle[2]}), cap_of.push_back(-1);
+    for (size_t k = 0; k < split.size(); ++k)
+      for (const auto& tri : outcome[k].envelope)
+        E.push_back(tri), cap_of.push_back(outcome[k].capped ? static_cast<long>(k) : -1);
+    std::vector<char> uncap(split.size(), 0);
+    for (const auto& pr : crossing_triangles(M.points, E))
+      for (int i : pr)
+        if (cap_of[i] >= 0) uncap[cap_of[i]] = 1;
+    for (size_t k = 0; k < split.size(); ++k)
+      if (uncap[k]) close(k, false);
+  }
   std::vector<std::pair<CellType, std::vector<int>>> pieces;
   std::vector<CellInfo> piece_info;
   std::vector<std::array<int, 3>> new_envelope;
@@ -283,7 +315,8 @@ SplitCounts split_outer(Context& ctx) {
     throw GeometryError("the outer split left " + std::to_string(exposed_quads.size()) +
                         " exposed quads incompletely covered");
   ctx.envelope.insert(ctx.envelope.end(), new_envelope.begin(), new_envelope.end());
-  counts.cells_split = static_cast<long>(split.size());
+  counts.cells_capped = capped;
+  counts.cells_split = static_cast<long>(split.size()) - capped;
   counts.envelope = static_cast<long>(ctx.envelope.size());
   return counts;
 }

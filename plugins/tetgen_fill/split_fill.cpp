@@ -1,6 +1,10 @@
 // prismesh — the inviscid region cut in two at the first sizing shell (split_fill.h).
 #include "plugins/tetgen_fill/split_fill.h"
 
+#include <numeric>
+
+#include "core/errors.h"
+
 namespace prismesh {
 
 std::array<FillPart, 2> split_fill(const TetgenInput& whole, const FillLayout& L) {
@@ -33,6 +37,40 @@ std::array<FillPart, 2> split_fill(const TetgenInput& whole, const FillLayout& L
   O.in.holes = {L.inside};
   I.in.switches = O.in.switches = whole.switches;
   return parts;
+}
+
+std::vector<FillPart> whole_part(const TetgenInput& whole) {
+  FillPart P{whole, std::vector<int>(whole.points.size())};
+  std::iota(P.whole.begin(), P.whole.end(), 0);
+  std::vector<FillPart> one;
+  one.push_back(std::move(P));
+  return one;
+}
+
+FinishedFill finish_fill(std::vector<std::unique_ptr<TetgenJob>>& jobs,
+                         std::vector<FillPart>& parts, const TetgenInput& whole) {
+  FinishedFill f;
+  auto finish_all = [&] {
+    for (auto& job : jobs) {
+      f.outs.push_back(job->finish());
+      f.seconds.push_back(job->tetgen_seconds());
+      f.peak_mb.push_back(job->worker_peak_mb());
+      job.reset();
+    }
+    jobs.clear();
+  };
+  try {
+    finish_all();
+  } catch (const GeometryError& e) {
+    if (parts.size() == 1) throw;
+    f = FinishedFill{};
+    f.split_failed = e.what();
+    jobs.clear();  // stops the other part's worker
+    parts = whole_part(whole);
+    jobs.push_back(std::make_unique<TetgenJob>(parts[0].in));
+    finish_all();
+  }
+  return f;
 }
 
 }  // namespace prismesh

@@ -12,9 +12,12 @@
 // catalog's round bodies (07, 08, 10a, 10b), where cutting at the first shell adds none.
 #pragma once
 #include <array>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "plugins/tetgen_fill/tetgen_call.h"
+#include "plugins/tetgen_fill/tetgen_job.h"
 
 namespace prismesh {
 
@@ -36,5 +39,21 @@ struct FillLayout {
 };
 
 std::array<FillPart, 2> split_fill(const TetgenInput& whole, const FillLayout& L);
+
+// The whole input as the one part.
+std::vector<FillPart> whole_part(const TetgenInput& whole);
+
+// The parts' meshes, from their jobs (started by the caller, each on its part), in order.
+// Debian's TetGen 1.5.0 fails on some parts whose whole it fills (an assertion in its segment
+// recovery, addsteiner4recoversegment): the split only saves time, so where one of several
+// parts fails the others are stopped and `whole` is filled in one call; `parts` becomes that
+// one part and `split_failed` says why. A failure of a single part, or of the whole, is thrown.
+struct FinishedFill {
+  std::vector<TetgenOutput> outs;
+  std::vector<double> seconds, peak_mb;  // each call's TetGen time and worker high-water mark
+  std::string split_failed;
+};
+FinishedFill finish_fill(std::vector<std::unique_ptr<TetgenJob>>& jobs,
+                         std::vector<FillPart>& parts, const TetgenInput& whole);
 
 }  // namespace prismesh

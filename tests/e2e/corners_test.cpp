@@ -65,21 +65,15 @@ TEST(RidgeAngle, TwentyThirtySixtyDegreesAllValid) {
 }
 
 // The cube edges (90 deg) are no ridges at ridge_angle=90: one normal each, layers reduced and
-// stopped at 12 nodes. With the reduction graded by quarters, Debian's TetGen 1.5.0 then aborts
-// on the inner part of the split fill (an assertion in its segment recovery) though it fills
-// the whole: the fill must fall back to one call and still mesh. If a change of the envelope or
-// of TetGen stops the failure, the first expectation says so and this test needs another input
-// that makes a part fail.
-TEST(RidgeAngle, NinetyOnCubesFillsWholeWhereThePartsFail) {
+// stopped at some nodes. It once ended with TetGen 1.5.0 aborting on a part of the split fill
+// (the fallback is FinishFill's test now); it must mesh valid.
+TEST(RidgeAngle, NinetyOnCubesMeshesValid) {
   const std::string dir = testing::temp_dir("ridge_angle_90");
   YAML::Node rep =
       mesh_and_check(testing::shared_dir() + "/geometry/catalog/06_two_cubes_saddle.stl",
-                     dir + "/m.lb8.ugrid", true,
-                     "--set classify.ridge_angle=90 --set collisions.grade=0.25");
+                     dir + "/m.lb8.ugrid", true, "--set classify.ridge_angle=90");
   ASSERT_TRUE(rep.IsMap());
-  EXPECT_NE(rep["fill"]["split_failed"].as<std::string>().find("TetGen failed"),
-            std::string::npos);
-  EXPECT_EQ(rep["fill"]["tetgen_parts_tets"].size(), 1u);
+  EXPECT_EQ(rep["classification"]["convex_ridges"].as<long>(), 0);
   EXPECT_GT(rep["layers"]["area_coverage"].as<double>(), 0.95);
 }
 

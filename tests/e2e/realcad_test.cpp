@@ -34,12 +34,13 @@ TEST_P(RealCad, MeshesValidWithFullLayers) {
 // The crankshaft's invalid prisms joined convex ridge nodes to concave ones across narrow faces:
 // smoothing left the ridges' directions out and never ran on them (area 0.863 before). The
 // flange's likewise (0.967). The bracket's reductions spread over four rings of nodes (0.930).
-// The block-slot plate's slot needs the last resort (it failed before it existed); the screw
-// and wrench were full before and stay so.
+// The block-slot plate failed before the last resort existed, then kept its slot's layers only
+// by stopping them at 12 nodes; with its outer cells capped, not split, it needs none (min
+// height 0.49). The screw and wrench were full before and stay so.
 INSTANTIATE_TEST_SUITE_P(
     Corpus, RealCad,
     ::testing::Values(Body{"02_crankshaft_4a", 0.97, false}, Body{"08_flange_io1", 0.99, false},
-                      Body{"05_part_bracket", 0.97, false}, Body{"11_block_slot_plate", 0.97, true},
+                      Body{"05_part_bracket", 0.97, false}, Body{"11_block_slot_plate", 0.97, false},
                       Body{"06_screw", 0.99, false}, Body{"09_wrench", 1.0, false}),
     [](const ::testing::TestParamInfo<Body>& i) { return std::string(i.param.name).substr(3); });
 

@@ -61,15 +61,15 @@ TEST_P(CubeTemplates, ExactElementCounts) {
   const int P = static_cast<int>(CellType::prism), X = static_cast<int>(CellType::hex),
             Y = static_cast<int>(CellType::pyramid), T = static_cast<int>(CellType::tet);
   EXPECT_EQ(c[CellKind::layer][P], 6 * 32 * N);
-  // Ridge stacks: per fan segment a prism in layer 1, hexes above; the layer-N hexes are split.
+  // Ridge stacks: per fan segment a prism in layer 1, hexes above, the layer-N hexes kept.
   EXPECT_EQ(c[CellKind::ridge_blend][P], ridge_edges * seg);
-  EXPECT_EQ(c[CellKind::ridge_blend][X], ridge_edges * seg * (N - 2));
+  EXPECT_EQ(c[CellKind::ridge_blend][X], ridge_edges * seg * (N - 1));
   // Corner caps: the polygon has 3 fans of seg segments: 3 seg triangles from the centroid.
   EXPECT_EQ(c[CellKind::corner_blend][T], corners * 3 * seg);
   EXPECT_EQ(c[CellKind::corner_blend][P], corners * 3 * seg * (N - 1));
-  // Outer split of each layer-N hex: 5 pyramids and 2 tets.
-  EXPECT_EQ(c[CellKind::outer_split][Y], ridge_edges * seg * 5);
-  EXPECT_EQ(c[CellKind::outer_split][T], ridge_edges * seg * 2);
+  // Each layer-N hex's exposed quad capped by a pyramid: none split into 5 pyramids and 2 tets.
+  EXPECT_EQ(c[CellKind::outer_split][Y], ridge_edges * seg);
+  EXPECT_EQ(c[CellKind::outer_split][T], 0);
   // Normals: 1 group on faces, 2 on ridges, 3 at corners; fan curves seg - 1 per ridge node.
   auto set =
       OpenMesh::getProperty<OpenMesh::VertexHandle, NormalSet>(ctx.surface, prop::normal_set);

@@ -13,6 +13,7 @@
 #include <map>
 
 #include "core/errors.h"
+#include "plugins/tetgen_fill/split_fill.h"
 
 namespace prismesh {
 namespace {
@@ -57,6 +58,17 @@ TetgenInput box(double h, int n, const Vec3& lo = Vec3(0, 0, 0), const Vec3& hi 
   return in;
 }
 
+// Two boxes through each other: TetGen refuses them.
+TetgenInput crossing_boxes() {
+  TetgenInput in = box(0.3, 3);
+  const TetgenInput other = box(0.3, 3, Vec3(0.5, 0.5, 0.5), Vec3(1.5, 1.5, 1.5));
+  const int k = int(in.points.size());
+  for (const auto& t : other.triangles) in.triangles.push_back({t[0] + k, t[1] + k, t[2] + k});
+  in.points.insert(in.points.end(), other.points.begin(), other.points.end());
+  in.target.insert(in.target.end(), other.target.begin(), other.target.end());
+  return in;
+}
+
 bool no_children() { return ::waitpid(-1, nullptr, WNOHANG) < 0 && errno == ECHILD; }
 
 }  // namespace
@@ -78,12 +90,7 @@ TEST(TetgenJob, SameMeshAsTheLibraryCallHere) {
 }
 
 TEST(TetgenJob, TetgensFailureIsTheSameCleanError) {
-  TetgenInput in = box(0.3, 3);
-  const TetgenInput other = box(0.3, 3, Vec3(0.5, 0.5, 0.5), Vec3(1.5, 1.5, 1.5));
-  const int k = int(in.points.size());
-  for (const auto& t : other.triangles) in.triangles.push_back({t[0] + k, t[1] + k, t[2] + k});
-  in.points.insert(in.points.end(), other.points.begin(), other.points.end());
-  in.target.insert(in.target.end(), other.target.begin(), other.target.end());
+  const TetgenInput in = crossing_boxes();
   std::string here;
   try {
     run_tetgen(in);
@@ -121,6 +128,32 @@ TEST(TetgenJob, DroppedUnfinishedLeavesNoProcess) {
   }
   EXPECT_TRUE(no_children());
   EXPECT_NE(::kill(pid, 0), 0);  // gone, not only reaped
+}
+
+// The split fill's fallback (split_fill.h): where one of two parts fails, the whole is filled in
+// one call, the other part's worker stopped; a single part's failure is the run's.
+TEST(FinishFill, AFailedPartFillsTheWholeInstead) {
+  const TetgenInput whole = box(0.1, 10);
+  std::vector<FillPart> parts(2);
+  parts[0].in = crossing_boxes();
+  parts[1].in = box(0.05, 20);
+  std::vector<std::unique_ptr<TetgenJob>> jobs;
+  for (const FillPart& p : parts) jobs.push_back(std::make_unique<TetgenJob>(p.in));
+  const FinishedFill f = finish_fill(jobs, parts, whole);
+  EXPECT_NE(f.split_failed.find("TetGen failed"), std::string::npos) << f.split_failed;
+  ASSERT_EQ(parts.size(), 1u);
+  EXPECT_EQ(parts[0].in.points, whole.points);
+  EXPECT_EQ(parts[0].whole.size(), whole.points.size());
+  ASSERT_EQ(f.outs.size(), 1u);
+  EXPECT_EQ(f.outs[0].tets, run_tetgen(whole).tets);
+  EXPECT_TRUE(jobs.empty());
+  EXPECT_TRUE(no_children());
+
+  std::vector<FillPart> one(1);
+  one[0].in = crossing_boxes();
+  jobs.clear();
+  jobs.push_back(std::make_unique<TetgenJob>(one[0].in));
+  EXPECT_THROW(finish_fill(jobs, one, whole), GeometryError);
 }
 
 }  // namespace prismesh
