@@ -252,13 +252,18 @@ SplitCounts split_outer(Context& ctx) {
     }
   };
   parallel_for(split.size(), [&](size_t k) { close(k, ctx.cap_outer); });
+  // The envelope but the cells' pieces: the exposed triangles and the wall triangles whose
+  // layers the last resort stopped at none (wound as the wall, into the fluid).
+  std::vector<std::array<int, 3>> kept;
+  for (const FaceRec& f : exposed)
+    if (f.size() == 3) kept.push_back({f.cycle[0], f.cycle[1], f.cycle[2]});
+  for (size_t f = 0; f + 1 < ctx.face_prisms.size(); ++f)
+    if (ctx.face_prisms[f + 1] == ctx.face_prisms[f]) kept.push_back(M.tris[f]);
   // A cap must not cross the envelope beside it (at a saddle or a concave junction its slopes
   // can): such cells are split instead, as the collisions stage would otherwise reduce them.
   if (ctx.cap_outer) {
-    std::vector<std::array<int, 3>> E;
-    std::vector<long> cap_of;  // the cell whose cap each triangle is, or -1
-    for (const FaceRec& f : exposed)
-      if (f.size() == 3) E.push_back({f.cycle[0], f.cycle[1], f.cycle[2]}), cap_of.push_back(-1);
+    std::vector<std::array<int, 3>> E = kept;
+    std::vector<long> cap_of(E.size(), -1);  // the cell whose cap each triangle is, or -1
     for (size_t k = 0; k < split.size(); ++k)
       for (const auto& tri : outcome[k].envelope)
         E.push_back(tri), cap_of.push_back(outcome[k].capped ? static_cast<long>(k) : -1);
@@ -304,13 +309,7 @@ SplitCounts split_outer(Context& ctx) {
   for (size_t i = 0; i < pieces.size(); ++i)
     b.add(pieces[i].first, pieces[i].second.data(), piece_info[i]);
 
-  // The envelope: the exposed triangles, those of the splits, and the wall triangles whose
-  // layers the last resort stopped at none (wound as the wall, into the fluid).
-  ctx.envelope.clear();
-  for (const FaceRec& f : exposed)
-    if (f.size() == 3) ctx.envelope.push_back({f.cycle[0], f.cycle[1], f.cycle[2]});
-  for (size_t f = 0; f + 1 < ctx.face_prisms.size(); ++f)
-    if (ctx.face_prisms[f + 1] == ctx.face_prisms[f]) ctx.envelope.push_back(M.tris[f]);
+  ctx.envelope = std::move(kept);
   if (new_envelope.size() != 2 * exposed_quads.size() + 2 * capped)
     throw GeometryError("the outer split left " + std::to_string(exposed_quads.size()) +
                         " exposed quads incompletely covered");

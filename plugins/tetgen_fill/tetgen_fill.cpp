@@ -13,7 +13,6 @@
 #include <cstdio>
 #include <limits>
 #include <memory>
-#include <numeric>
 #include <sstream>
 
 #include "core/errors.h"
@@ -149,38 +148,19 @@ class TetgenFill : public Stage {
       ctx.checked = check_first(M, std::move(open), opt);
     }
     const auto t1 = std::chrono::steady_clock::now();
-    std::vector<TetgenOutput> outs;
+    FinishedFill done = finish_fill(jobs_, P, in);
+    std::vector<TetgenOutput>& outs = done.outs;
+    if (!done.split_failed.empty())
+      ctx.out() << "      the two parts failed (" << done.split_failed
+                << "); TetGen again on the whole\n";
+    // The parts run at once: the longer is TetGen's time on the run's path, and their peaks add
+    // up.
     double tetgen_s = 0, worker_mb = 0;
     Json parts_s = Json::array(), parts_tets = Json::array();
-    auto finish_all = [&] {
-      for (auto& job : jobs_) {
-        outs.push_back(job->finish());
-        parts_tets.push_back(Json(outs.back().tets.size()));
-        // The parts run at once: the longer is TetGen's time on the run's path, and their peaks
-        // add up.
-        tetgen_s = std::max(tetgen_s, job->tetgen_seconds()), worker_mb += job->worker_peak_mb();
-        parts_s.push_back(Json(job->tetgen_seconds()));
-        job.reset();
-      }
-      jobs_.clear();
-    };
-    std::string split_failed;
-    try {
-      finish_all();
-    } catch (const GeometryError& e) {
-      if (P.size() == 1) throw;
-      // Debian's TetGen 1.5.0 fails on some parts whose whole it fills (an assertion in its
-      // segment recovery, addsteiner4recoversegment, seen on the saddle cubes at
-      // ridge_angle=90): the split only saves time, so the whole is filled in one call.
-      split_failed = e.what();
-      jobs_.clear();
-      outs.clear();
-      tetgen_s = worker_mb = 0;
-      parts_s = parts_tets = Json::array();
-      P = whole_part(in);
-      jobs_.push_back(std::make_unique<TetgenJob>(P[0].in));
-      ctx.out() << "      the two parts failed (" << split_failed << "); TetGen again on the whole\n";
-      finish_all();
+    for (size_t k = 0; k < outs.size(); ++k) {
+      tetgen_s = std::max(tetgen_s, done.seconds[k]), worker_mb += done.peak_mb[k];
+      parts_s.push_back(Json(done.seconds[k]));
+      parts_tets.push_back(Json(outs[k].tets.size()));
     }
     const double waited_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
@@ -273,7 +253,7 @@ class TetgenFill : public Stage {
     r["steiner_points"] = Json(static_cast<long>(new_points));
     r["shell_points"] = Json(static_cast<long>(shells.size()));
     if (P.size() > 1) r["cut_distance"] = Json(layout.cut_distance);
-    r["split_failed"] = split_failed;  // why the two parts were filled again as one, or empty
+    r["split_failed"] = done.split_failed;  // why the parts were filled again as one, or empty
     r["min_dihedral_deg"] = Json(worst);
     r["tets_below_dihedral_bound"] = Json(below);
     char buf[160];
@@ -398,11 +378,6 @@ class TetgenFill : public Stage {
       return {std::move(two[0]), std::move(two[1])};
     }
     return whole_part(in);
-  }
-  static std::vector<FillPart> whole_part(const TetgenInput& in) {
-    FillPart whole{in, std::vector<int>(in.points.size())};
-    std::iota(whole.whole.begin(), whole.whole.end(), 0);
-    return {std::move(whole)};
   }
   static bool same(const TetgenInput& a, const TetgenInput& b) {
     return a.points == b.points && a.target == b.target && a.triangles == b.triangles &&

@@ -14,7 +14,6 @@ namespace {
 struct Body {
   const char* name;
   double min_area;  // least area fraction at full height
-  bool stops;       // the last resort stops layers short somewhere on it
 };
 void PrintTo(const Body& b, std::ostream* os) { *os << b.name; }
 
@@ -28,7 +27,7 @@ TEST_P(RealCad, MeshesValidWithFullLayers) {
   YAML::Node rep = testing::mesh_and_check(stl, dir + "/m.lb8.ugrid", true);
   ASSERT_TRUE(rep.IsMap());
   EXPECT_GE(rep["layers"]["area_coverage"].as<double>(), b.min_area) << b.name;
-  EXPECT_EQ(rep["collisions"]["nodes_stopped"].as<long>() > 0, b.stops) << b.name;
+  EXPECT_EQ(rep["collisions"]["nodes_stopped"].as<long>(), 0) << b.name << ": no layer stopped";
 }
 
 // The crankshaft's invalid prisms joined convex ridge nodes to concave ones across narrow faces:
@@ -39,9 +38,9 @@ TEST_P(RealCad, MeshesValidWithFullLayers) {
 // height 0.49). The screw and wrench were full before and stay so.
 INSTANTIATE_TEST_SUITE_P(
     Corpus, RealCad,
-    ::testing::Values(Body{"02_crankshaft_4a", 0.97, false}, Body{"08_flange_io1", 0.99, false},
-                      Body{"05_part_bracket", 0.97, false}, Body{"11_block_slot_plate", 0.97, false},
-                      Body{"06_screw", 0.99, false}, Body{"09_wrench", 1.0, false}),
+    ::testing::Values(Body{"02_crankshaft_4a", 0.97}, Body{"08_flange_io1", 0.99},
+                      Body{"05_part_bracket", 0.97}, Body{"11_block_slot_plate", 0.97},
+                      Body{"06_screw", 0.99}, Body{"09_wrench", 1.0}),
     [](const ::testing::TestParamInfo<Body>& i) { return std::string(i.param.name).substr(3); });
 
 }  // namespace
