@@ -55,14 +55,14 @@ for src in "${surfaces[@]}"; do
   cp -r "$shared/tools/openfoam/case-skeleton" "$d/case" && chmod -R u+w "$d/case"
   verdict=-
   if gmshToFoam -case "$d/case" -keepOrientation "$d/m.msh" > "$d/foam.log" 2>&1; then
-    # The verdict, and for a SOFT-FAIL the checks that failed: A aspect ratio, N severe
-    # non-orthogonality, S skewness, D small determinant, W interpolation weight, V volume ratio,
-    # C concave cells.
+    # The verdict, and for a SOFT-FAIL the checks that failed: A aspect ratio, S skewness,
+    # D small determinant, W interpolation weight, V volume ratio, C concave cells; and n where
+    # faces are severely non-orthogonal (> 70 deg), which checkMesh warns of but does not fail.
     full=$(bash "$shared/tools/openfoam/check_mesh_verdict.sh" "$d/case" 2>/dev/null)
     verdict=${full%% *}
     if [ "$verdict" = SOFT-FAIL ]; then
       codes=
-      for k in "A:High aspect" "N:severely non-orth" "S:skewness" "D:small determinant" \
+      for k in "A:High aspect" "n:severely non-orth" "S:skewness" "D:small determinant" \
         "W:interpolation weight" "V:volume ratio" "C:Concave"; do
         [[ $full == *"${k#*:}"* ]] && codes+=${k%%:*}
       done

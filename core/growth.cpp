@@ -1,6 +1,7 @@
 // prismesh — growth law and curves.
 #include "core/growth.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -10,6 +11,27 @@ double GrowthLaw::height(int i) const {
   if (i <= 0) return 0;
   if (std::abs(r - 1) < 1e-12) return h1 * i;
   return h1 * (std::pow(r, i) - 1) / (r - 1);
+}
+
+GrowthLaw GrowthLaw::reduced(double scale) const {
+  if (scale >= 1 || n == 0) return *this;
+  const double T = scale * total();
+  GrowthLaw g = *this;
+  g.r = std::min(1.0, r);
+  if (!keep_h1 || g.total() >= T) {
+    // Scaled alike: the paper's reduction, and the fallback where h1 no longer fits.
+    g.h1 = keep_h1 ? T / GrowthLaw{1, g.r, n}.total() : h1 * scale;
+    if (!keep_h1) g.r = r;
+    return g;
+  }
+  // total() is increasing in r: bisection between min(1, r) and r.
+  double lo = g.r, hi = r;
+  for (int k = 0; k < 60; ++k) {
+    g.r = 0.5 * (lo + hi);
+    (g.total() < T ? lo : hi) = g.r;
+  }
+  g.r = 0.5 * (lo + hi);
+  return g;
 }
 
 int GrowthCurves::add(int base_node, const Vec3& dir, int n_points) {

@@ -11,8 +11,15 @@ struct GrowthLaw {
   double h1 = 0;
   double r = 1;
   int n = 0;
+  // How a curve's heights are reduced (Sec. II-E). The paper scales every layer, which thins
+  // the first cell by the same factor: y+ rises and the first cells' aspect ratio grows past a
+  // solver's bound. By default the first height is kept and the ratio lowered instead.
+  bool keep_h1 = true;
   double height(int i) const;  // distance of layer point i from the wall (height(0) = 0)
   double total() const { return height(n); }
+  // The law of a curve reduced to `scale` (0..1] of the total, N kept. Keeping h1, the ratio
+  // falls to no less than min(1, r); below the total that allows, every layer is scaled alike.
+  GrowthLaw reduced(double scale) const;
 };
 
 // Every normal of every wall node is a growth curve: a base node, a unit direction and a height

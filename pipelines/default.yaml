@@ -13,7 +13,8 @@ stages:
       templates: {}                       # per node class, e.g. {convex_convex_ridge: single_hex}
   - smooth_normals: {}
   - layers:
-      h1: auto                            # 1e-4 chord
+      h1: auto                            # 1e-4 chord (raised where long wall edges need
+                                          # it for the first cells' aspect ratio)
       r: auto                             # 1.2, adjusted so the total height is H
       N: auto
       H: auto                             # 0.01 chord

@@ -5,7 +5,7 @@ add_library(prismesh_plugins OBJECT
   classify/classify.cpp classify/classify_surface.cpp
   normals/normals.cpp
   smooth_normals/smooth_normals.cpp smooth_normals/laplacian.cpp smooth_normals/saddle_blends.cpp
-  layers/layers.cpp layers/growth_params.cpp layers/layer_mesh.cpp
+  layers/layers.cpp layers/growth_params.cpp layers/layer_mesh.cpp layers/first_height.cpp
   blend/builder.cpp blend/edge_stacks.cpp blend/fans.cpp blend/single_curve.cpp
   blend/single_normal/single_normal.cpp
   blend/convex_convex_ridge/fan_ridge.cpp blend/convex_convex_ridge/single_hex_ridge.cpp

@@ -6,7 +6,8 @@ add_library(prismesh_fixtures STATIC fixtures/fan_fixture.cpp fixtures/volume_fi
 target_link_libraries(prismesh_fixtures PUBLIC prismesh_core GTest::gtest)
 
 add_executable(unit_tests
-  core/node_class_test.cpp core/growth_test.cpp core/pipeline_test.cpp core/mesh_check_test.cpp
+  core/node_class_test.cpp core/growth_test.cpp core/cell_aspect_test.cpp core/pipeline_test.cpp
+  core/mesh_check_test.cpp
   core/mesh_file_test.cpp core/intersect_test.cpp core/shapes_test.cpp core/surface_file_test.cpp
   core/parallel_test.cpp core/face_index_test.cpp core/readers_fuzz_test.cpp
   core/input_file_test.cpp core/polygon_test.cpp core/atomic_file_test.cpp core/destinations_test.cpp
@@ -77,6 +78,18 @@ if(EXISTS "${PRISMESH_SHARED_DIR}/tools/openfoam/env.sh" AND NOT PRISMESH_SANITI
   # Real CAD whose meshes checkMesh passes (bench/realcad.sh has the rest and why they do not).
   foreach(name 06_screw 08_flange_io1 09_wrench)
     list(APPEND bodies "${name}|${PRISMESH_SHARED_DIR}/geometry/realcad/${name}.stl")
+  endforeach()
+  # Debian's openfoam-examples surfaces whose long triangles and ridge edges need the raised
+  # auto h1 and the fans' aspect cap (layers.fan_aspect) to pass checkMesh's aspect ratio.
+  set(foam "/usr/share/doc/openfoam-examples/examples")
+  foreach(body
+      "foam_flange|${foam}/resources/geometry/flange.stl.gz"
+      "foam_simpleCar|${foam}/heatTransfer/buoyantSimpleFoam/simpleCarSolarPanel/constant/triSurface/simpleCar.stl.gz")
+    string(REPLACE "|" ";" parts "${body}")
+    list(GET parts 1 input)
+    if(EXISTS "${input}")
+      list(APPEND bodies "${body}")
+    endif()
   endforeach()
   foreach(body ${bodies})
     string(REPLACE "|" ";" parts "${body}")

@@ -1,10 +1,12 @@
 // prismesh — fan construction.
 #include "plugins/blend/fans.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
 #include "core/errors.h"
+#include "core/geometry/cell_aspect.h"
 #include "core/union_find.h"
 
 namespace prismesh {
@@ -49,7 +51,8 @@ FanSummary build_fans(Context& ctx, const BlendTemplate& ridge, double H, double
     }
   }
   // Fan size per chain: the largest the ridge template asks for at any dividing end, at most
-  // the smallest turn * max_aspect * h1 / L over the chain's dividing ends.
+  // the fewest whose first-layer cells keep OpenFOAM's aspect ratio within max_aspect at any
+  // of the chain's dividing ends (cell_aspect.h).
   std::map<int, int> segments;
   std::map<int, double> most;
   for (auto e : m.edges()) {
@@ -70,7 +73,12 @@ FanSummary build_fans(Context& ctx, const BlendTemplate& ridge, double H, double
       const double turn =
           std::acos(std::clamp(C.direction[x[0]].dot(C.direction[x[1]]), -1.0, 1.0));
       seg = std::max(seg, ridge.fan_segments(turn, H, len / n));
-      limit = std::min(limit, turn * max_aspect * h1 / edge_length);
+      // The most segments whose first-layer cells keep the bound (their angle at least phi),
+      // or where none does, the count nearest the best angle.
+      const double phi = least_segment_angle(edge_length / h1, turn, max_aspect);
+      const double most_here =
+          std::max({std::floor(turn / phi + 1e-9), std::round(turn / kBestRidgeSegment), 1.0});
+      limit = std::min(limit, most_here);
     }
   }
   for (auto& [root, seg] : segments) {

@@ -19,9 +19,9 @@ struct FanSummary {
 
 // Fills prop::edge_fan for every edge and adds the fan curves to ctx.curves. A chain's fan
 // size is the largest its ridge template asks for, capped so the first-layer blend cells (edge
-// length L along the ridge, h1 high, fan angle theta wide) keep L / (h1 theta) <= max_aspect:
-// thinner cells are slivers solvers reject. OpenFOAM's aspect ratio (projected areas) of such a
-// cell is at most about 2 L / (h1 theta), and its checkMesh fails above 1000.
+// length L along the ridge, h1 high, a segment angle phi wide) keep OpenFOAM's aspect ratio,
+// about (2 L / h1) (1 + sin(phi / 2)) / sin(phi), at most max_aspect (checkMesh fails a mesh
+// above 1000): finer fans on a long edge make slivers solvers reject.
 FanSummary build_fans(Context& ctx, const BlendTemplate& ridge, double total_height,
                       double first_height, double max_aspect);
 

@@ -155,9 +155,10 @@ void find_crossings(const Context& ctx, const std::vector<int>& base, double gap
       // its outer layer beyond; a curve with no layers has nothing to guard.
       const int top = C.points[j];
       if (top == 0) continue;
-      const double outer = law.height(top) - law.height(top - 1);
+      const GrowthLaw g = law.reduced(C.scale[j]);
+      const double outer = g.height(top) - g.height(top - 1);
       const Vec3 p0 = M.points[C.base[j]];
-      const Vec3 p1 = p0 + C.direction[j] * (C.scale[j] * (law.height(top) + gap * outer));
+      const Vec3 p1 = p0 + C.direction[j] * (g.height(top) + gap * outer);
       // The node's own two rings touch its curve by construction.
       ring = {C.base[j]};
       near[C.base[j]] = 1;

@@ -19,7 +19,9 @@ struct ResolvedGrowth {
   std::string derived;  // which values were derived, e.g. "h1 = 1e-4 chord, r solved"
 };
 
-// Throws InputError("layers", ...) when the values contradict each other.
-ResolvedGrowth resolve_growth(const GrowthRequest& q, double chord);
+// Throws InputError("layers", ...) when the values contradict each other. An h1 not given is
+// 1e-4 chord, raised to `h1_floor` (the least height at which the first cells keep their aspect
+// ratio bound, first_height.h) but to no more than a quarter of H, or H / N.
+ResolvedGrowth resolve_growth(const GrowthRequest& q, double chord, double h1_floor = 0);
 
 }  // namespace prismesh

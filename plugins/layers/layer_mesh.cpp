@@ -27,8 +27,14 @@ void place_points(Context& ctx) {
   parallel_ranges(C.size(), 4096, [&](size_t, size_t begin, size_t end) {
     for (int j = static_cast<int>(begin); j < static_cast<int>(end); ++j) {
       const Vec3 base = M.points[C.base[j]];
+      if (C.scale[j] >= 1) {
+        for (int i = 1; i <= C.points[j]; ++i)
+          M.points[C.vertex(j, i)] = base + C.direction[j] * h[i];
+        continue;
+      }
+      const GrowthLaw g = law.reduced(C.scale[j]);
       for (int i = 1; i <= C.points[j]; ++i)
-        M.points[C.vertex(j, i)] = base + C.direction[j] * (h[i] * C.scale[j]);
+        M.points[C.vertex(j, i)] = base + C.direction[j] * g.height(i);
     }
   });
 }

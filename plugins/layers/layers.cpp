@@ -13,6 +13,7 @@
 #include "core/geometry/intersect.h"
 #include "core/stage.h"
 #include "plugins/blend/fans.h"
+#include "plugins/layers/first_height.h"
 #include "plugins/layers/growth_params.h"
 #include "plugins/layers/layer_mesh.h"
 
@@ -27,17 +28,22 @@ class Layers : public Stage {
         p.number_or_auto("r", "growth ratio; auto = 1.2 (or solved)", Range{0, 100, true, false});
     q_.n = p.integer_or_auto("N", "number of layers; auto = from H", Range{1, 10000});
     q_.H = p.number_or_auto("H", "total layer height; auto = 0.01 chord", Range::positive());
-    fan_aspect_ = p.number("fan_aspect", 500,
-                           "largest edge length / (h1 x fan angle) of a first-layer blend cell; "
-                           "caps fan sizes",
+    keep_h1_ = p.choice("reduce", "ratio", {"ratio", "scale"},
+                        "how a reduced curve's layers shrink: ratio keeps h1 (and y+) and lowers "
+                        "the growth ratio; scale shrinks every layer alike (the paper)") == "ratio";
+    fan_aspect_ = p.number("fan_aspect", 800,
+                           "OpenFOAM's aspect ratio a first-layer cell may reach: caps fan "
+                           "sizes, and raises an auto h1 on long wall edges (checkMesh: 1000)",
                            Range{1, 1e9});
   }
   std::vector<std::string> needs() const override { return {"normals"}; }
   std::vector<std::string> provides() const override { return {"layers"}; }
 
   void run(Context& ctx) override {
-    ResolvedGrowth g = resolve_growth(q_, ctx.chord);
+    const double floor = q_.h1 ? 0 : aspect_first_height(ctx.surface, ctx.curves, fan_aspect_);
+    ResolvedGrowth g = resolve_growth(q_, ctx.chord, floor);
     ctx.law = g.law;
+    ctx.law.keep_h1 = keep_h1_;
     const GrowthLaw& law = ctx.law;
     refuse_unresolved(law.h1, ctx.bbox_lo.cwiseAbs().cwiseMax(ctx.bbox_hi.cwiseAbs()).maxCoeff());
     refuse_beyond_farfield(ctx, law);
@@ -129,6 +135,7 @@ class Layers : public Stage {
 
   GrowthRequest q_;
   double fan_aspect_;
+  bool keep_h1_;
 };
 
 }  // namespace

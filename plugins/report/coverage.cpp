@@ -22,7 +22,7 @@ std::vector<Coverage> layer_coverage(Context& ctx) {
       const int c = corner[h];
       at_full &= C.points[c] == law.n && C.scale[c] == 1.0;
       stopped |= C.points[c] < law.n;
-      const double r = total > 0 ? C.scale[c] * law.height(C.points[c]) / total : 1;
+      const double r = total > 0 ? law.reduced(C.scale[c]).height(C.points[c]) / total : 1;
       ratio += r / 3, least = std::min(least, r);
     }
     auto v = m.fv_range(f).begin();

@@ -2,7 +2,7 @@
 # prismesh e2e — OpenFOAM accepts a default-pipeline mesh: gmshToFoam -keepOrientation (without
 # it gmshToFoam silently re-orients cells), then checkMesh must say "Mesh OK." (checkMesh exits 0
 # even on failure; the verdict script reads its log).
-# usage: openfoam_check.sh PRISMESH SOURCE_DIR SHARED_DIR SURFACE|shape:ARGS
+# usage: openfoam_check.sh PRISMESH SOURCE_DIR SHARED_DIR SURFACE[.gz]|shape:ARGS
 set -euo pipefail
 bin=$1 source=$2 shared=$3 surface=$4
 work=$(mktemp -d)
@@ -11,6 +11,10 @@ if [[ $surface == shape:* ]]; then
   # shellcheck disable=SC2086
   "$bin" shape ${surface#shape:} --output "$work/body.stl"
   surface=$work/body.stl
+elif [[ $surface == *.gz ]]; then
+  base=$(basename "${surface%.gz}")
+  zcat "$surface" > "$work/$base"
+  surface=$work/$base
 fi
 "$bin" run "$source/pipelines/default.yaml" --input "$surface" --output "$work/mesh.msh" 2>"$work/run.log" \
   || { tail -1 "$work/run.log"; exit 1; }

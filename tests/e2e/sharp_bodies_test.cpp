@@ -74,11 +74,12 @@ TEST(TemplateSwap, SingleHexRidgeFromYamlIsValidToo) {
   const std::string dir = testing::temp_dir("swap");
   const Body cyl{"cylinder", "cylinder radius=0.5 length=2 spacing=0.05", ""};
   const std::string stl = surface_of(cyl, dir);
-  // H = 0.15 makes the default fan several segments wide; single_hex keeps one.
-  YAML::Node fan = mesh(stl, dir + "/fan.msh", "--set layers.H=0.15");
-  YAML::Node one =
-      mesh(stl, dir + "/single.msh",
-           "--set layers.H=0.15 --set 'normals.templates={convex_convex_ridge: single_hex}'");
+  // H = 0.15 makes the default fan several segments wide (the aspect cap lifted); single_hex
+  // keeps one.
+  const std::string layers = "--set layers.H=0.15 --set layers.fan_aspect=1e6";
+  YAML::Node fan = mesh(stl, dir + "/fan.msh", layers);
+  YAML::Node one = mesh(stl, dir + "/single.msh",
+                        layers + " --set 'normals.templates={convex_convex_ridge: single_hex}'");
   ASSERT_TRUE(fan.IsMap() && one.IsMap());
   EXPECT_EQ(one["normals"]["templates"]["convex_convex_ridge"].as<std::string>(),
             "convex_convex_ridge/single_hex");

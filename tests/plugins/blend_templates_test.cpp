@@ -95,9 +95,10 @@ TEST_P(CubeTemplates, ExactElementCounts) {
 
 INSTANTIATE_TEST_SUITE_P(Ridges, CubeTemplates, ::testing::Values("fan", "single_hex"));
 
-// Fans are capped where the first-layer blend cells would be slivers: cube edges 0.25 long and
-// h1 = 5e-4 allow one segment across 90 degrees at L / (h1 theta) <= 500 (the default), while the
-// outer layer alone asks for two.
+// Fans are capped where the first-layer blend cells would be slivers: on cube edges 0.25 long
+// at h1 = 5e-4 such a cell's aspect ratio is above 1600 at any segment angle, so a bound of 500
+// leaves one segment across 90 degrees (the nearest to the best angle), while the outer layer
+// alone asks for two.
 TEST(FanAspect, CapsTheFanWhereFirstLayerBlendsWouldBeSlivers) {
   for (const char* aspect : {"500", "1e6"}) {
     Context ctx =
@@ -245,10 +246,10 @@ SurfaceMesh wedge(int n) {
 // wing's trailing-edge root at fan_aspect 5000 did; here the old rings gave 40-120 inverted
 // cells, which reduction could not mend, and the corners lost their layers).
 TEST(CornerCaps, UnevenFansGiveAFoldFreeCap) {
-  for (const char* aspect : {"600", "900", "1200"}) {
-    Context ctx = testing::run_layers(
-        wedge(10), std::string("wedge_cap_") + aspect,
-        std::string("{h1: 0.001, N: 20, H: 5, fan_aspect: ") + aspect + "}");
+  for (const char* aspect : {"1200", "1800", "2400"}) {
+    Context ctx =
+        testing::run_layers(wedge(10), std::string("wedge_cap_") + aspect,
+                            std::string("{h1: 0.001, N: 20, H: 5, fan_aspect: ") + aspect + "}");
     EXPECT_EQ(testing::layer_mesh_problem(ctx), "") << "fan_aspect " << aspect;
     const Json* chains = ctx.report.find("layers")->find("fans")->find("chains_by_segments");
     int most = 0;
