@@ -15,13 +15,15 @@ double GrowthLaw::height(int i) const {
 
 GrowthLaw GrowthLaw::reduced(double scale) const {
   if (scale >= 1 || n == 0) return *this;
-  const double T = scale * total();
   GrowthLaw g = *this;
+  if (!keep_h1) {  // the paper's reduction: every layer scaled alike
+    g.h1 = h1 * scale;
+    return g;
+  }
+  const double T = scale * total();
   g.r = std::min(1.0, r);
-  if (!keep_h1 || g.total() >= T) {
-    // Scaled alike: the paper's reduction, and the fallback where h1 no longer fits.
-    g.h1 = keep_h1 ? T / GrowthLaw{1, g.r, n}.total() : h1 * scale;
-    if (!keep_h1) g.r = r;
+  if (g.total() >= T) {  // h1 no longer fits: every layer of the lowest ratio scaled alike
+    g.h1 = T / GrowthLaw{1, g.r, n}.total();
     return g;
   }
   // total() is increasing in r: bisection between min(1, r) and r.
@@ -41,6 +43,10 @@ int GrowthCurves::add(int base_node, const Vec3& dir, int n_points) {
   points.push_back(n_points);
   limit.push_back(std::numeric_limits<int>::max());
   return size() - 1;
+}
+
+double GrowthCurves::turn(int a, int b) const {
+  return std::acos(std::clamp(direction[a].dot(direction[b]), -1.0, 1.0));
 }
 
 long GrowthCurves::assign_vertex_ids(long n_surface) {

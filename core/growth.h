@@ -36,6 +36,7 @@ struct GrowthCurves {
   std::vector<long> first_vertex;  // id of the curve's layer-1 point, set by assign_vertex_ids
 
   int add(int base_node, const Vec3& dir, int n_points);
+  double turn(int a, int b) const;  // the angle between curves a and b, radians
   int size() const { return static_cast<int>(base.size()); }
   // Curve j's first vertex = n_surface + sum of points of curves < j. Returns the vertex count.
   long assign_vertex_ids(long n_surface);

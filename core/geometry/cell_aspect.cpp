@@ -66,4 +66,14 @@ double least_segment_angle(double length_over_h, double turn, double bound) {
   return hi;
 }
 
+int ridge_segments_within(double length_over_h, double turn, double bound) {
+  const double phi = least_segment_angle(length_over_h, turn, bound);
+  return static_cast<int>(
+      std::max({std::floor(turn / phi + 1e-9), std::round(turn / kBestRidgeSegment), 1.0}));
+}
+
+double ridge_least_height(double length, double turn, double bound) {
+  return length * ridge_cell_aspect(1, std::min(turn, kBestRidgeSegment)) / bound;
+}
+
 }  // namespace prismesh

@@ -24,4 +24,12 @@ constexpr double kBestRidgeSegment = 1.35;  // radians
 // ratio within `bound`; that largest angle where none does.
 double least_segment_angle(double length_over_h, double turn, double bound);
 
+// The most segments a fan across `turn` may have so its first-layer cells keep `bound`; where
+// no count does, the one nearest the best angle (at least 1).
+int ridge_segments_within(double length_over_h, double turn, double bound);
+
+// The least h at which a ridge edge `length` long turning by `turn` has a fan (one at the best
+// segment angle) whose first-layer cells keep `bound`.
+double ridge_least_height(double length, double turn, double bound);
+
 }  // namespace prismesh

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "core/errors.h"
@@ -10,7 +11,11 @@
 #include "core/union_find.h"
 
 namespace prismesh {
-namespace {}  // namespace
+EndCurves end_curves(const SurfaceMesh& m, CornerCurves& corner, OpenMesh::EdgeHandle e) {
+  auto h0 = m.halfedge_handle(e, 0), h1 = m.halfedge_handle(e, 1);
+  return {{{corner[m.prev_halfedge_handle(h0)], corner[h1]},
+           {corner[h0], corner[m.prev_halfedge_handle(h1)]}}};
+}
 
 FanSummary build_fans(Context& ctx, const BlendTemplate& ridge, double H, double h1,
                       double max_aspect) {
@@ -21,14 +26,11 @@ FanSummary build_fans(Context& ctx, const BlendTemplate& ridge, double H, double
   GrowthCurves& C = ctx.curves;
   const int ne = static_cast<int>(m.n_edges());
   // End curves of each edge: at end k, the curve of face(h0) and of face(h1).
-  std::vector<std::array<std::array<int, 2>, 2>> ends(ne);
+  std::vector<EndCurves> ends(ne);
   std::vector<bool> blended(ne);
   FanSummary s;
   for (auto e : m.edges()) {
-    auto h0 = m.halfedge_handle(e, 0), h1 = m.halfedge_handle(e, 1);
-    auto& x = ends[e.idx()];
-    x[0] = {corner[m.prev_halfedge_handle(h0)], corner[h1]};  // at from(h0)
-    x[1] = {corner[h0], corner[m.prev_halfedge_handle(h1)]};  // at to(h0)
+    const EndCurves& x = ends[e.idx()] = end_curves(m, corner, e);
     blended[e.idx()] = x[0][0] != x[0][1] || x[1][0] != x[1][1];
     s.blended_edges += blended[e.idx()];
     fan[e] = EdgeFan{};
@@ -54,13 +56,13 @@ FanSummary build_fans(Context& ctx, const BlendTemplate& ridge, double H, double
   // the fewest whose first-layer cells keep OpenFOAM's aspect ratio within max_aspect at any
   // of the chain's dividing ends (cell_aspect.h).
   std::map<int, int> segments;
-  std::map<int, double> most;
+  std::map<int, int> most;
   for (auto e : m.edges()) {
     if (!blended[e.idx()]) continue;
     const int root = uf.find(e.idx());
     int& seg = segments[root];
     seg = std::max(seg, 1);
-    double& limit = most.try_emplace(root, 1e6).first->second;
+    int& limit = most.try_emplace(root, std::numeric_limits<int>::max()).first->second;
     const double edge_length = m.calc_edge_length(e);
     for (int end = 0; end < 2; ++end) {
       const auto& x = ends[e.idx()][end];
@@ -70,19 +72,13 @@ FanSummary build_fans(Context& ctx, const BlendTemplate& ridge, double H, double
       double len = 0;
       int n = 0;
       for (auto u : m.vv_range(v)) len += (point(m, u) - point(m, v)).norm(), ++n;
-      const double turn =
-          std::acos(std::clamp(C.direction[x[0]].dot(C.direction[x[1]]), -1.0, 1.0));
+      const double turn = C.turn(x[0], x[1]);
       seg = std::max(seg, ridge.fan_segments(turn, H, len / n));
-      // The most segments whose first-layer cells keep the bound (their angle at least phi),
-      // or where none does, the count nearest the best angle.
-      const double phi = least_segment_angle(edge_length / h1, turn, max_aspect);
-      const double most_here =
-          std::max({std::floor(turn / phi + 1e-9), std::round(turn / kBestRidgeSegment), 1.0});
-      limit = std::min(limit, most_here);
+      limit = std::min(limit, ridge_segments_within(edge_length / h1, turn, max_aspect));
     }
   }
   for (auto& [root, seg] : segments) {
-    const int cap = std::max(1, static_cast<int>(std::floor(most[root])));
+    const int cap = most[root];
     if (seg > cap) seg = cap, ++s.capped_chains;
   }
   s.chains = static_cast<int>(segments.size());

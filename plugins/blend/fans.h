@@ -3,6 +3,7 @@
 // interpolation. Edges dividing at a two-group node share that node's fan, so they form chains
 // with one fan size each (blend hexes conform along a ridge); the ridge template decides it.
 #pragma once
+#include <array>
 #include <map>
 
 #include "core/context.h"
@@ -16,6 +17,12 @@ struct FanSummary {
   std::map<int, int> chains_by_segments;  // segments -> number of chains
   int capped_chains = 0;                  // chains given fewer segments than asked, for aspect
 };
+
+// The curves at each end of edge e, [end][side]: end 0 at from(halfedge 0), side 0 the face of
+// halfedge 0. An end whose two curves differ divides there, and the edge is blended.
+using CornerCurves = OpenMesh::PropertyManager<OpenMesh::HPropHandleT<int>>;
+using EndCurves = std::array<std::array<int, 2>, 2>;
+EndCurves end_curves(const SurfaceMesh& m, CornerCurves& corner, OpenMesh::EdgeHandle e);
 
 // Fills prop::edge_fan for every edge and adds the fan curves to ctx.curves. A chain's fan
 // size is the largest its ridge template asks for, capped so the first-layer blend cells (edge

@@ -45,4 +45,17 @@ TEST(CellAspect, RidgeSegmentAngleForABound) {
   EXPECT_DOUBLE_EQ(least_segment_angle(1000, 0.5, 800), 0.5);
 }
 
+// The fan count and the least height follow from the segment angle: a count within the bound
+// has cells within it, one more does not; at the least height the best angle meets the bound.
+TEST(CellAspect, RidgeFanCountAndLeastHeight) {
+  const int n = ridge_segments_within(100, M_PI, 800);
+  EXPECT_GE(n, 2);
+  EXPECT_LE(ridge_cell_aspect(100, M_PI / n), 800 + 1e-6);
+  EXPECT_GT(ridge_cell_aspect(100, M_PI / (n + 1)), 800);
+  EXPECT_EQ(ridge_segments_within(1000, M_PI, 800), 2);  // none keeps it: nearest 1.35 rad
+  EXPECT_EQ(ridge_segments_within(1000, 0.5, 800), 1);
+  const double h = ridge_least_height(2.0, M_PI / 2, 800);
+  EXPECT_NEAR(ridge_cell_aspect(2.0 / h, kBestRidgeSegment), 800, 1e-6);
+}
+
 }  // namespace prismesh
