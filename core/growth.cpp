@@ -42,6 +42,7 @@ int GrowthCurves::add(int base_node, const Vec3& dir, int n_points) {
   scale.push_back(1.0);
   points.push_back(n_points);
   limit.push_back(std::numeric_limits<int>::max());
+  unstretched.push_back(0);
   return size() - 1;
 }
 

@@ -1,5 +1,6 @@
 // prismesh — growth law and growth curves (ALGORITHM.md Sec. 0 and 3, paper Sec. IV).
 #pragma once
+#include <algorithm>
 #include <vector>
 
 #include "core/vec.h"
@@ -34,12 +35,24 @@ struct GrowthCurves {
   // Sec. 9: a region that no height reduction makes valid keeps fewer layers).
   std::vector<int> limit;
   std::vector<long> first_vertex;  // id of the curve's layer-1 point, set by assign_vertex_ids
+  // Where the wall closes round a node's only curve, the curve is lengthened so its layers keep
+  // their heights from the wall (core/geometry/wall_distance.h): by `stretch` (at most
+  // max_stretch; 1 = the paper's arc-length heights) up to the height `stretch_depth`, the reach
+  // of the node's own triangles, above which the wall beyond them decides. Set with the points,
+  // but not on curves `unstretched` (collision mending takes the stretch first, Sec. II-E).
+  std::vector<double> stretch, stretch_depth;
+  std::vector<char> unstretched;
+  double max_stretch = 1;
 
   int add(int base_node, const Vec3& dir, int n_points);
   double turn(int a, int b) const;  // the angle between curves a and b, radians
   int size() const { return static_cast<int>(base.size()); }
   // Curve j's first vertex = n_surface + sum of points of curves < j. Returns the vertex count.
   long assign_vertex_ids(long n_surface);
+  // Distance along curve j of its point at height t from the wall.
+  double arc(int j, double t) const {
+    return t + (stretch[j] - 1) * std::min(t, stretch_depth[j]);
+  }
   // Vertex id of point i (0 = the base node) of curve j.
   long vertex(int j, int i) const { return i == 0 ? base[j] : first_vertex[j] + i - 1; }
 };

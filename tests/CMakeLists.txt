@@ -7,7 +7,7 @@ target_link_libraries(prismesh_fixtures PUBLIC prismesh_core GTest::gtest)
 
 add_executable(unit_tests
   core/node_class_test.cpp core/growth_test.cpp core/cell_aspect_test.cpp core/pipeline_test.cpp
-  core/mesh_check_test.cpp
+  core/mesh_check_test.cpp core/wall_distance_test.cpp
   core/mesh_file_test.cpp core/intersect_test.cpp core/shapes_test.cpp core/surface_file_test.cpp
   core/parallel_test.cpp core/face_index_test.cpp core/readers_fuzz_test.cpp
   core/input_file_test.cpp core/polygon_test.cpp core/atomic_file_test.cpp core/destinations_test.cpp
@@ -15,7 +15,8 @@ add_executable(unit_tests
   plugins/surface_checks_test.cpp plugins/tetgen_call_test.cpp plugins/tetgen_fill_test.cpp
   plugins/sizing_shells_test.cpp plugins/split_fill_test.cpp
   plugins/tetgen_job_test.cpp
-  plugins/blend_templates_test.cpp plugins/collisions_fold_test.cpp)
+  plugins/blend_templates_test.cpp plugins/collisions_fold_test.cpp
+  plugins/layer_offset_test.cpp)
 target_link_libraries(unit_tests PRIVATE prismesh_plugins prismesh_fixtures GTest::gtest_main)
 add_dependencies(unit_tests prismesh-tetgen)  # the fill runs TetGen in it
 if(PRISMESH_SANITIZE)
@@ -76,7 +77,9 @@ if(EXISTS "${PRISMESH_SHARED_DIR}/tools/openfoam/env.sh" AND NOT PRISMESH_SANITI
     list(APPEND bodies "${name}|${catalog}/${name}.stl")
   endforeach()
   # Real CAD whose meshes checkMesh passes (bench/realcad.sh has the rest and why they do not).
-  foreach(name 06_screw 08_flange_io1 09_wrench)
+  # (mambo: prisms on both sides of a 70 degree concave crease pass skewness only with the crease
+  # curves stretched to the offset surface, layers.stretch.)
+  foreach(name 04_mambo_s34 06_screw 08_flange_io1 09_wrench)
     list(APPEND bodies "${name}|${PRISMESH_SHARED_DIR}/geometry/realcad/${name}.stl")
   endforeach()
   # Debian's openfoam-examples surfaces whose long triangles and ridge edges need the raised

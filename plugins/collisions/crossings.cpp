@@ -158,7 +158,7 @@ void find_crossings(const Context& ctx, const std::vector<int>& base, double gap
       const GrowthLaw g = law.reduced(C.scale[j]);
       const double outer = g.height(top) - g.height(top - 1);
       const Vec3 p0 = M.points[C.base[j]];
-      const Vec3 p1 = p0 + C.direction[j] * (g.height(top) + gap * outer);
+      const Vec3 p1 = p0 + C.direction[j] * C.arc(j, g.height(top) + gap * outer);
       // The node's own two rings touch its curve by construction.
       ring = {C.base[j]};
       near[C.base[j]] = 1;

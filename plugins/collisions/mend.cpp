@@ -59,6 +59,17 @@ int layer_of(const VolumeMesh& M, long cell) {
   return M.info[static_cast<int>(t)][c].layer;
 }
 
+// Takes the stretch off the curves of the nodes to reduce that have one, and drops those nodes
+// from this round's reduction.
+void unstretch(GrowthCurves& C, std::vector<char>& reduce) {
+  std::vector<char> taken(reduce.size(), 0);
+  for (int j = 0; j < C.size(); ++j)
+    if (reduce[C.base[j]] && !C.unstretched[j] && C.stretch[j] > 1)
+      C.unstretched[j] = 1, taken[C.base[j]] = 1;
+  for (size_t v = 0; v < reduce.size(); ++v)
+    if (taken[v]) reduce[v] = 0;
+}
+
 }  // namespace
 
 MendResult mend_layers(Context& ctx, const MendOptions& o, const std::function<Faults()>& find) {
@@ -119,6 +130,8 @@ MendResult mend_layers(Context& ctx, const MendOptions& o, const std::function<F
           }
         }
       }
+    // A stretched curve at fault loses its stretch before any height (least damage).
+    unstretch(ctx.curves, reduce);
     std::vector<VH> seeds;
     bool reduced = false, stopped = false;
     for (int v = 0; v < nodes; ++v) {

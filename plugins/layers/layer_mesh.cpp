@@ -3,15 +3,45 @@
 
 #include <algorithm>
 
+#include "core/geometry/wall_distance.h"
 #include "core/parallel.h"
 
 namespace prismesh {
+namespace {
+
+// The stretch of every curve: 1, but for a node's only curve where the wall closes round it.
+void set_stretch(const SurfaceMesh& m, GrowthCurves& C) {
+  C.stretch.assign(C.size(), 1.0);
+  C.stretch_depth.assign(C.size(), 0.0);
+  if (C.max_stretch <= 1) return;
+  std::vector<int> curves(m.n_vertices(), 0);
+  for (int b : C.base) ++curves[b];
+  parallel_ranges(C.size(), 4096, [&](size_t, size_t begin, size_t end) {
+    std::vector<Triangle> star;
+    for (int j = static_cast<int>(begin); j < static_cast<int>(end); ++j) {
+      if (curves[C.base[j]] != 1 || C.unstretched[j]) continue;
+      const auto v = m.vertex_handle(C.base[j]);
+      star.clear();
+      for (auto h : m.voh_range(v)) {
+        if (m.is_boundary(h)) continue;
+        const auto a = m.to_vertex_handle(h);
+        const auto b = m.to_vertex_handle(m.next_halfedge_handle(h));
+        star.push_back({point(m, a), point(m, b), face_normal(m, m.face_handle(h)).normalized()});
+      }
+      C.stretch[j] = offset_stretch(point(m, v), star, C.direction[j], C.max_stretch);
+      C.stretch_depth[j] = star_reach(point(m, v), star);
+    }
+  });
+}
+
+}  // namespace
 
 void place_points(Context& ctx) {
   SurfaceMesh& m = ctx.surface;
   GrowthCurves& C = ctx.curves;
   const GrowthLaw& law = ctx.law;
   for (int j = 0; j < C.size(); ++j) C.points[j] = std::min(law.n, C.limit[j]);
+  set_stretch(m, C);
   const long nv = C.assign_vertex_ids(static_cast<long>(m.n_vertices()));
   VolumeMesh& M = ctx.mesh;
   M.clear();
@@ -27,14 +57,14 @@ void place_points(Context& ctx) {
   parallel_ranges(C.size(), 4096, [&](size_t, size_t begin, size_t end) {
     for (int j = static_cast<int>(begin); j < static_cast<int>(end); ++j) {
       const Vec3 base = M.points[C.base[j]];
+      const Vec3 d = C.direction[j];
       if (C.scale[j] >= 1) {
-        for (int i = 1; i <= C.points[j]; ++i)
-          M.points[C.vertex(j, i)] = base + C.direction[j] * h[i];
+        for (int i = 1; i <= C.points[j]; ++i) M.points[C.vertex(j, i)] = base + d * C.arc(j, h[i]);
         continue;
       }
       const GrowthLaw g = law.reduced(C.scale[j]);
       for (int i = 1; i <= C.points[j]; ++i)
-        M.points[C.vertex(j, i)] = base + C.direction[j] * g.height(i);
+        M.points[C.vertex(j, i)] = base + d * C.arc(j, g.height(i));
     }
   });
 }

@@ -35,6 +35,10 @@ class Layers : public Stage {
                            "OpenFOAM's aspect ratio a first-layer cell may reach: caps fan "
                            "sizes, and raises an auto h1 on long wall edges (checkMesh: 1000)",
                            Range{1, 1e9});
+    stretch_ = p.number("stretch", 2,
+                        "most a concave node's curve is lengthened so its layers keep their "
+                        "heights from the wall (1: heights along the curve, the paper)",
+                        Range::between(1, 10));
   }
   std::vector<std::string> needs() const override { return {"normals"}; }
   std::vector<std::string> provides() const override { return {"layers"}; }
@@ -64,6 +68,7 @@ class Layers : public Stage {
     for (auto v : m.vertices())
       if (set[v].curves.size() >= 3) ctx.templates.of(cls[v])->cavity_curves(ctx, v);
     refuse_oversize(m, C, law);
+    C.max_stretch = stretch_;
     place_points(ctx);
     face_prisms(ctx);
     Json& r = ctx.report["layers"];
@@ -135,6 +140,7 @@ class Layers : public Stage {
 
   GrowthRequest q_;
   double fan_aspect_;
+  double stretch_;
   bool keep_h1_;
 };
 
