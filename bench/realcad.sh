@@ -3,8 +3,9 @@
 # (../shared/geometry/realcad, Debian's openfoam-examples surfaces), one row each: triangles,
 # valid (prismesh check and meshcheck --surface), OpenFOAM checkMesh's verdict (and what failed),
 # seconds, the layers' coverage by area, the mean and least height ratio, the area whose layers
-# stop short of N, the nodes stopped short, the nodes whose template fell back to one normal,
-# and the error of a run that wrote no mesh.
+# stop short of N, the area in true gaps (the wall facing itself within two fronts, which no
+# layers fill: plugins/report/true_gaps.h), the nodes stopped short, the nodes whose template
+# fell back to one normal, and the error of a run that wrote no mesh.
 # usage: bench/realcad.sh [NAME_FILTER] [TIMEOUT_S=300]
 set -uo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -27,8 +28,8 @@ surfaces=("$shared"/geometry/realcad/*.stl
   "$foam/heatTransfer/buoyantSimpleFoam/simpleCarSolarPanel/constant/triSurface/simpleCar.stl.gz"
   "$foam/compressible/rhoSimpleFoam/aerofoilNACA0012/constant/geometry/NACA0012.obj.gz")
 
-printf '%-28s %8s %6s %-12s %7s %7s %7s %7s %7s %6s %6s  %s\n' surface tris valid checkMesh \
-  seconds area mean min stopped nodes fallbk error
+printf '%-28s %8s %6s %-12s %7s %7s %7s %7s %7s %7s %6s %6s  %s\n' surface tris valid checkMesh \
+  seconds area mean min stopped gap nodes fallbk error
 for src in "${surfaces[@]}"; do
   name=$(basename "$src"); name=${name%.gz}
   [[ -n $filter && $name != *$filter* ]] && continue
@@ -44,8 +45,8 @@ for src in "${surfaces[@]}"; do
   if [ $rc -ne 0 ]; then
     why=$(grep -v '^[[:space:]]*$' "$d/run.log" | tail -1 | cut -c1-110)
     [ $rc -eq 124 ] && why="no mesh within ${limit} s"
-    printf '%-28s %8s %6s %-12s %7.1f %7s %7s %7s %7s %6s %6s  %s\n' "$name" - no - "$seconds" - - - - \
-      - - "$why"
+    printf '%-28s %8s %6s %-12s %7.1f %7s %7s %7s %7s %7s %6s %6s  %s\n' "$name" - no - \
+      "$seconds" - - - - - - - "$why"
     rm -rf "$d"
     continue
   fi
@@ -77,7 +78,8 @@ stopped = r.get("collisions", {}).get("nodes_stopped", 0) + r.get("heights", {})
 fallbacks = sum(n for c in r["normals"]["fallbacks"].values() for n in c.values())
 print(f"{sys.argv[2]:<28} {r['counts']['wall_triangles']:8d} {sys.argv[3]:>6} {sys.argv[4]:<12} "
       f"{float(sys.argv[5]):7.1f} {L['area_coverage']:7.4f} {L['mean_height_ratio']:7.4f} "
-      f"{L['min_height_ratio']:7.4f} {L['area_stopped']:7.4f} {stopped:6d} {fallbacks:6d}")
+      f"{L['min_height_ratio']:7.4f} {L['area_stopped']:7.4f} {L['area_true_gap']:7.4f} "
+      f"{stopped:6d} {fallbacks:6d}")
 PY
   rm -rf "$d"
 done

@@ -21,6 +21,6 @@ add_library(prismesh_plugins OBJECT
   tetgen_fill/tetgen_fill.cpp tetgen_fill/tetgen_call.cpp tetgen_fill/tetgen_terminate.cpp
   tetgen_fill/tetgen_job.cpp tetgen_fill/sizing_shells.cpp tetgen_fill/fill_estimate.cpp tetgen_fill/split_fill.cpp
   write/write.cpp
-  report/report.cpp report/coverage.cpp)
+  report/report.cpp report/coverage.cpp report/true_gaps.cpp)
 target_link_libraries(prismesh_plugins PUBLIC prismesh_core tetgen::tetgen)
 target_compile_definitions(prismesh_plugins PUBLIC PRISMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

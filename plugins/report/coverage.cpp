@@ -3,6 +3,8 @@
 
 #include <algorithm>
 
+#include "plugins/report/true_gaps.h"
+
 namespace prismesh {
 
 std::vector<Coverage> layer_coverage(Context& ctx) {
@@ -15,6 +17,8 @@ std::vector<Coverage> layer_coverage(Context& ctx) {
   for (size_t p = 0; p < ctx.patch_names.size(); ++p) out[1 + p].patch = ctx.patch_names[p];
   std::vector<long> faces(out.size(), 0), full(out.size(), 0);
   const double total = law.total();
+  const std::vector<char> gap =
+      faces_in_true_gaps(m, 2 * total + (law.n > 0 ? total - law.height(law.n - 1) : 0));
   for (auto f : m.faces()) {
     bool at_full = true, stopped = false;
     double ratio = 0, least = 1;
@@ -33,6 +37,7 @@ std::vector<Coverage> layer_coverage(Context& ctx) {
       s.area += area;
       s.area_full += at_full ? area : 0;
       s.area_stopped += stopped ? area : 0;
+      s.area_gap += gap[f.idx()] ? area : 0;
       s.mean_ratio += ratio * area;
       s.min_ratio = std::min(s.min_ratio, least);
       ++faces[k];
@@ -41,7 +46,9 @@ std::vector<Coverage> layer_coverage(Context& ctx) {
   }
   for (size_t k = 0; k < out.size(); ++k) {
     Coverage& s = out[k];
-    if (s.area > 0) s.area_full /= s.area, s.area_stopped /= s.area, s.mean_ratio /= s.area;
+    if (s.area > 0)
+      s.area_full /= s.area, s.area_stopped /= s.area, s.mean_ratio /= s.area,
+          s.area_gap /= s.area;
     s.faces_full = faces[k] ? static_cast<double>(full[k]) / faces[k] : 0;
   }
   return out;

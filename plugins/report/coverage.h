@@ -18,6 +18,7 @@ struct Coverage {
   double mean_ratio = 0;    // area-weighted mean of the faces' height / the full height
   double min_ratio = 1;     // the least height / full height of any curve
   double area_stopped = 0;  // fraction of area whose layers stop short of N (a corner has fewer)
+  double area_gap = 0;      // fraction of area in true gaps (plugins/report/true_gaps.h)
 };
 
 // The whole wall first, then each patch in patch order.

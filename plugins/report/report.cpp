@@ -19,6 +19,7 @@ Json coverage_json(const Coverage& c) {
   j["mean_height_ratio"] = Json(c.mean_ratio);
   j["min_height_ratio"] = Json(c.min_ratio);
   j["area_stopped"] = Json(c.area_stopped);
+  j["area_true_gap"] = Json(c.area_gap);
   return j;
 }
 
@@ -80,6 +81,7 @@ class Report : public Stage {
     layers["mean_height_ratio"] = Json(wall.mean_ratio);
     layers["min_height_ratio"] = Json(wall.min_ratio);
     layers["area_stopped"] = Json(wall.area_stopped);
+    layers["area_true_gap"] = Json(wall.area_gap);
     Json& patches = layers["patches"];
     patches = Json::object();
     for (size_t k = 1; k < covered.size(); ++k)
@@ -100,9 +102,10 @@ class Report : public Stage {
       o << buf;
       std::snprintf(buf, sizeof buf,
                     "  layers: N = %d, h1 = %.6g, r = %.6g, H = %.6g, coverage %.4f (area %.4f, "
-                    "mean height %.4f, min %.4f, stopped %.4f)\n",
+                    "mean height %.4f, min %.4f, stopped %.4f; true gaps %.4f)\n",
                     ctx.law.n, ctx.law.h1, ctx.law.r, ctx.law.total(), wall.faces_full,
-                    wall.area_full, wall.mean_ratio, wall.min_ratio, wall.area_stopped);
+                    wall.area_full, wall.mean_ratio, wall.min_ratio, wall.area_stopped,
+                    wall.area_gap);
       o << buf;
       if (const Json* t = ctx.report.find("timings_s")) {
         o << "  seconds:";

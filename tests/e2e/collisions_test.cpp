@@ -98,12 +98,18 @@ TEST_P(TwoSpheres, FrontsKeepAGap) {
   const int N = rep["layers"]["N"].as<int>();
   const double outer = h1 * std::pow(r, N - 1) * rep["collisions"]["min_height_ratio"].as<double>();
   EXPECT_GE(front_distance(m, outer), 0.5 * outer);
+  // The true gap is the wall facing the other sphere within two fronts and their clearance:
+  // none when the spheres stand further apart, else some, all of it among the reduced area.
+  const double true_gap = rep["layers"]["area_true_gap"].as<double>();
   if (gap > 2 * rep["layers"]["H"].as<double>() + outer) {
     EXPECT_EQ(rep["collisions"]["nodes_reduced"].as<long>(), 0);
     EXPECT_EQ(rep["layers"]["coverage"].as<double>(), 1.0);
+    EXPECT_EQ(true_gap, 0.0);
   } else {
     EXPECT_GT(rep["collisions"]["nodes_reduced"].as<long>(), 0);
     EXPECT_LT(rep["layers"]["coverage"].as<double>(), 1.0);
+    EXPECT_GT(true_gap, 0.0);
+    EXPECT_LE(true_gap, 1 - rep["layers"]["area_coverage"].as<double>());
   }
   // By area: the reduced faces are the small ones near the gap, so the area at full height is
   // at least the fraction of faces; the mean height lies between the least and the full height,
