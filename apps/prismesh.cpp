@@ -30,7 +30,7 @@ const char* kUsage =
     "  prismesh check MESH [--surface SURFACE]\n"
     "      validate MESH (.ugrid, .lb8.ugrid, .b8.ugrid, .msh); exit 0 iff valid\n"
     "  prismesh list\n"
-    "      the registered stages and blend templates with their descriptions\n"
+    "      the registered stages (with their parameters) and blend templates\n"
     "  prismesh slice MESH --plane x|y|z=VALUE [--window U0,U1,V0,V1] --output CUT.svg\n"
     "      picture of the cells cut by a plane (layers and blends), coloured by cell type\n"
     "  prismesh shape NAME [key=value ...] --output SURFACE.stl\n"
@@ -109,11 +109,28 @@ int cmd_check(int argc, char** argv) {
   return r.ok ? 0 : 1;
 }
 
+// A stage's parameters as its constructor declares them, read from an empty block (so every
+// key at its default): the list can never drift from the code.
+void print_parameters(const StageRegistry::Entry& e) {
+  Params p(YAML::Node(), e.name, "prismesh list");
+  try {
+    e.make(p);
+  } catch (const Error&) {  // a stage that needs a key given: what it declared so far
+  }
+  for (const ParamDoc& d : p.docs()) {
+    std::printf("      %s = %s: %s", d.key.c_str(), d.default_value.c_str(), d.doc.c_str());
+    if (!d.allowed.empty()) std::printf("; %s", d.allowed.c_str());
+    std::printf("\n");
+  }
+}
+
 int cmd_list() {
-  std::printf("stages:\n");
-  for (const auto* e : stage_registry().sorted())
+  std::printf("stages (parameters as key = default: meaning):\n");
+  for (const auto* e : stage_registry().sorted()) {
     std::printf("  %-14s %s  [%s:%d]\n", e->name.c_str(), e->description.c_str(), e->file.c_str(),
                 e->line);
+    print_parameters(*e);
+  }
   std::printf("blend templates (node class/name, * = default; choose with normals.templates):\n");
   for (const auto* e : template_registry().sorted())
     std::printf("  %-36s %s %s  [%s:%d]\n", e->name.c_str(), e->make.is_default ? "*" : " ",

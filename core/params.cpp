@@ -51,8 +51,9 @@ void Params::fail(const std::string& key, const std::string& what) const {
   throw InputError(where(key), stage_ + "." + key + " " + what);
 }
 
-YAML::Node Params::value(const std::string& key, const std::string& doc, const std::string& def) {
-  docs_.push_back({key, doc, def});
+YAML::Node Params::value(const std::string& key, const std::string& doc, const std::string& def,
+                         const std::string& allowed) {
+  docs_.push_back({key, doc, def, allowed});
   if (!node_ || !node_.IsMap()) return YAML::Node();
   YAML::Node v = node_[key];
   if (v && !v.IsNull() && !v.IsScalar() && !v.IsSequence())
@@ -72,7 +73,7 @@ static double to_number(const Params& p, const std::string& key, const YAML::Nod
 double Params::number(const std::string& key, double def, const std::string& doc, Range r) {
   std::ostringstream d;
   d << def;
-  YAML::Node v = value(key, doc, d.str());
+  YAML::Node v = value(key, doc, d.str(), r.bounded() ? r.describe() : "");
   if (!v || v.IsNull()) return def;
   double x = to_number(*this, key, v);
   if (!r.contains(x)) fail(key, r.describe() + ", got " + v.Scalar());
@@ -81,7 +82,7 @@ double Params::number(const std::string& key, double def, const std::string& doc
 
 std::optional<double> Params::number_or_auto(const std::string& key, const std::string& doc,
                                              Range r) {
-  YAML::Node v = value(key, doc, "auto");
+  YAML::Node v = value(key, doc, "auto", r.bounded() ? r.describe() + " or auto" : "");
   if (!v || v.IsNull() || (v.IsScalar() && v.Scalar() == "auto")) return std::nullopt;
   double x = to_number(*this, key, v);
   if (!r.contains(x)) fail(key, r.describe() + ", got " + v.Scalar());
@@ -96,14 +97,17 @@ static int to_integer(const Params& p, const std::string& key, const YAML::Node&
 }
 
 int Params::integer(const std::string& key, int def, const std::string& doc, Range r) {
-  YAML::Node v = value(key, doc, std::to_string(def));
+  YAML::Node v = value(key, doc, std::to_string(def),
+                       "must be an integer" + (r.bounded() ? ", " + r.describe().substr(8) : ""));
   if (!v || v.IsNull()) return def;
   return to_integer(*this, key, v, r);
 }
 
 std::optional<int> Params::integer_or_auto(const std::string& key, const std::string& doc,
                                            Range r) {
-  YAML::Node v = value(key, doc, "auto");
+  YAML::Node v =
+      value(key, doc, "auto",
+            "must be an integer" + (r.bounded() ? ", " + r.describe().substr(8) : "") + " or auto");
   if (!v || v.IsNull() || (v.IsScalar() && v.Scalar() == "auto")) return std::nullopt;
   return to_integer(*this, key, v, r);
 }
@@ -132,7 +136,7 @@ std::vector<std::string> Params::texts(const std::string& key, const std::vector
 }
 
 bool Params::flag(const std::string& key, bool def, const std::string& doc) {
-  YAML::Node v = value(key, doc, def ? "true" : "false");
+  YAML::Node v = value(key, doc, def ? "true" : "false", "true or false");
   if (!v || v.IsNull()) return def;
   const std::string s = v.IsScalar() ? v.Scalar() : "";
   if (s == "true" || s == "yes" || s == "on") return true;
@@ -142,11 +146,12 @@ bool Params::flag(const std::string& key, bool def, const std::string& doc) {
 
 std::string Params::choice(const std::string& key, const std::string& def,
                            const std::vector<std::string>& allowed, const std::string& doc) {
-  std::string s = text(key, def, doc);
-  for (const auto& a : allowed)
-    if (a == s) return s;
   std::string list;
   for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+  std::string s = text(key, def, doc);
+  docs_.back().allowed = "one of " + list;
+  for (const auto& a : allowed)
+    if (a == s) return s;
   fail(key, "must be one of " + list + ", got '" + s + "'");
 }
 

@@ -13,6 +13,7 @@ namespace prismesh {
 
 struct ParamDoc {
   std::string key, doc, default_value;
+  std::string allowed;  // what values the key takes ("must be positive"), or "" for any
 };
 
 // A numeric range check: lo/hi bounds, open or closed.
@@ -26,6 +27,7 @@ struct Range {
   static Range above(double x) { return {x, 1e308, true, false}; }
   bool contains(double v) const;
   std::string describe() const;
+  bool bounded() const { return lo > -1e307 || hi < 1e307; }
 };
 
 class Params {
@@ -63,7 +65,8 @@ class Params {
   [[noreturn]] void fail(const std::string& key, const std::string& what) const;
 
  private:
-  YAML::Node value(const std::string& key, const std::string& doc, const std::string& def);
+  YAML::Node value(const std::string& key, const std::string& doc, const std::string& def,
+                   const std::string& allowed = "");
   YAML::Node node_;
   std::string stage_, file_;
   std::map<std::string, std::string> from_cli_;

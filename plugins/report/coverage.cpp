@@ -47,8 +47,7 @@ std::vector<Coverage> layer_coverage(Context& ctx) {
   for (size_t k = 0; k < out.size(); ++k) {
     Coverage& s = out[k];
     if (s.area > 0)
-      s.area_full /= s.area, s.area_stopped /= s.area, s.mean_ratio /= s.area,
-          s.area_gap /= s.area;
+      s.area_full /= s.area, s.area_stopped /= s.area, s.mean_ratio /= s.area, s.area_gap /= s.area;
     s.faces_full = faces[k] ? static_cast<double>(full[k]) / faces[k] : 0;
   }
   return out;

@@ -323,6 +323,47 @@ TEST(Cli, ListHelpVersionAndUnknownCommand) {
   EXPECT_NE(c.err.find("cannot open mesh file"), std::string::npos);
 }
 
+// `prismesh list` gives each stage's parameters as its code declares them: every key of the
+// default pipeline is listed under its stage, with its default and the values it takes.
+TEST(Cli, ListGivesEveryStageParameter) {
+  const std::string out = run_command(testing::prismesh_bin() + " list").out;
+  auto block = [&](const std::string& stage) {  // the stage's line and its parameter lines
+    const size_t at = out.find("\n  " + stage + " ");
+    if (at == std::string::npos) return std::string();
+    size_t end = out.find('\n', at + 1);
+    while (end != std::string::npos && out.compare(end, 7, "\n      ") == 0)
+      end = out.find('\n', end + 1);
+    return out.substr(at, end - at);
+  };
+  const YAML::Node pipeline = YAML::LoadFile(testing::source_dir() + "/pipelines/default.yaml");
+  for (const auto& st : pipeline["stages"]) {
+    // A stage is a name or a one-entry map of its name to its keys (the keys rebound, not
+    // assigned: assigning a yaml-cpp node overwrites the node it refers to).
+    std::string stage;
+    YAML::Node keys;
+    if (st.IsMap()) {
+      const auto it = st.begin();
+      stage = it->first.as<std::string>();
+      keys.reset(it->second);
+    } else {
+      stage = st.as<std::string>();
+    }
+    const std::string b = block(stage);
+    ASSERT_FALSE(b.empty()) << stage;
+    if (!keys.IsMap()) continue;
+    for (const auto& kv : keys)
+      EXPECT_NE(b.find("\n      " + kv.first.as<std::string>() + " = "), std::string::npos)
+          << stage << "." << kv.first.as<std::string>() << " not listed in\n"
+          << b;
+  }
+  const std::string layers = block("layers");
+  EXPECT_NE(layers.find("stretch = 2: "), std::string::npos) << layers;
+  EXPECT_NE(layers.find("must be between 1 and 10"), std::string::npos) << layers;
+  EXPECT_NE(layers.find("reduce = ratio: "), std::string::npos) << layers;
+  EXPECT_NE(layers.find("one of ratio, scale"), std::string::npos) << layers;
+  EXPECT_NE(block("collisions").find("rounds = 60: "), std::string::npos);
+}
+
 TEST(Cli, CheckRejectsABrokenMesh) {
   const std::string dir = testing::temp_dir("broken_mesh");
   // One tet listed with a face missing: an open boundary.
