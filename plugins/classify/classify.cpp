@@ -8,10 +8,12 @@ namespace {
 class Classify : public Stage {
  public:
   explicit Classify(Params& p) {
-    opt_.ridge_angle_deg = p.number("ridge_angle", 30, "convex ridge above this turn (degrees)",
-                                    Range{0, 180, true, true});
-    opt_.concave_angle_deg = p.number("concave_angle", 5, "concave ridge from this turn (degrees)",
-                                      Range{0, 180, true, true});
+    opt_.ridge_angle_deg =
+        p.number("ridge_angle", opt_.ridge_angle_deg, "convex ridge above this turn (degrees)",
+                 Range{0, 180, true, true});
+    opt_.concave_angle_deg =
+        p.number("concave_angle", opt_.concave_angle_deg, "concave ridge from this turn (degrees)",
+                 Range{0, 180, true, true});
   }
   std::vector<std::string> needs() const override { return {"surface"}; }
   std::vector<std::string> provides() const override { return {"classification"}; }

@@ -17,19 +17,19 @@ class Collisions : public Stage {
   explicit Collisions(Params& p) {
     gap_ = p.number("gap", 1.0, "clearance kept beyond each curve, in outer-layer thicknesses",
                     Range::non_negative());
-    o_.reduction = Reduction::read(p, "colliding curves", 60);
+    o_.reduction = Reduction::read(p, "colliding curves");
     o_.smooth_tries = p.integer("smooth_tries", 3,
                                 "smoothing rounds a node of a folding front gets before its "
                                 "height is reduced instead (0: reduce only)",
                                 Range{0, 100});
     o_.contiguous_rings =
-        p.integer("contiguous_rings", 4,
+        p.integer("contiguous_rings", o_.contiguous_rings,
                   "a fault is contiguous if its sides are within this many rings", Range{0, 100});
-    o_.rings = p.integer("rings", 1, "neighbour rings smoothed around a fold", Range{0, 20});
-    o_.iterations =
-        p.integer("iterations", 10, "Laplacian iterations per smoothing round", Range{1, 1000});
-    o_.visibility = p.number("visibility", 0.1, "smallest dot product kept with every face",
-                             Range{0, 1, true, true});
+    o_.rings = p.integer("rings", o_.rings, "neighbour rings smoothed around a fold", Range{0, 20});
+    o_.iterations = p.integer("iterations", o_.iterations,
+                              "Laplacian iterations per smoothing round", Range{1, 1000});
+    o_.visibility = p.number("visibility", o_.visibility,
+                             "smallest dot product kept with every face", Range{0, 1, true, true});
   }
   std::vector<std::string> needs() const override { return {"envelope"}; }
   std::vector<std::string> provides() const override { return {"collisions"}; }

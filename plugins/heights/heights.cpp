@@ -14,9 +14,7 @@ namespace {
 
 class Heights : public Stage {
  public:
-  explicit Heights(Params& p) {
-    o_.reduction = Reduction::read(p, "the nodes of an invalid cell", 60);
-  }
+  explicit Heights(Params& p) { o_.reduction = Reduction::read(p, "the nodes of an invalid cell"); }
   std::vector<std::string> needs() const override { return {"envelope"}; }
   std::vector<std::string> provides() const override { return {"heights"}; }
 

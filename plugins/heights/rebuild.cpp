@@ -44,7 +44,7 @@ void apply_scales(Context& ctx, std::vector<double>& s, double grade) {
   for (int j = 0; j < C.size(); ++j) C.scale[j] = s[C.base[j]];
 }
 
-Reduction Reduction::read(Params& p, const std::string& what, int rounds) {
+Reduction Reduction::read(Params& p, const std::string& what) {
   Reduction r;
   r.factor = p.number("factor", r.factor, "height scale applied to " + what + " per round",
                       Range{0, 1, true, true});
@@ -53,7 +53,7 @@ Reduction Reduction::read(Params& p, const std::string& what, int rounds) {
   r.min_scale = p.number("min_scale", r.min_scale,
                          "smallest height scale; a node still at fault there keeps fewer layers",
                          Range{0, 1, true, true});
-  r.rounds = p.integer("rounds", rounds,
+  r.rounds = p.integer("rounds", r.rounds,
                        "rounds of mending, after which every node at fault keeps no layers",
                        Range{1, 1000});
   return r;

@@ -21,9 +21,9 @@ void apply_scales(Context& ctx, std::vector<double>& s, double grade);
 // area real CAD lost, for no better cells by checkMesh (bench/RESULTS.md, 2026-12-20).
 struct Reduction {
   double factor = 0.7, grade = 0.5, min_scale = 0.02;
-  int rounds = 40;
+  int rounds = 60;
   // Reads factor, grade, min_scale, rounds; `what` says which nodes are scaled.
-  static Reduction read(Params& p, const std::string& what, int rounds);
+  static Reduction read(Params& p, const std::string& what);
 };
 // The wall node under each layer point (-1 for Steiner points).
 std::vector<int> point_bases(const Context& ctx);

@@ -41,10 +41,10 @@ std::string reason_of(const std::string& what) { return what.substr(0, what.find
 class Normals : public Stage {
  public:
   explicit Normals(Params& p) {
-    opt_.visibility = p.number("visibility", 0.1,
+    opt_.visibility = p.number("visibility", opt_.visibility,
                                "smallest dot product of a growth direction with its faces' normals",
                                Range{0, 1, true, true});
-    opt_.improve_below = p.number("improve_below", 0.5,
+    opt_.improve_below = p.number("improve_below", opt_.improve_below,
                                   "move toward the most visible direction below this visibility",
                                   Range{0, 1, false, false});
     choice_ = choose_templates(
