@@ -16,17 +16,26 @@ bool Range::contains(double v) const {
   return true;
 }
 
-std::string Range::describe() const {
+std::string Range::values() const {
   std::ostringstream s;
-  if (lo == 0 && lo_open && hi > 1e307) return "must be positive";
-  if (lo == 0 && !lo_open && hi > 1e307) return "must not be negative";
+  if (lo == 0 && lo_open && hi > 1e307) return "positive";
+  if (lo == 0 && !lo_open && hi > 1e307) return "zero or more";
   if (hi > 1e307) {
-    s << "must be " << (lo_open ? "greater than " : "at least ") << lo;
+    s << (lo_open ? "greater than " : "at least ") << lo;
     return s.str();
   }
-  s << "must be between " << lo << " and " << hi;
+  s << "between " << lo << " and " << hi;
   return s.str();
 }
+
+namespace {
+
+// What `prismesh list` says an integer key takes.
+std::string integer_values(const Range& r) {
+  return "must be an integer" + (r.bounded() ? ", " + r.values() : std::string());
+}
+
+}  // namespace
 
 Params::Params(YAML::Node node, std::string stage, std::string file,
                std::map<std::string, std::string> from_cli)
@@ -97,17 +106,14 @@ static int to_integer(const Params& p, const std::string& key, const YAML::Node&
 }
 
 int Params::integer(const std::string& key, int def, const std::string& doc, Range r) {
-  YAML::Node v = value(key, doc, std::to_string(def),
-                       "must be an integer" + (r.bounded() ? ", " + r.describe().substr(8) : ""));
+  YAML::Node v = value(key, doc, std::to_string(def), integer_values(r));
   if (!v || v.IsNull()) return def;
   return to_integer(*this, key, v, r);
 }
 
 std::optional<int> Params::integer_or_auto(const std::string& key, const std::string& doc,
                                            Range r) {
-  YAML::Node v =
-      value(key, doc, "auto",
-            "must be an integer" + (r.bounded() ? ", " + r.describe().substr(8) : "") + " or auto");
+  YAML::Node v = value(key, doc, "auto", integer_values(r) + " or auto");
   if (!v || v.IsNull() || (v.IsScalar() && v.Scalar() == "auto")) return std::nullopt;
   return to_integer(*this, key, v, r);
 }

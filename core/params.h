@@ -26,7 +26,8 @@ struct Range {
   static Range between(double a, double b) { return {a, b, false, false}; }
   static Range above(double x) { return {x, 1e308, true, false}; }
   bool contains(double v) const;
-  std::string describe() const;
+  std::string values() const;  // "positive", "between 0 and 1", ...
+  std::string describe() const { return "must be " + values(); }
   bool bounded() const { return lo > -1e307 || hi < 1e307; }
 };
 

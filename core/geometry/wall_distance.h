@@ -17,12 +17,13 @@ namespace prismesh {
 // d points behind the triangle.
 double wedge_distance(const Vec3& x, const Vec3& a, const Vec3& b, const Vec3& n, const Vec3& d);
 
+// A triangle of a node's star: the node's two neighbours in it, counter-clockwise, and its normal.
+struct Triangle {
+  Vec3 a, b, n;
+};
 // How much longer than t a curve must be for its point to lie t from the wall: 1 over the least
 // wedge distance of the node's triangles, in [1, cap]; cap where d does not see a triangle.
 // Flat and convex walls give 1; a concave ridge of opening angle a gives 1 / sin(a / 2).
-struct Triangle {
-  Vec3 a, b, n;  // the node's two neighbours in the triangle, counter-clockwise, and its normal
-};
 double offset_stretch(const Vec3& x, const std::vector<Triangle>& star, const Vec3& d, double cap);
 // How far the node's triangles describe the wall: the least distance from x to a triangle's
 // opposite side. Above it the wall beyond the star decides (a pit smaller than the layers does

@@ -23,8 +23,8 @@ double aspect_first_height(SurfaceMesh& m, const GrowthCurves& C, double bound) 
     least = std::max(least, prism_least_height(a, b, c, bound));
   }
   // A blended edge's first-layer cells at their best angle, up to the larger turn between the
-  // two curves at an end. Blends that turn less than
-  // kLeastTurn are slivers at any height a layer can have, and do not raise it.
+  // two curves at an end. Blends that turn less than kLeastTurn are slivers at any height a
+  // layer can have, and do not raise it.
   for (auto e : m.edges()) {
     if (m.is_boundary(e)) continue;
     double turn = 0;
