@@ -1,14 +1,13 @@
-// prismesh — the executable's memory on transparent huge pages. Under this VM's hypervisor every
-// 4 KiB page fault traps, about 10 us each: a first touch costs 2.6 ms per MiB, freshly mapped
-// or reused alike, against 0.06-0.25 ms per MiB on 2 MiB pages (measured with a touch loop over
-// 256 MiB; the kernel's THP mode here is madvise). So malloc's heap and blocks go on huge pages
-// (exec_with_huge_page_malloc); on the hemisphere-cylinder's mesh 2 that took the run's faults
-// from 85k to 4k, TetGen's worker's from 63k to under 1k.
+// prismesh — the executable's memory on transparent huge pages. Under a hypervisor every 4 KiB
+// page fault may trap, so a first touch costs far more per MiB on 4 KiB pages than on 2 MiB
+// ones, freshly mapped or reused alike (bench/RESULTS.md; THP mode madvise is enough). So
+// malloc's heap and blocks go on huge pages (exec_with_huge_page_malloc): a mesh's faults fall
+// by an order of magnitude, TetGen's worker's most of all.
 // Blocks of 32 MiB and more are also faulted in at once, on the threads the parallel loops may
 // use: where the host has not backed the memory yet (a VM after a pause), a first touch of a
-// huge page costs about 1.7-2 ms per MiB on one thread and half that on two, and a vector's
-// value-initialisation would make every first touch on one thread. Memory comes from malloc and
-// goes back to free as with the default functions.
+// huge page is slow, faster on two threads than one, and a vector's value-initialisation would
+// make every first touch on one thread. Memory comes from malloc and goes back to free as with
+// the default functions.
 #include "apps/huge_pages.h"
 
 #include <sys/auxv.h>
@@ -65,8 +64,8 @@ void exec_with_huge_page_malloc(char** argv) {
   std::string set = now && *now ? std::string(now) + ":" : std::string();
   set += "glibc.malloc.hugetlb=1";
   // Blocks under 32 MiB from the heap, which grows in huge pages, not each mapped on its own
-  // (too small for a huge page: TetGen's pools of 0.8 MB blocks made 24k of its worker's 25k
-  // faults on mesh 2, 0.6-0.9k with this; TetGen alone 6.79 -> 6.57 s, medians of 4 pairs).
+  // (too small for a huge page: TetGen's pools of 0.8 MB blocks made nearly all its worker's
+  // faults).
   if (!now || !std::strstr(now, "glibc.malloc.mmap_threshold"))
     set += ":glibc.malloc.mmap_threshold=33554432";
   // The executable by its own path, not /proc/self/exe: the process keeps its name (ps, top).

@@ -29,8 +29,9 @@ const char* kUsage =
     "      run the stages of PIPELINE; exit 0 only when a valid mesh was written\n"
     "  prismesh check MESH [--surface SURFACE]\n"
     "      validate MESH (.ugrid, .lb8.ugrid, .b8.ugrid, .msh); exit 0 iff valid\n"
-    "  prismesh list\n"
-    "      the registered stages (with their parameters) and blend templates\n"
+    "  prismesh list [--params | --markdown]\n"
+    "      the registered stages and blend templates, each with its parameters (key, default,\n"
+    "      meaning, allowed values); --markdown: as README.md's reference tables\n"
     "  prismesh slice MESH --plane x|y|z=VALUE [--window U0,U1,V0,V1] --output CUT.svg\n"
     "      picture of the cells cut by a plane (layers and blends), coloured by cell type\n"
     "  prismesh shape NAME [key=value ...] --output SURFACE.stl\n"
@@ -109,37 +110,88 @@ int cmd_check(int argc, char** argv) {
   return r.ok ? 0 : 1;
 }
 
-// A stage's parameters as its constructor declares them, read from an empty block (so every
-// key at its default): the list can never drift from the code.
-void print_parameters(const StageRegistry::Entry& e) {
-  Params p(YAML::Node(), e.name, "prismesh list");
+// The keys a stage's constructor (or a template's factory) declares, read from an empty block
+// (so every key at its default): the list can never drift from the code.
+template <class Make>
+std::vector<ParamDoc> declared(const std::string& name, const Make& make) {
+  Params p(YAML::Node(), name, "prismesh list");
   try {
-    e.make(p);
-  } catch (const Error&) {  // a stage that needs a key given: what it declared so far
+    make(p);
+  } catch (const Error&) {  // one that needs a key given: what it declared so far
   }
-  for (const ParamDoc& d : p.docs()) {
-    std::printf("      %s = %s: %s", d.key.c_str(), d.default_value.c_str(), d.doc.c_str());
-    if (!d.allowed.empty()) std::printf("; %s", d.allowed.c_str());
-    std::printf("\n");
-  }
+  return p.docs();
 }
 
-int cmd_list() {
+std::string one_param(const ParamDoc& d) {
+  return d.key + " = " + d.default_value + ": " + d.doc +
+         (d.allowed.empty() ? "" : "; " + d.allowed);
+}
+
+void print_plain() {
   std::printf("stages (parameters as key = default: meaning):\n");
   for (const auto* e : stage_registry().sorted()) {
     std::printf("  %-14s %s  [%s:%d]\n", e->name.c_str(), e->description.c_str(), e->file.c_str(),
                 e->line);
-    print_parameters(*e);
+    for (const ParamDoc& d : declared(e->name, e->make))
+      std::printf("      %s\n", one_param(d).c_str());
   }
-  std::printf("blend templates (node class/name, * = default; choose with normals.templates):\n");
-  for (const auto* e : template_registry().sorted())
-    std::printf("  %-36s %s %s  [%s:%d]\n", e->name.c_str(), e->make.is_default ? "*" : " ",
+  std::printf(
+      "blend templates (node class/name, * = default; choose with normals.templates, e.g.\n"
+      "{convex_convex_ridge: single_hex} or {convex_convex_ridge: {template: fan, width: "
+      "0.5}}):\n");
+  for (const auto* e : template_registry().sorted()) {
+    const bool is_default = default_template(e->make.cls) == e->name;
+    std::printf("  %-36s %s %s  [%s:%d]\n", e->name.c_str(), is_default ? "*" : " ",
                 e->description.c_str(), e->file.c_str(), e->line);
+    for (const ParamDoc& d : declared(e->name, e->make.make))
+      std::printf("      %s\n", one_param(d).c_str());
+  }
   std::string missing;
   for (int c = 0; c < node_class_count; ++c)
     if (default_template(static_cast<NodeClass>(c)).empty())
       missing += std::string(missing.empty() ? "" : ", ") + name(static_cast<NodeClass>(c));
   if (!missing.empty()) std::printf("node classes without a template yet: %s\n", missing.c_str());
+}
+
+// The same as two Markdown tables: README.md's reference between its "parameters" markers, which
+// a test keeps equal to this output.
+std::string cell(std::string s) {
+  for (size_t i = 0; (i = s.find('|', i)) != std::string::npos; i += 2) s.replace(i, 1, "\\|");
+  return s;
+}
+void print_markdown() {
+  std::printf("| stage | what it does | keys: default, meaning |\n|---|---|---|\n");
+  for (const auto* e : stage_registry().sorted()) {
+    std::string keys;
+    for (const ParamDoc& d : declared(e->name, e->make))
+      keys +=
+          (keys.empty() ? "" : "<br>") + cell("`" + d.key + "` = " + d.default_value + ": " +
+                                              d.doc + (d.allowed.empty() ? "" : "; " + d.allowed));
+    std::printf("| `%s` | %s | %s |\n", e->name.c_str(), cell(e->description).c_str(),
+                keys.empty() ? "-" : keys.c_str());
+  }
+  std::printf("\n| node class/template | default | what it builds | keys |\n|---|---|---|---|\n");
+  for (const auto* e : template_registry().sorted()) {
+    std::string keys;
+    for (const ParamDoc& d : declared(e->name, e->make.make))
+      keys +=
+          (keys.empty() ? "" : "<br>") + cell("`" + d.key + "` = " + d.default_value + ": " +
+                                              d.doc + (d.allowed.empty() ? "" : "; " + d.allowed));
+    std::printf("| `%s` | %s | %s | %s |\n", e->name.c_str(),
+                default_template(e->make.cls) == e->name ? "yes" : "", cell(e->description).c_str(),
+                keys.empty() ? "-" : keys.c_str());
+  }
+}
+
+int cmd_list(int argc, char** argv) {
+  const std::string how = argc > 2 ? argv[2] : "";
+  if (argc > 3 || (!how.empty() && how != "--params" && how != "--markdown"))
+    throw InputError(argc > 3 ? argv[3] : argv[2],
+                     "unknown option for list (valid: --params, --markdown)");
+  if (how == "--markdown")
+    print_markdown();
+  else
+    print_plain();
   return 0;
 }
 
@@ -244,7 +296,7 @@ int main(int argc, char** argv) {
     }
     if (cmd == "run") return cmd_run(argc, argv);
     if (cmd == "check") return cmd_check(argc, argv);
-    if (cmd == "list") return cmd_list();
+    if (cmd == "list") return cmd_list(argc, argv);
     if (cmd == "shape") return cmd_shape(argc, argv);
     if (cmd == "slice") return cmd_slice(argc, argv);
     std::fprintf(stderr, "prismesh: error: unknown command '%s'\n%s", cmd.c_str(), kUsage);

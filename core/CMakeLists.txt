@@ -1,11 +1,8 @@
-add_library(prismesh_core STATIC
-  errors.h vec.h
-  node_class.cpp growth.cpp volume_mesh.cpp mesh_check.cpp json.cpp
-  params.cpp stage.cpp pipeline.cpp face_index.cpp parallel.cpp
-  io/atomic_file.cpp io/destinations.cpp io/input_file.cpp io/interrupt.cpp io/surface_file.cpp io/mesh_file.cpp io/slice_svg.cpp
-  blend_template.cpp geometry/intersect.cpp geometry/node_normal.cpp geometry/adt.cpp geometry/box_pairs.cpp
-  geometry/crossing_triangles.cpp geometry/box_lattice.cpp geometry/polygon.cpp geometry/cell_aspect.cpp geometry/wall_distance.cpp
-  shapes/revolution.cpp shapes/shapes.cpp shapes/box_hole.cpp)
+# The core library: data structures, I/O, geometry, the registries, and the layer library
+# (core/layers) the stages share. Every source under core/ is part of it, so a new file needs no
+# edit here; CONFIGURE_DEPENDS re-globs when files are added or removed.
+file(GLOB_RECURSE core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(prismesh_core STATIC ${core_sources})
 target_include_directories(prismesh_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(prismesh_core PUBLIC OpenMeshCore Eigen3::Eigen yaml-cpp Threads::Threads)
 target_compile_definitions(prismesh_core PUBLIC _USE_MATH_DEFINES

@@ -1,10 +1,14 @@
 // prismesh — blend template registry and the node-star helpers templates share.
 #include "core/blend_template.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "core/errors.h"
 #include "core/geometry/node_normal.h"
+#include "core/layers/edge_stacks.h"
 
 namespace prismesh {
 
@@ -13,49 +17,88 @@ TemplateRegistry& template_registry() {
   return r;
 }
 
-std::string default_template(NodeClass c) {
-  std::string found;
-  for (const auto* e : template_registry().sorted()) {
-    if (e->make.cls != c || !e->make.is_default) continue;
-    if (!found.empty())
-      throw Error(std::string("two default blend templates for ") + name(c) + ": " + found +
-                  " and " + e->name);
-    found = e->name;
-  }
-  return found;
+namespace {
+
+// The default template of each node class: the paper's choice (ALGORITHM.md Sec. 5). A class
+// missing here has no default; its nodes are refused unless a pipeline chooses a template.
+constexpr std::pair<NodeClass, const char*> defaults[] = {
+    {NodeClass::normal, "single_normal"},
+    {NodeClass::convex_convex_ridge, "fan"},
+    {NodeClass::convex_cusp, "wedge"},
+    {NodeClass::concave_cusp, "single_normal"},
+    {NodeClass::concave_concave_ridge, "single_normal"},
+    {NodeClass::convex_concave_ridge, "wedge"},
+    {NodeClass::pure_convex_corner, "sphere_cap"},
+    {NodeClass::pure_concave_corner, "single_normal"},
+    {NodeClass::mostly_concave_corner, "wedge"},
+    {NodeClass::dual_convex_corner, "shared_fan"},
+    {NodeClass::complex_corner, "ridge_pairs"},
+    {NodeClass::non_lipschitz, "shared_fan"},
+};
+
+std::string class_names() {
+  std::string all;
+  for (int i = 0; i < node_class_count; ++i)
+    all += (i ? ", " : "") + std::string(name(NodeClass(i)));
+  return all;
 }
 
-TemplateChoice choose_templates(const std::vector<std::pair<std::string, std::string>>& chosen,
-                                const std::string& where) {
+// The templates registered for class c, without the class prefix.
+std::string templates_of(NodeClass c) {
+  std::string list;
+  const std::string prefix = std::string(name(c)) + "/";
+  for (const auto* e : template_registry().sorted())
+    if (e->make.cls == c) list += (list.empty() ? "" : ", ") + e->name.substr(prefix.size());
+  return list;
+}
+
+}  // namespace
+
+std::string default_template(NodeClass c) {
+  for (const auto& [cls, tmpl] : defaults)
+    if (cls == c) return std::string(name(c)) + "/" + tmpl;
+  return "";
+}
+
+TemplateChoice choose_templates(std::vector<std::pair<std::string, Params>>& chosen) {
   TemplateChoice t;
+  std::array<Params*, node_class_count> block{};
   for (int c = 0; c < node_class_count; ++c)
     t.names[c] = default_template(static_cast<NodeClass>(c));
-  for (const auto& [cls, tmpl] : chosen) {
+  for (auto& [cls, p] : chosen) {
     NodeClass c;
     try {
       c = node_class_from_name(cls);
     } catch (const std::out_of_range&) {
-      std::string all;
-      for (int i = 0; i < node_class_count; ++i)
-        all += (i ? ", " : "") + std::string(name(NodeClass(i)));
-      throw InputError(where, "unknown node class '" + cls + "' in templates (valid: " + all + ")");
+      throw InputError(p.where(""), "unknown node class '" + cls +
+                                        "' in normals.templates (valid: " + class_names() + ")");
     }
+    const std::string tmpl =
+        p.text("template", "", "the template's name (prismesh list), or refuse");
+    block[static_cast<int>(c)] = &p;
     if (tmpl == "refuse") {  // the user forbids this class: its nodes are an error
       t.names[static_cast<int>(c)].clear();
       continue;
     }
-    const std::string full = cls + "/" + tmpl;
-    if (!template_registry().find(full)) {
-      std::string list;
-      for (const auto* e : template_registry().sorted())
-        if (e->make.cls == c) list += (list.empty() ? "" : ", ") + e->name.substr(cls.size() + 1);
-      throw InputError(where, "no blend template '" + tmpl + "' for " + cls +
-                                  " (valid: " + (list.empty() ? "none yet" : list) + ", refuse)");
+    if (tmpl.empty()) continue;  // the default, with parameters
+    if (!template_registry().find(cls + "/" + tmpl)) {
+      const std::string list = templates_of(c);
+      throw InputError(p.where("template"), "no blend template '" + tmpl + "' for " + cls +
+                                                " (valid: " + (list.empty() ? "none yet" : list) +
+                                                ", refuse)");
     }
-    t.names[static_cast<int>(c)] = full;
+    t.names[static_cast<int>(c)] = cls + "/" + tmpl;
   }
-  for (int c = 0; c < node_class_count; ++c)
-    if (!t.names[c].empty()) t.by_class[c] = template_registry().find(t.names[c])->make.make();
+  for (int c = 0; c < node_class_count; ++c) {
+    Params none(YAML::Node(), std::string("normals.templates.") + name(NodeClass(c)), "default");
+    Params& p = block[c] ? *block[c] : none;
+    if (!t.names[c].empty()) {
+      const auto* e = template_registry().find(t.names[c]);
+      if (!e) throw Error("default blend template " + t.names[c] + " is not registered");
+      t.by_class[c] = e->make.make(p);
+    }
+    p.done();
+  }
   return t;
 }
 
@@ -122,11 +165,17 @@ Vec3 group_direction(const SurfaceMesh& m, const std::vector<FH>& faces, const N
   return d;
 }
 
-int BlendTemplate::fan_segments(double, double, double) const { return 1; }
-void BlendTemplate::cavity_curves(Context&, VH) const {}
-void BlendTemplate::edge_elements(BlendBuilder&, EH) const {
-  throw GeometryError("this blend template emits no edge blends");
+int outer_matched_segments(double turn, double H, double edge_length, double width, int most) {
+  return std::clamp(static_cast<int>(std::ceil(turn * H / (width * edge_length) - 1e-9)), 1, most);
 }
+
+int BlendTemplate::fan_segments(double turn, double H, double edge_length) const {
+  return outer_matched_segments(turn, H, edge_length, 1, 64);
+}
+int BlendTemplate::max_fan_segments() const { return std::numeric_limits<int>::max(); }
+void BlendTemplate::cavity_curves(Context&, VH) const {}
+void BlendTemplate::cusp_elements(BlendBuilder& b, EH e) const { cusp_stack(b, e); }
+void BlendTemplate::ridge_elements(BlendBuilder& b, EH e) const { ridge_stack(b, e); }
 void BlendTemplate::node_elements(BlendBuilder&, VH) const {}
 
 }  // namespace prismesh

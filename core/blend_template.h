@@ -1,15 +1,17 @@
-// prismesh — blend templates: one registered handler per node class of Table 1 (ALGORITHM.md
+// prismesh — blend templates: registered handlers for the node classes of Table 1 (ALGORITHM.md
 // Sec. 5), chosen per class in the pipeline (normals.templates) with a default per class. A
-// template decides a node's face groups and growth directions (Sec. 3) and emits the elements
-// of the blend cavities it owns (Sec. 4). Adding a handler is one source file with one
-// PRISMESH_TEMPLATE line, plus its test.
+// template decides a node's face groups and growth directions (Sec. 3), its fans, smoothing and
+// cavity curves, and emits the elements of the blend cavities it owns (Sec. 4). Adding one is a
+// source file under plugins/blend/ with a PRISMESH_TEMPLATE line, plus its test (CONTRIBUTING.md).
 #pragma once
 #include <array>
 #include <functional>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
+#include "core/params.h"
 #include "core/registry.h"
 #include "core/surface_mesh.h"
 
@@ -53,36 +55,63 @@ std::vector<bool> convex_ridges(const SurfaceMesh& m, const NodeStar& s);
 
 class BlendBuilder;
 
+// A template owns every decision about the nodes of the classes it is chosen for; the stages ask
+// the template of a node's class and never test the class themselves.
 class BlendTemplate {
  public:
   virtual ~BlendTemplate() = default;
   // Sec. 3: the face groups at a node and one direction per group.
   virtual NodeGroups groups(const SurfaceMesh& m, const NodeStar& s,
                             const NormalOptions& o) const = 0;
-  // Single-normal nodes in concave regions take part in Laplacian smoothing (Sec. 6).
+  // Sec. 6: a single-normal node in a concave region takes part in Laplacian smoothing.
   virtual bool smoothed() const { return false; }
-  // Ridge templates: segments of the fan across a convex ridge of the given turn (radians), so
-  // outer-layer blend cells match the neighbouring outer prisms (Sec. 3, II-B).
+  // Sec. II-D-3, Fig. 13: the blend directions along the convex ridges through the node are
+  // smoothed (saddles, where the fans of both ridges must turn the same way).
+  virtual bool smooths_ridges() const { return false; }
+  // Sec. 3, II-B: the fan segments this node asks for across a dividing edge turning `turn`
+  // radians, with layers `total_height` high and wall edges about `edge_length` long. A chain of
+  // dividing edges gets the most any of its ends asks for, at most the least max_fan_segments of
+  // its nodes. Default: outer-layer blend cells about as wide as the neighbouring outer prisms
+  // (outer_matched_segments).
   virtual int fan_segments(double turn, double total_height, double edge_length) const;
+  virtual int max_fan_segments() const;
   // Nodes with 3+ groups: add the growth curves of the node's cavity (before points exist).
   virtual void cavity_curves(Context& ctx, VH v) const;
-  // Elements of the blend stack along edge e (ridge templates: fans at both ends; cusp
-  // templates: this node has one curve, the other end a fan).
-  virtual void edge_elements(BlendBuilder& b, EH e) const;
+  // The blend stack along edge e where this node keeps one curve and the other end has a fan
+  // (Sec. II-C; default: edge_stacks.h's cusp stack).
+  virtual void cusp_elements(BlendBuilder& b, EH e) const;
+  // The blend stack along edge e with fans at both ends, asked of the end with fewer curves (a
+  // ridge node before a corner; Sec. II-B; default: edge_stacks.h's ridge stack).
+  virtual void ridge_elements(BlendBuilder& b, EH e) const;
   // Elements of the node's own cavity (corners).
   virtual void node_elements(BlendBuilder& b, VH v) const;
 };
 
+// ceil(turn H / (width L)) within [1, most]: the angle step that makes the outer layer's blend
+// cells `width` times as wide as the outer prisms next to them (paper Sec. II-B).
+int outer_matched_segments(double turn, double total_height, double edge_length, double width,
+                           int most);
+
+// A template's factory reads the template's own parameters (normals.templates.<class>), like a
+// stage's constructor; templates without parameters have a default constructor.
 struct TemplateInfo {
   NodeClass cls;
-  bool is_default;
-  std::function<std::unique_ptr<BlendTemplate>()> make;
+  std::function<std::unique_ptr<BlendTemplate>(Params&)> make;
 };
 using TemplateRegistry = Registry<TemplateInfo>;
 // Entries are named "<node class>/<template>", e.g. "convex_convex_ridge/fan".
 TemplateRegistry& template_registry();
-// The default template name of a class, or "" when no template handles it yet.
+// The default template name of a class ("<class>/<template>"), from the one table of defaults in
+// blend_template.cpp, or "" when the class has none.
 std::string default_template(NodeClass c);
+
+template <class T>
+std::unique_ptr<BlendTemplate> make_template(Params& p) {
+  if constexpr (std::is_constructible_v<T, Params&>)
+    return std::make_unique<T>(p);
+  else
+    return std::make_unique<T>();
+}
 
 // The templates in force, per node class (null: class not supported; nodes of it are an error).
 struct TemplateChoice {
@@ -90,10 +119,10 @@ struct TemplateChoice {
   std::array<std::string, node_class_count> names;
   const BlendTemplate* of(NodeClass c) const { return by_class[static_cast<int>(c)].get(); }
 };
-// Defaults overridden by `chosen` (class name -> template name, or "refuse" to make nodes of
-// that class an error); throws InputError(where, ...).
-TemplateChoice choose_templates(const std::vector<std::pair<std::string, std::string>>& chosen,
-                                const std::string& where);
+// The default of every class, overridden by the blocks of `chosen` (class name -> its block:
+// `template` names the template, or "refuse" to make nodes of the class an error; the other keys
+// are the template's). Throws InputError naming the file and line.
+TemplateChoice choose_templates(std::vector<std::pair<std::string, Params>>& chosen);
 
 }  // namespace prismesh
 
@@ -101,11 +130,12 @@ TemplateChoice choose_templates(const std::vector<std::pair<std::string, std::st
 #define PRISMESH_CONCAT(a, b) PRISMESH_CONCAT_(a, b)
 // One line per (class, template) in the template's source file; a template class may serve
 // several classes with one line each.
-#define PRISMESH_TEMPLATE(Type, node_class, template_name, description, is_default) \
-  static const bool PRISMESH_CONCAT(prismesh_template_registered_, __LINE__) =      \
-      ::prismesh::template_registry().add(                                          \
-          {std::string(::prismesh::name(node_class)) + "/" + template_name,         \
-           description,                                                             \
-           __FILE__,                                                                \
-           __LINE__,                                                                \
-           {node_class, is_default, [] { return std::make_unique<Type>(); }}})
+#define PRISMESH_TEMPLATE(Type, node_class, template_name, description)        \
+  static const bool PRISMESH_CONCAT(prismesh_template_registered_, __LINE__) = \
+      ::prismesh::template_registry().add(                                     \
+          {std::string(::prismesh::name(node_class)) + "/" + template_name,    \
+           description,                                                        \
+           __FILE__,                                                           \
+           __LINE__,                                                           \
+           {node_class,                                                        \
+            [](::prismesh::Params& p) { return ::prismesh::make_template<Type>(p); }}})

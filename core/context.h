@@ -39,15 +39,17 @@ struct Context {
   // of the group directions (layers adds fan and cavity curves, then their points)
   TemplateChoice templates;
   GrowthCurves curves;
-  // layers
+  // layers (blends adds the blend cells; collisions and heights rebuild all of it through
+  // core/layers/rebuild.h)
   GrowthLaw law;
   VolumeMesh mesh;        // layer cells first, TetGen cells appended by tetgen_fill
   long layer_points = 0;  // points of the curves; Steiner points follow
   // face f's wall prisms: mesh.prisms[face_prisms[f], face_prisms[f + 1]), layer 1 first
   std::vector<size_t> face_prisms;
+  // outer_split (core/layers/split_outer.h, again at each rebuild)
   std::vector<std::array<int, 3>> envelope;  // outer boundary of the layers, wound outward
   std::vector<Vec3> holes;                   // one point inside each envelope
-  bool cap_outer = true;  // outer_split: a pyramid on an exposed quad before splitting its cell
+  bool cap_outer = true;  // a pyramid on an exposed quad before splitting its cell
   // farfield: the box, apart from the mesh (tetgen_fill appends it)
   FarfieldBox farfield;
   // tetgen_fill: the cells before TetGen's, checked on another core while TetGen ran; write

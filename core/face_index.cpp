@@ -15,6 +15,51 @@ int smallest(const std::array<int, 4>& c) {
   return c[3] < 0 ? std::min({c[0], c[1], c[2]}) : std::min({c[0], c[1], c[2], c[3]});
 }
 
+// The cells that can have a kept face (global ids, in order): those with three vertices in
+// `only` or more (the outer split keeps the faces of one layer in N), and whose vertex ids reach
+// into the slab [lo, hi) (a face's smallest vertex lies between its cell's smallest and largest).
+std::vector<std::uint32_t> selected_cells(const VolumeMesh& m,
+                                          const std::array<long, cell_type_count + 1>& first,
+                                          const FaceSelection& sel, long lo, long hi) {
+  const long np = static_cast<long>(m.points.size());
+  const bool slab = lo > 0 || hi < np;
+  const std::vector<char>* only = sel.only;
+  const long total = first[cell_type_count];
+  constexpr size_t chunk = 1 << 16;
+  std::vector<std::vector<std::uint32_t>> parts(range_count(static_cast<size_t>(total), chunk));
+  const char* keep = only && np > 0 ? only->data() : nullptr;  // np = 0: no face is kept
+  parallel_ranges(static_cast<size_t>(total), chunk, [&](size_t k, size_t b, size_t e) {
+    for (int t = 0; t < cell_type_count; ++t) {
+      const CellType ct = static_cast<CellType>(t);
+      const int nodes = cell_nodes(ct);
+      const long from = first[t] + static_cast<long>(sel.from[t]);
+      // A type's cells are one array of `nodes` ints each.
+      const int* cells_of_type = first[t + 1] > first[t] ? m.cell(ct, 0) : nullptr;
+      for (long g = std::max(static_cast<long>(b), from);
+           g < std::min(static_cast<long>(e), first[t + 1]); ++g) {
+        const int* v = cells_of_type + (g - first[t]) * nodes;
+        if (keep) {  // counted without branches: most cells keep no vertex
+          int n = 0;
+          for (int j = 0; j < nodes; ++j) {
+            const auto x = static_cast<std::uint32_t>(v[j]);  // negative ids: out of range
+            const bool in = x < static_cast<std::uint32_t>(np);
+            n += in & (keep[in ? x : 0] != 0);
+          }
+          if (n < 3) continue;
+        }
+        if (slab) {
+          const auto [least, most] = std::minmax_element(v, v + nodes);
+          if (*least >= hi || *most < lo) continue;
+        }
+        parts[k].push_back(static_cast<std::uint32_t>(g));
+      }
+    }
+  });
+  std::vector<std::uint32_t> some;
+  for (const auto& q : parts) some.insert(some.end(), q.begin(), q.end());
+  return some;
+}
+
 }  // namespace
 
 std::array<int, 4> face_key(const std::array<int, 4>& c) {
@@ -51,46 +96,12 @@ FaceIndex::FaceIndex(const VolumeMesh& m, const FaceSelection& sel) : m_(m) {
     }
     return true;
   };
-  // With `only` or a slab, the cells that can have a kept face are found once: those with three
-  // kept vertices or more (the outer split keeps the faces of one layer in N), and whose vertex
-  // ids reach into the slab (a face's smallest vertex lies between its cell's smallest and
-  // largest). The two passes below then visit those only.
-  std::vector<std::uint32_t> some;
+  // With `only` or a slab, the cells that can have a kept face are found once; the two passes
+  // below then visit those only.
   const long total = first_[cell_type_count];
   const bool select = only || slab;
-  if (select) {
-    constexpr size_t chunk = 1 << 16;
-    std::vector<std::vector<std::uint32_t>> parts(range_count(static_cast<size_t>(total), chunk));
-    const char* keep = only && np > 0 ? only->data() : nullptr;  // np = 0: no face is kept
-    parallel_ranges(static_cast<size_t>(total), chunk, [&](size_t k, size_t b, size_t e) {
-      for (int t = 0; t < cell_type_count; ++t) {
-        const CellType ct = static_cast<CellType>(t);
-        const int nodes = cell_nodes(ct);
-        const long from = first_[t] + static_cast<long>(sel.from[t]);
-        // A type's cells are one array of `nodes` ints each.
-        const int* cells_of_type = first_[t + 1] > first_[t] ? m.cell(ct, 0) : nullptr;
-        for (long g = std::max(static_cast<long>(b), from);
-             g < std::min(static_cast<long>(e), first_[t + 1]); ++g) {
-          const int* v = cells_of_type + (g - first_[t]) * nodes;
-          if (keep) {  // counted without branches: most cells keep no vertex
-            int n = 0;
-            for (int j = 0; j < nodes; ++j) {
-              const auto x = static_cast<std::uint32_t>(v[j]);  // negative ids: out of range
-              const bool in = x < static_cast<std::uint32_t>(np);
-              n += in & (keep[in ? x : 0] != 0);
-            }
-            if (n < 3) continue;
-          }
-          if (slab) {
-            const auto [least, most] = std::minmax_element(v, v + nodes);
-            if (*least >= hi || *most < lo) continue;
-          }
-          parts[k].push_back(static_cast<std::uint32_t>(g));
-        }
-      }
-    });
-    for (const auto& q : parts) some.insert(some.end(), q.begin(), q.end());
-  }
+  const std::vector<std::uint32_t> some =
+      select ? selected_cells(m, first_, sel, lo, hi) : std::vector<std::uint32_t>();
   const long items = select ? static_cast<long>(some.size()) : total;
   // Calls fn(cycle, ref) for every face of the cells [k0, k1) of the visited ones (global order).
   auto cells = [&](long k0, long k1, auto fn) {
@@ -170,7 +181,7 @@ void FaceIndex::fill(long lo, long nb, bool wrap, long items, const Cells& cells
   constexpr size_t chunk = 1 << 16;
   // The extra faces name cells anywhere in the mesh (the validator's: TetGen's boundary tets,
   // in no spatial order, and the envelope's layer cells): each is a cache miss, so the cells a
-  // few faces ahead are fetched early (family mesh 2: the index 0.031 -> 0.013 s).
+  // few faces ahead are fetched early.
   auto extra_faces = [&](auto fn) {
     if (!extra) return;
     const std::vector<Ref>& x = *extra;

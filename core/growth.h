@@ -50,9 +50,7 @@ struct GrowthCurves {
   // Curve j's first vertex = n_surface + sum of points of curves < j. Returns the vertex count.
   long assign_vertex_ids(long n_surface);
   // Distance along curve j of its point at height t from the wall.
-  double arc(int j, double t) const {
-    return t + (stretch[j] - 1) * std::min(t, stretch_depth[j]);
-  }
+  double arc(int j, double t) const { return t + (stretch[j] - 1) * std::min(t, stretch_depth[j]); }
   // Vertex id of point i (0 = the base node) of curve j.
   long vertex(int j, int i) const { return i == 0 ? base[j] : first_vertex[j] + i - 1; }
 };

@@ -14,8 +14,7 @@ namespace {
 constexpr size_t chunk = 1 << 16;
 constexpr int first_slabs = 4;  // check_first's face index, a quarter at a time
 // Cells whose points (or neighbours) are fetched ahead: TetGen lists its tets in no spatial
-// order, so their reads are cache misses that only overlap when asked for early (family mesh
-// 2's 884k tets: the neighbour pairing 0.21 -> 0.05 s).
+// order, so their reads are cache misses that only overlap when asked for early.
 constexpr size_t lead = 16;
 
 std::string cell_name(CellType t, size_t i) {

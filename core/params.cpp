@@ -53,7 +53,7 @@ std::string Params::where(const std::string& key) const {
   if (node_ && node_.IsMap() && node_[key]) {
     return file_ + ":" + std::to_string(node_[key].Mark().line + 1);
   }
-  return file_;
+  return anchor_.empty() ? file_ : anchor_;
 }
 
 void Params::fail(const std::string& key, const std::string& what) const {
@@ -161,16 +161,32 @@ std::string Params::choice(const std::string& key, const std::string& def,
   fail(key, "must be one of " + list + ", got '" + s + "'");
 }
 
-std::vector<std::pair<std::string, std::string>> Params::words(const std::string& key,
-                                                               const std::string& doc) {
-  docs_.push_back({key, doc, "{}"});
-  std::vector<std::pair<std::string, std::string>> out;
+std::vector<std::pair<std::string, Params>> Params::blocks(const std::string& key,
+                                                           const std::string& word_key,
+                                                           const std::string& doc) {
+  docs_.push_back({key, doc, "{}", ""});
+  std::vector<std::pair<std::string, Params>> out;
   if (!node_ || !node_.IsMap() || !node_[key] || node_[key].IsNull()) return out;
   YAML::Node v = node_[key];
   if (!v.IsMap()) fail(key, "must be a mapping of names");
+  const auto cli = from_cli_.find(key);
   for (const auto& kv : v) {
-    if (!kv.second.IsScalar()) fail(key, "values must be names");
-    out.emplace_back(kv.first.Scalar(), kv.second.Scalar());
+    const std::string name = kv.first.Scalar();
+    YAML::Node block = kv.second;
+    if (block.IsScalar()) {
+      block.reset(YAML::Node(YAML::NodeType::Map));
+      block[word_key] = kv.second;
+    } else if (!block.IsMap()) {
+      fail(key, "values must be names or mappings");
+    }
+    std::map<std::string, std::string> block_cli;
+    if (cli != from_cli_.end())
+      for (const auto& b : block) block_cli[b.first.Scalar()] = cli->second;
+    Params p(block, stage_ + "." + key + "." + name, file_, block_cli);
+    p.anchor_ = cli != from_cli_.end() ? cli->second
+                                       : file_ + ":" + std::to_string(kv.first.Mark().line + 1);
+    p.kind_ = "block";
+    out.emplace_back(name, std::move(p));
   }
   return out;
 }
@@ -188,7 +204,7 @@ void Params::done() const {
     std::string where = cli != from_cli_.end()
                             ? cli->second
                             : file_ + ":" + std::to_string(kv.first.Mark().line + 1);
-    throw InputError(where, "unknown key '" + k + "' for stage '" + stage_ +
+    throw InputError(where, "unknown key '" + k + "' for " + kind_ + " '" + stage_ +
                                 "' (valid: " + (list.empty() ? "none" : list) + ")");
   }
 }

@@ -53,9 +53,12 @@ class Params {
   std::string choice(const std::string& key, const std::string& def,
                      const std::vector<std::string>& allowed, const std::string& doc);
 
-  // A mapping of words to words (e.g. node class -> template name), in file order.
-  std::vector<std::pair<std::string, std::string>> words(const std::string& key,
-                                                         const std::string& doc);
+  // A mapping of names to parameter blocks (node class -> its blend template's block), in file
+  // order; a plain value v stands for {word_key: v}. Each block declares its own keys and is
+  // checked by its own done(); its errors name "<stage>.<key>.<name>" and the file line.
+  std::vector<std::pair<std::string, Params>> blocks(const std::string& key,
+                                                     const std::string& word_key,
+                                                     const std::string& doc);
 
   // Throws InputError for a key that no getter declared, listing the valid ones.
   void done() const;
@@ -72,6 +75,8 @@ class Params {
   std::string stage_, file_;
   std::map<std::string, std::string> from_cli_;
   std::vector<ParamDoc> docs_;
+  std::string anchor_;          // where() of a key the block does not have ("" : the file)
+  std::string kind_ = "stage";  // what done() calls the block in its error
 };
 
 }  // namespace prismesh

@@ -110,7 +110,7 @@ static double corner_det(const std::vector<Vec3>& p, const int* n, const Corner&
 
 // A tet's one corner (corners(tet)) without the corner loop, and its volume as that corner's
 // determinant / 6 (the divergence sum's value, without its four faces): TetGen's tets are most
-// cells the check judges (family mesh 2's 1.37M tets: 0.07 -> 0.05 s).
+// cells the check judges, so their pass is kept lean.
 static double tet_det(const std::vector<Vec3>& p, const int* n, double* scale) {
   const Vec3& o = p[n[0]];
   const Vec3 a = p[n[1]] - o, b = p[n[2]] - o, c = p[n[3]] - o;

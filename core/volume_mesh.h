@@ -47,7 +47,7 @@ struct BoundaryTag {
 
 // An allocator that leaves elements made without a value uninitialised: a stage that resizes a
 // cell array and then writes every cell (on threads) touches its memory once, not after a zero
-// fill on one thread (family mesh 2's 5.3M wall prisms: 0.021 s of the layers stage's 0.07).
+// fill on one thread (for the wall prisms, a third of the layers stage's time on large walls).
 template <class T>
 struct NoInit : std::allocator<T> {
   template <class U>

@@ -3,7 +3,7 @@
 // k mod 6. The set is known when the tree is built (every user builds once, then queries), so
 // each level splits at the median box rather than at the midpoint of its region: the tree is
 // balanced (depth log2 n), where bisection goes the deeper the finer a graded surface's spacing
-// is against its extent (mesh 2's wall, 76.5k boxes: build 52 -> 22 ms, pair queries 60 -> 50).
+// is against its extent.
 // Each node keeps the extent of its subtree's boxes, and a query skips every subtree whose
 // extent misses it, so the answer does not depend on where the splits fall.
 #pragma once

@@ -37,8 +37,8 @@ std::vector<std::array<int, 2>> tree_pairs(const std::vector<Box>& boxes) {
 // The grid: cells as wide as the median box's largest extent, each box listed in the cells it
 // covers (a counting sort), and a pair reported only in the cell of its overlap's lower corner,
 // whose cell coordinates are the larger of the two boxes' lower ones (the cell map is monotone,
-// so that cell lies in both boxes' ranges): no pair twice, none missed. On family mesh 2's wall
-// (75k triangles, 515k pairs) the tree took 0.094 s (build 0.03), the grid takes 0.03 s.
+// so that cell lies in both boxes' ranges): no pair twice, none missed. On near-uniform walls
+// this beats the tree (no build, one pass); boxes spanning many cells go to the tree instead.
 std::vector<std::array<int, 2>> overlapping_pairs(const std::vector<Box>& boxes) {
   const size_t n = boxes.size();
   constexpr int widest = 4;  // cells a box may span per axis before the tree is used instead

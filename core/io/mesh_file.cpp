@@ -356,6 +356,113 @@ VolumeMesh read_ugrid(const std::string& path, MeshFormat fmt) {
 
 // Gmsh MSH 2.2 ASCII: $MeshFormat first; $PhysicalNames, $Nodes and $Elements read, any other
 // section skipped to its $End line.
+// The line that closes a section: $EndX for $X.
+void expect_end(TextScan& s, std::string_view section) {
+  const std::string end = "$End" + std::string(section.substr(1));
+  if (s.need(end) != end) s.fail("expected " + end);
+}
+
+// $PhysicalNames: the surface (dimension 2) names by physical tag.
+void read_msh_names(TextScan& s, std::vector<std::pair<int, std::string>>& names) {
+  const long long n = s.integer("physical name count", 0, max_id);
+  check_count_fits(s.where(), "physical name", n, 6, s.remaining());
+  for (long long i = 0; i < n; ++i) {
+    const long long dim = s.integer("physical name dimension", 0, 3);
+    const long long id = s.integer("physical tag", -max_id, max_id);
+    std::string_view nm = s.rest_of_line();
+    while (!nm.empty() && (nm.front() == ' ' || nm.front() == '\t' || nm.front() == '"'))
+      nm.remove_prefix(1);
+    while (!nm.empty() && (nm.back() == ' ' || nm.back() == '\t' || nm.back() == '"'))
+      nm.remove_suffix(1);
+    if (dim == 2) names.push_back({static_cast<int>(id), std::string(nm)});
+  }
+}
+
+// $Nodes: the points, and each one's node id.
+void read_msh_nodes(TextScan& s, VolumeMesh& m, std::vector<long long>& ids) {
+  const long long n = s.integer("node count", 0, max_id);
+  check_count_fits(s.where(), "node", n, 8, s.remaining());
+  m.points.resize(n);
+  ids.resize(n);
+  for (long long i = 0; i < n; ++i) {
+    ids[i] = s.integer("node id", 1, max_id);
+    for (int d = 0; d < 3; ++d) {
+      const double x = s.real("node coordinate");
+      if (!std::isfinite(x))
+        s.fail("node " + std::to_string(ids[i]) + " has a non-finite coordinate");
+      m.points[i][d] = x;
+    }
+  }
+}
+
+// One element's nodes, by type, into the mesh: triangles and quads as boundary faces (with the
+// physical tag), volume cells as cells; points and lines are not part of a volume mesh's check.
+void add_msh_element(VolumeMesh& m, int type, const int* v, int phys) {
+  switch (type) {
+    case 2:
+      m.tris.push_back({v[0], v[1], v[2]});
+      m.tri_tags.push_back(phys);
+      break;
+    case 3:
+      m.quads.push_back({v[0], v[1], v[2], v[3]});
+      m.quad_tags.push_back(phys);
+      break;
+    case 4:
+      m.add(CellType::tet, v, {});
+      break;
+    case 7:
+      m.add(CellType::pyramid, v, {});
+      break;
+    case 6:
+      m.add(CellType::prism, v, {});
+      break;
+    case 5:
+      m.add(CellType::hex, v, {});
+      break;
+    default:
+      break;
+  }
+}
+
+// $Elements, after $Nodes: each element's nodes looked up by id (ids must be unique).
+void read_msh_elements(TextScan& s, const std::string& path, VolumeMesh& m,
+                       const std::vector<long long>& ids) {
+  const long long n = s.integer("element count", 0, max_id);
+  check_count_fits(s.where(), "element", n, 8, s.remaining());
+  std::vector<int> order(ids.size());
+  for (size_t i = 0; i < ids.size(); ++i) order[i] = static_cast<int>(i);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return ids[a] < ids[b]; });
+  for (size_t i = 1; i < order.size(); ++i)
+    if (ids[order[i]] == ids[order[i - 1]])
+      throw InputError(path, "duplicate node id " + std::to_string(ids[order[i]]) + " in $Nodes");
+  auto node = [&](long long id, long long element) {
+    auto it = std::lower_bound(order.begin(), order.end(), id,
+                               [&](int a, long long v) { return ids[a] < v; });
+    if (it == order.end() || ids[*it] != id)
+      s.fail("element " + std::to_string(element) + " references unknown node " +
+             std::to_string(id));
+    return *it;
+  };
+  for (long long i = 0; i < n; ++i) {
+    const long long id = s.integer("element id", 1, max_id);
+    const int type = static_cast<int>(s.integer("element type", 1, 1000));
+    const int ntags = static_cast<int>(s.integer("element tag count", 0, 100));
+    int phys = 0;
+    for (int k = 0; k < ntags; ++k) {
+      const long long t = s.integer("element tag", -max_id, max_id);
+      if (k == 0) phys = static_cast<int>(t);
+    }
+    static const int corners[16] = {0, 2, 3, 4, 4, 8, 6, 5, 0, 0, 0, 0, 0, 0, 0, 1};
+    const int k = type < 16 ? corners[type] : 0;
+    if (k == 0)
+      s.fail("element " + std::to_string(id) + ": unsupported Gmsh element type " +
+             std::to_string(type));
+    int v[8];
+    for (int j = 0; j < k; ++j) v[j] = node(s.integer("element node", 1, max_id), id);
+    add_msh_element(m, type, v, phys);
+  }
+}
+
 VolumeMesh read_msh(const std::string& path) {
   const std::string data = read_input_file(path, "mesh file", pipe_cap);
   TextScan s(path, data);
@@ -366,117 +473,32 @@ VolumeMesh read_msh(const std::string& path) {
   if (version.substr(0, 2) != "2." || s.integer("MSH file type", 0, 1) != 0)
     s.fail("only ASCII MSH 2.2 is read, this is version " + quote_token(version));
   s.need("MSH data size");
-  auto end_of = [&](std::string_view section) {
-    const std::string end = "$End" + std::string(section.substr(1));
-    if (s.need(end) != end) s.fail("expected " + end);
-  };
-  end_of("$MeshFormat");
+  expect_end(s, "$MeshFormat");
   VolumeMesh m;
   std::vector<std::pair<int, std::string>> names;
   std::vector<long long> ids;
   bool nodes_read = false;
   while (s.next(tok)) {
     if (tok == "$PhysicalNames") {
-      const long long n = s.integer("physical name count", 0, max_id);
-      check_count_fits(s.where(), "physical name", n, 6, s.remaining());
-      for (long long i = 0; i < n; ++i) {
-        const long long dim = s.integer("physical name dimension", 0, 3);
-        const long long id = s.integer("physical tag", -max_id, max_id);
-        std::string_view nm = s.rest_of_line();
-        while (!nm.empty() && (nm.front() == ' ' || nm.front() == '\t' || nm.front() == '"'))
-          nm.remove_prefix(1);
-        while (!nm.empty() && (nm.back() == ' ' || nm.back() == '\t' || nm.back() == '"'))
-          nm.remove_suffix(1);
-        if (dim == 2) names.push_back({static_cast<int>(id), std::string(nm)});
-      }
-      end_of(tok);
+      read_msh_names(s, names);
     } else if (tok == "$Nodes") {
       if (nodes_read) s.fail("a second $Nodes section");
       nodes_read = true;
-      const long long n = s.integer("node count", 0, max_id);
-      check_count_fits(s.where(), "node", n, 8, s.remaining());
-      m.points.resize(n);
-      ids.resize(n);
-      for (long long i = 0; i < n; ++i) {
-        ids[i] = s.integer("node id", 1, max_id);
-        for (int d = 0; d < 3; ++d) {
-          const double x = s.real("node coordinate");
-          if (!std::isfinite(x))
-            s.fail("node " + std::to_string(ids[i]) + " has a non-finite coordinate");
-          m.points[i][d] = x;
-        }
-      }
-      end_of(tok);
+      read_msh_nodes(s, m, ids);
     } else if (tok == "$Elements") {
       if (!nodes_read) s.fail("$Elements before $Nodes");
-      const long long n = s.integer("element count", 0, max_id);
-      check_count_fits(s.where(), "element", n, 8, s.remaining());
-      std::vector<int> order(ids.size());
-      for (size_t i = 0; i < ids.size(); ++i) order[i] = static_cast<int>(i);
-      std::sort(order.begin(), order.end(), [&](int a, int b) { return ids[a] < ids[b]; });
-      for (size_t i = 1; i < order.size(); ++i)
-        if (ids[order[i]] == ids[order[i - 1]])
-          throw InputError(path,
-                           "duplicate node id " + std::to_string(ids[order[i]]) + " in $Nodes");
-      auto node = [&](long long id, long long element) {
-        auto it = std::lower_bound(order.begin(), order.end(), id,
-                                   [&](int a, long long v) { return ids[a] < v; });
-        if (it == order.end() || ids[*it] != id)
-          s.fail("element " + std::to_string(element) + " references unknown node " +
-                 std::to_string(id));
-        return *it;
-      };
-      for (long long i = 0; i < n; ++i) {
-        const long long id = s.integer("element id", 1, max_id);
-        const int type = static_cast<int>(s.integer("element type", 1, 1000));
-        const int ntags = static_cast<int>(s.integer("element tag count", 0, 100));
-        int phys = 0;
-        for (int k = 0; k < ntags; ++k) {
-          const long long t = s.integer("element tag", -max_id, max_id);
-          if (k == 0) phys = static_cast<int>(t);
-        }
-        static const int corners[16] = {0, 2, 3, 4, 4, 8, 6, 5, 0, 0, 0, 0, 0, 0, 0, 1};
-        const int k = type < 16 ? corners[type] : 0;
-        if (k == 0)
-          s.fail("element " + std::to_string(id) + ": unsupported Gmsh element type " +
-                 std::to_string(type));
-        int v[8];
-        for (int j = 0; j < k; ++j) v[j] = node(s.integer("element node", 1, max_id), id);
-        switch (type) {
-          case 2:
-            m.tris.push_back({v[0], v[1], v[2]});
-            m.tri_tags.push_back(phys);
-            break;
-          case 3:
-            m.quads.push_back({v[0], v[1], v[2], v[3]});
-            m.quad_tags.push_back(phys);
-            break;
-          case 4:
-            m.add(CellType::tet, v, {});
-            break;
-          case 7:
-            m.add(CellType::pyramid, v, {});
-            break;
-          case 6:
-            m.add(CellType::prism, v, {});
-            break;
-          case 5:
-            m.add(CellType::hex, v, {});
-            break;
-          default:  // points and lines: not part of a volume mesh's check
-            break;
-        }
-      }
-      end_of(tok);
+      read_msh_elements(s, path, m, ids);
     } else if (tok.size() > 1 && tok[0] == '$' && tok.substr(0, 4) != "$End") {
       const std::string end = "$End" + std::string(tok.substr(1));
       std::string_view t;
       while (s.next(t) && t != end) {
       }
       if (t != end) s.fail("section " + quote_token(tok) + " has no " + end);
+      continue;
     } else {
       s.fail("unexpected " + quote_token(tok) + " between sections");
     }
+    expect_end(s, tok);
   }
   for (const auto& [id, nm] : names)
     m.tags.push_back({id, nm, nm == "farfield" ? BoundaryKind::farfield : BoundaryKind::wall});

@@ -452,6 +452,82 @@ std::vector<PlyElem> read_ply_header(TextScan& H, std::string& format) {
   throw InputError(path, "PLY header has no end_header");
 }
 
+// What the header declares must fit in the body (`left` bytes) before anything is allocated
+// for it: binary items take their fixed bytes and list counts at least, text ones a byte per
+// number.
+void check_ply_sizes(const std::string& path, const std::vector<PlyElem>& elems, size_t left,
+                     bool ascii) {
+  double least = 0;
+  for (const PlyElem& e : elems) {
+    double each = 0;
+    for (const PlyProp& p : e.props) each += ascii ? 1 : ply_size(p.list ? p.count_type : p.type);
+    least += each * static_cast<double>(e.n);
+    if (least > static_cast<double>(left)) {
+      char b[160];
+      std::snprintf(b, sizeof b,
+                    "needs at least %.0f bytes of data up to its end, the body has %zu", least,
+                    left);
+      throw InputError(path + ":" + std::to_string(e.header_line),
+                       "PLY element '" + e.name + "' of " + std::to_string(e.n) + " items " + b +
+                           ": truncated or corrupt");
+    }
+  }
+}
+
+bool is_indices(const PlyProp& p) {
+  return p.list && (p.name == "vertex_indices" || p.name == "vertex_index");
+}
+
+// The vertex element has x, y and z; some face element has vertex indices.
+void check_ply_elements(const std::string& path, const std::vector<PlyElem>& elems) {
+  bool has_indices = false;
+  for (const PlyElem& e : elems) {
+    if (e.name == "vertex") {
+      int xyz = 0;
+      for (const PlyProp& p : e.props)
+        xyz += !p.list && (p.name == "x" || p.name == "y" || p.name == "z");
+      if (xyz != 3)
+        throw InputError(path + ":" + std::to_string(e.header_line),
+                         "PLY vertex element without x, y and z properties");
+    }
+    if (e.name == "face")
+      for (const PlyProp& p : e.props) has_indices |= is_indices(p);
+  }
+  if (!has_indices) throw InputError(path, "PLY file has no face element with vertex_indices");
+}
+
+// Item i of element e: a vertex's coordinates into p, a face's vertex indices (each below nv,
+// the vertices read before it) into corners; other properties read and dropped.
+void read_ply_item(PlyValues& V, const PlyElem& e, long long i, long long nv, Vec3& p,
+                   std::vector<int>& corners) {
+  const bool vertex = e.name == "vertex", face = e.name == "face";
+  for (const PlyProp& pr : e.props) {
+    const PlyAt at{&e, i, &pr};
+    if (!pr.list) {
+      const double v = V.real(pr.type, at, "");
+      if (vertex && pr.name.size() == 1 && pr.name[0] >= 'x' && pr.name[0] <= 'z')
+        p[pr.name[0] - 'x'] = v;
+      continue;
+    }
+    const long long n = V.integer(pr.count_type, at, " count");
+    if (n < 0 || n > max_corners)
+      V.fail(at.str() + " count " + std::to_string(n) + " is out of range (0 to " +
+             std::to_string(max_corners) + ")");
+    const bool indices = face && is_indices(pr);
+    for (long long k = 0; k < n; ++k) {
+      if (!indices) {
+        V.real(pr.type, at, "");
+        continue;
+      }
+      const long long v = V.integer(pr.type, at, "");
+      if (v < 0 || v >= nv)
+        V.fail("PLY face " + std::to_string(i) + ": vertex index " + std::to_string(v) +
+               " out of range (" + std::to_string(nv) + " vertices before it)");
+      corners.push_back(static_cast<int>(v));
+    }
+  }
+}
+
 void read_ply(Reader& R, const std::string& data) {
   RawSurface& r = R.r;
   TextScan H(r.path, data);
@@ -462,39 +538,9 @@ void read_ply(Reader& R, const std::string& data) {
   const bool ascii = format == "ascii", big = format == "binary_big_endian";
   if (!ascii && !big && format != "binary_little_endian")
     throw InputError(r.path, "unknown PLY format " + quote_token(format));
-  // What the header declares must fit in the body before anything is allocated for it: binary
-  // items take their fixed bytes and list counts at least, text ones a byte per number.
   const size_t body = data.size() - H.remaining();
-  double least = 0;
-  for (const PlyElem& e : elems) {
-    double each = 0;
-    for (const PlyProp& p : e.props) each += ascii ? 1 : ply_size(p.list ? p.count_type : p.type);
-    least += each * static_cast<double>(e.n);
-    if (least > static_cast<double>(data.size() - body)) {
-      char b[160];
-      std::snprintf(b, sizeof b,
-                    "needs at least %.0f bytes of data up to its end, the body has %zu", least,
-                    data.size() - body);
-      throw InputError(r.path + ":" + std::to_string(e.header_line),
-                       "PLY element '" + e.name + "' of " + std::to_string(e.n) + " items " + b +
-                           ": truncated or corrupt");
-    }
-  }
-  bool has_indices = false;
-  for (const PlyElem& e : elems) {
-    if (e.name == "vertex") {
-      int xyz = 0;
-      for (const PlyProp& p : e.props)
-        xyz += !p.list && (p.name == "x" || p.name == "y" || p.name == "z");
-      if (xyz != 3)
-        throw InputError(r.path + ":" + std::to_string(e.header_line),
-                         "PLY vertex element without x, y and z properties");
-    }
-    if (e.name == "face")
-      for (const PlyProp& p : e.props)
-        has_indices |= p.list && (p.name == "vertex_indices" || p.name == "vertex_index");
-  }
-  if (!has_indices) throw InputError(r.path, "PLY file has no face element with vertex_indices");
+  check_ply_sizes(r.path, elems, data.size() - body, ascii);
+  check_ply_elements(r.path, elems);
   PlyValues V(r.path, data, body, H.line() + 1, ascii, big);
   r.unit = RawSurface::Unit::face;
   const int patch = R.patch("wall");
@@ -506,31 +552,7 @@ void read_ply(Reader& R, const std::string& data) {
     for (long long i = 0; i < e.n; ++i) {
       Vec3 p(0, 0, 0);
       corners.clear();
-      for (const PlyProp& pr : e.props) {
-        const PlyAt at{&e, i, &pr};
-        if (!pr.list) {
-          const double v = V.real(pr.type, at, "");
-          if (vertex && pr.name.size() == 1 && pr.name[0] >= 'x' && pr.name[0] <= 'z')
-            p[pr.name[0] - 'x'] = v;
-          continue;
-        }
-        const long long n = V.integer(pr.count_type, at, " count");
-        if (n < 0 || n > max_corners)
-          V.fail(at.str() + " count " + std::to_string(n) + " is out of range (0 to " +
-                 std::to_string(max_corners) + ")");
-        const bool indices = face && (pr.name == "vertex_indices" || pr.name == "vertex_index");
-        for (long long k = 0; k < n; ++k) {
-          if (!indices) {
-            V.real(pr.type, at, "");
-            continue;
-          }
-          const long long v = V.integer(pr.type, at, "");
-          if (v < 0 || v >= nv)
-            V.fail("PLY face " + std::to_string(i) + ": vertex index " + std::to_string(v) +
-                   " out of range (" + std::to_string(nv) + " vertices before it)");
-          corners.push_back(static_cast<int>(v));
-        }
-      }
+      read_ply_item(V, e, i, nv, p, corners);
       if (vertex) {
         R.point(p, r.path);
         ++nv;

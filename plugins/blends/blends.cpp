@@ -2,8 +2,8 @@
 // ALGORITHM.md Sec. 4). Each blended edge's stack is emitted by the template of its single-curve
 // end (cusp procedure) or, with fans at both ends, by the convex-convex ridge template; each
 // node with 3+ groups emits its own cavity.
+#include "core/layers/emit_blends.h"
 #include "core/stage.h"
-#include "plugins/blends/emit_blends.h"
 
 namespace prismesh {
 namespace {
@@ -27,6 +27,7 @@ class Blends : public Stage {
 }  // namespace
 
 PRISMESH_STAGE(Blends, "blends",
-               "blend elements of ridges, cusps and corners, by the templates of the node classes");
+               "ridge stacks (prism + hexes), cusp stacks and corner caps, by the templates of the "
+               "node classes (Sec. II-B..D)");
 
 }  // namespace prismesh

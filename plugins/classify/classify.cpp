@@ -42,6 +42,7 @@ class Classify : public Stage {
 }  // namespace
 
 PRISMESH_STAGE(Classify, "classify",
-               "classify edges (convex/concave ridges) and nodes (the 11 classes of Table 1)");
+               "convex and concave ridges, and the node classes of Table 1 with the non-Lipschitz "
+               "saddle (Sec. II)");
 
 }  // namespace prismesh

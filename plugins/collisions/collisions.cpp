@@ -6,8 +6,8 @@
 // or fails naming the place.
 #include <cstdio>
 
+#include "core/layers/mend.h"
 #include "core/stage.h"
-#include "plugins/collisions/mend.h"
 
 namespace prismesh {
 namespace {
@@ -65,7 +65,8 @@ class Collisions : public Stage {
 }  // namespace
 
 PRISMESH_STAGE(Collisions, "collisions",
-               "find crossing fronts (alternating digital tree) and invalid cells; smooth folds, "
-               "reduce the local height where fronts meet");
+               "rounds of: crossing curves (alternating digital tree), envelope folds and invalid "
+               "cells found; contiguous folds smoothed, meeting fronts lowered locally; a node "
+               "still at fault at min_scale keeps fewer layers (Sec. II-E; ALGORITHM.md Sec. 9)");
 
 }  // namespace prismesh

@@ -39,7 +39,7 @@ class Farfield : public Stage {
     double steps[3];
     for (int a = 0; a < 3; ++a) steps[a] = std::max(1.0, std::ceil(size[a] / L - 1e-9));
     // TetGen fills the box with tets of about L near it: some five per L^3 cell, at ~300 bytes
-    // each (measured, TetGen 1.5), so 2e7 cells is past 30 GB before the fill near the wall.
+    // each in TetGen 1.5, so 2e7 cells is past 30 GB before the fill near the wall.
     const double cells = steps[0] * steps[1] * steps[2];
     if (!(cells <= 2e7)) {
       char buf[200];
@@ -88,7 +88,8 @@ class Farfield : public Stage {
 
 }  // namespace
 
-PRISMESH_STAGE(Farfield, "farfield",
-               "farfield box D chords from the wall, tiled with right triangles of edge L");
+PRISMESH_STAGE(
+    Farfield, "farfield",
+    "farfield box D chords from the wall, tiled with right triangles of edge L (Sec. II-F)");
 
 }  // namespace prismesh

@@ -6,8 +6,8 @@
 // smoothing; not in the default pipeline, where collisions does this among the rest.
 #include <cstdio>
 
+#include "core/layers/mend.h"
 #include "core/stage.h"
-#include "plugins/collisions/mend.h"
 
 namespace prismesh {
 namespace {
@@ -41,6 +41,7 @@ class Heights : public Stage {
 }  // namespace
 
 PRISMESH_STAGE(Heights, "heights",
-               "reduce and grade the local layer height until every layer cell is valid (N kept)");
+               "reduce and grade the local layer height until every layer cell is valid, N kept "
+               "(not in the default pipeline: collisions does it)");
 
 }  // namespace prismesh

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "core/geometry/cell_aspect.h"
-#include "plugins/blend/fans.h"
+#include "core/layers/fans.h"
 
 namespace prismesh {
 namespace {

@@ -11,11 +11,11 @@
 
 #include "core/errors.h"
 #include "core/geometry/intersect.h"
+#include "core/layers/fans.h"
+#include "core/layers/layer_mesh.h"
 #include "core/stage.h"
-#include "plugins/blend/fans.h"
 #include "plugins/layers/first_height.h"
 #include "plugins/layers/growth_params.h"
-#include "plugins/layers/layer_mesh.h"
 
 namespace prismesh {
 namespace {
@@ -60,9 +60,7 @@ class Layers : public Stage {
     }
     SurfaceMesh& m = ctx.surface;
     GrowthCurves& C = ctx.curves;
-    const BlendTemplate* ridge = ctx.templates.of(NodeClass::convex_convex_ridge);
-    if (!ridge) throw GeometryError("no blend template for convex_convex_ridge decides fan sizes");
-    FanSummary fans = build_fans(ctx, *ridge, law.total(), law.height(1), fan_aspect_);
+    FanSummary fans = build_fans(ctx, law.total(), law.height(1), fan_aspect_);
     auto set = OpenMesh::getProperty<OpenMesh::VertexHandle, NormalSet>(m, prop::normal_set);
     auto cls = OpenMesh::getProperty<OpenMesh::VertexHandle, NodeClass>(m, prop::node_class);
     for (auto v : m.vertices())
@@ -120,7 +118,7 @@ class Layers : public Stage {
     throw InputError("layers", e.str());
   }
   // Mesh ids are 32-bit (UGRID's integers too), and the layer cells alone take at least 64 bytes
-  // each (measured 81 on the family's mesh 2): refused here, not by a wrapped id or the OOM killer.
+  // each (bench/RESULTS.md): refused here, not by a wrapped id or the OOM killer.
   static void refuse_oversize(const SurfaceMesh& m, const GrowthCurves& C, const GrowthLaw& law) {
     const double points = m.n_vertices() + static_cast<double>(C.size()) * law.n;
     const double prisms = static_cast<double>(m.n_faces()) * law.n;
@@ -147,6 +145,7 @@ class Layers : public Stage {
 }  // namespace
 
 PRISMESH_STAGE(Layers, "layers",
-               "grow N prism layers from every wall triangle by the geometric growth law");
+               "the growth law; fans across blended edges (one size per ridge chain) and corner "
+               "cavity curves; points, and N prisms on every wall triangle (Sec. II-B..D)");
 
 }  // namespace prismesh

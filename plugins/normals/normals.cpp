@@ -47,10 +47,10 @@ class Normals : public Stage {
     opt_.improve_below = p.number("improve_below", opt_.improve_below,
                                   "move toward the most visible direction below this visibility",
                                   Range{0, 1, false, false});
-    choice_ = choose_templates(
-        p.words("templates",
-                "blend template per node class, e.g. {convex_convex_ridge: single_hex}"),
-        p.where("templates"));
+    auto blocks = p.blocks("templates", "template",
+                           "blend template per node class: a name, or {template: name, its "
+                           "keys}, e.g. {convex_convex_ridge: single_hex}");
+    choice_ = choose_templates(blocks);
   }
   std::vector<std::string> needs() const override { return {"classification"}; }
   std::vector<std::string> provides() const override { return {"normals"}; }
@@ -58,65 +58,13 @@ class Normals : public Stage {
   void run(Context& ctx) override {
     SurfaceMesh& m = ctx.surface;
     auto cls = OpenMesh::getProperty<OpenMesh::VertexHandle, NodeClass>(m, prop::node_class);
-    auto set = OpenMesh::getOrMakeProperty<OpenMesh::VertexHandle, NormalSet>(m, prop::normal_set);
-    auto corner = OpenMesh::getOrMakeProperty<OpenMesh::HalfedgeHandle, int>(m, prop::corner_curve);
     ctx.templates = choice_;
-
-    std::map<int, long> unsupported;
-    std::string first;
-    for (auto v : m.vertices())
-      if (!choice_.of(cls[v]) && unsupported[static_cast<int>(cls[v])]++ == 0 && first.empty())
-        first = "node " + std::to_string(v.idx()) + " at " + to_string(point(m, v));
-    if (!unsupported.empty()) {
-      std::ostringstream s;
-      s << "no blend template for";
-      for (const auto& [c, n] : unsupported)
-        s << " " << name(static_cast<NodeClass>(c)) << " (" << n << " nodes)";
-      s << "; first: " << first;
-      throw GeometryError(s.str());
-    }
-
-    // Each node's star and groups on threads (they read the surface only); a template's
-    // failure is reported for the first node in order that has one, as on one thread. The
-    // curves are numbered after, in node order.
-    const size_t nv = m.n_vertices();
-    std::vector<NodeStar> stars(nv);
-    std::vector<NodeGroups> groups(nv);
-    std::vector<std::string> fell_back(nv);  // the template's reason, where it fell back
-    constexpr size_t chunk = 1024;
-    std::vector<std::exception_ptr> failed(range_count(nv, chunk));
-    parallel_ranges(nv, chunk, [&](size_t k, size_t b, size_t e) {
-      try {
-        for (size_t i = b; i < e; ++i) {
-          const auto v = m.vertex_handle(static_cast<int>(i));
-          stars[i] = node_star(m, v);
-          try {
-            groups[i] = choice_.of(cls[v])->groups(m, stars[i], opt_);
-          } catch (const GeometryError& x) {
-            groups[i] = fallback_groups(m, stars[i], opt_);
-            fell_back[i] = reason_of(x.what());
-          }
-        }
-      } catch (...) {
-        failed[k] = std::current_exception();
-      }
-    });
-    for (const auto& f : failed)
-      if (f) std::rethrow_exception(f);
-    ctx.curves = GrowthCurves();
-    std::map<int, long> by_groups;
-    for (auto v : m.vertices()) {
-      const NodeStar& star = stars[v.idx()];
-      const NodeGroups& g = groups[v.idx()];
-      NormalSet ns;
-      for (const Vec3& d : g.direction) {
-        ns.directions.push_back(d.normalized());
-        ns.curves.push_back(ctx.curves.add(v.idx(), d, 0));
-      }
-      for (size_t k = 0; k < star.size(); ++k) corner[star.in[k]] = ns.curves[g.face_group[k]];
-      by_groups[static_cast<int>(ns.curves.size())]++;
-      set[v] = ns;
-    }
+    refuse_unsupported(m);
+    std::vector<NodeStar> stars;
+    std::vector<NodeGroups> groups;
+    std::vector<std::string> fell_back;  // the template's reason, where it fell back
+    node_groups(m, stars, groups, fell_back);
+    const std::map<int, long> by_groups = add_curves(ctx, stars, groups);
     Json& r = ctx.report["normals"];
     r["curves"] = Json(ctx.curves.size());
     Json& t = r["templates"];
@@ -148,13 +96,87 @@ class Normals : public Stage {
   }
 
  private:
+  // Classes without a template (a pipeline's `refuse`): a clear error naming them and a node.
+  void refuse_unsupported(SurfaceMesh& m) const {
+    auto cls = OpenMesh::getProperty<OpenMesh::VertexHandle, NodeClass>(m, prop::node_class);
+    std::map<int, long> unsupported;
+    std::string first;
+    for (auto v : m.vertices())
+      if (!choice_.of(cls[v]) && unsupported[static_cast<int>(cls[v])]++ == 0 && first.empty())
+        first = "node " + std::to_string(v.idx()) + " at " + to_string(point(m, v));
+    if (unsupported.empty()) return;
+    std::ostringstream s;
+    s << "no blend template for";
+    for (const auto& [c, n] : unsupported)
+      s << " " << name(static_cast<NodeClass>(c)) << " (" << n << " nodes)";
+    s << "; first: " << first;
+    throw GeometryError(s.str());
+  }
+
+  // Each node's star and groups on threads (they read the surface only); a template's failure
+  // is reported for the first node in order that has one, as on one thread.
+  void node_groups(SurfaceMesh& m, std::vector<NodeStar>& stars, std::vector<NodeGroups>& groups,
+                   std::vector<std::string>& fell_back) const {
+    auto cls = OpenMesh::getProperty<OpenMesh::VertexHandle, NodeClass>(m, prop::node_class);
+    const size_t nv = m.n_vertices();
+    stars.assign(nv, {});
+    groups.assign(nv, {});
+    fell_back.assign(nv, {});
+    constexpr size_t chunk = 1024;
+    std::vector<std::exception_ptr> failed(range_count(nv, chunk));
+    parallel_ranges(nv, chunk, [&](size_t k, size_t b, size_t e) {
+      try {
+        for (size_t i = b; i < e; ++i) {
+          const auto v = m.vertex_handle(static_cast<int>(i));
+          stars[i] = node_star(m, v);
+          try {
+            groups[i] = choice_.of(cls[v])->groups(m, stars[i], opt_);
+          } catch (const GeometryError& x) {
+            groups[i] = fallback_groups(m, stars[i], opt_);
+            fell_back[i] = reason_of(x.what());
+          }
+        }
+      } catch (...) {
+        failed[k] = std::current_exception();
+      }
+    });
+    for (const auto& f : failed)
+      if (f) std::rethrow_exception(f);
+  }
+
+  // The curves of the group directions, numbered in node order, with prop::normal_set and
+  // prop::corner_curve; returns the nodes by number of groups.
+  static std::map<int, long> add_curves(Context& ctx, const std::vector<NodeStar>& stars,
+                                        const std::vector<NodeGroups>& groups) {
+    SurfaceMesh& m = ctx.surface;
+    auto set = OpenMesh::getOrMakeProperty<OpenMesh::VertexHandle, NormalSet>(m, prop::normal_set);
+    auto corner = OpenMesh::getOrMakeProperty<OpenMesh::HalfedgeHandle, int>(m, prop::corner_curve);
+    ctx.curves = GrowthCurves();
+    std::map<int, long> by_groups;
+    for (auto v : m.vertices()) {
+      const NodeStar& star = stars[v.idx()];
+      const NodeGroups& g = groups[v.idx()];
+      NormalSet ns;
+      for (const Vec3& d : g.direction) {
+        ns.directions.push_back(d.normalized());
+        ns.curves.push_back(ctx.curves.add(v.idx(), d, 0));
+      }
+      for (size_t k = 0; k < star.size(); ++k) corner[star.in[k]] = ns.curves[g.face_group[k]];
+      by_groups[static_cast<int>(ns.curves.size())]++;
+      set[v] = ns;
+    }
+    return by_groups;
+  }
+
   NormalOptions opt_;
   TemplateChoice choice_;
 };
 
 }  // namespace
 
-PRISMESH_STAGE(Normals, "normals",
-               "face groups and growth directions per node, by the blend template of its class");
+PRISMESH_STAGE(
+    Normals, "normals",
+    "face groups and one growth direction per group, by the blend template of each node's class "
+    "(Sec. II-A); where a template finds no configuration, one normal (counted in the report)");
 
 }  // namespace prismesh

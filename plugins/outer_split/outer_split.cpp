@@ -6,8 +6,8 @@
 // (ALGORITHM.md Sec. 7, and the general mechanism of Sec. 9). Then the envelope, the exposed
 // faces that are not wall, goes to the fill.
 #include "core/errors.h"
+#include "core/layers/split_outer.h"
 #include "core/stage.h"
-#include "plugins/outer_split/split_outer.h"
 
 namespace prismesh {
 namespace {
@@ -47,6 +47,7 @@ class OuterSplit : public Stage {
 }  // namespace
 
 PRISMESH_STAGE(OuterSplit, "outer_split",
-               "split layer cells with exposed quads so the envelope is all triangles");
+               "a pyramid on a layer cell's one exposed quad, other exposed quads split at a "
+               "Steiner point: the envelope is all triangles (Sec. II-F)");
 
 }  // namespace prismesh

@@ -68,9 +68,8 @@ class ReadSurface : public Stage {
     const std::string path = resolved();
     RawSurface raw = read_surface_file(path);
     const CheckedSurface s = check_topology(raw, opt_);
-    // The self-intersection and nesting tests beside the halfedge build: both only read s
-    // (family mesh 2: 0.064 and 0.034 s one after the other). Their failure is reported first,
-    // as when they ran before the build.
+    // The self-intersection and nesting tests beside the halfedge build: both only read s, and
+    // take about as long. Their failure is reported first, as when they ran before the build.
     std::exception_ptr placement, build;
     auto place = [&] {
       try {
@@ -143,6 +142,7 @@ class ReadSurface : public Stage {
 }  // namespace
 
 PRISMESH_STAGE(ReadSurface, "read_surface",
-               "read and validate the wall surface (STL, OBJ, OFF, PLY), flip inverted shells");
+               "read, weld and validate the wall (STL, OBJ, OFF, PLY): open, non-manifold, "
+               "degenerate, self-intersecting or nested shells refused, inverted shells flipped");
 
 }  // namespace prismesh

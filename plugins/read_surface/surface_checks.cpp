@@ -96,14 +96,12 @@ std::vector<std::vector<int>> by_shell(const CheckedSurface& S) {
   return out;
 }
 
-}  // namespace
-
 // No physical wall reaches 1e30 in any unit; near 1e100 squared lengths and volumes overflow a
 // double, and the weld and area checks with them (a 1e300 vertex was "zero-area").
 constexpr double max_coordinate = 1e30;
 
-CheckedSurface check_topology(const RawSurface& raw, const SurfaceCheckOptions& opt) {
-  const std::string& path = raw.path;
+// Every vertex finite and within max_coordinate; the bounding box of the used vertices.
+Box checked_box(const RawSurface& raw) {
   for (size_t t = 0; t < raw.tris.size(); ++t)
     for (int v : raw.tris[t])
       if (!finite(raw.points[v]))
@@ -113,18 +111,18 @@ CheckedSurface check_topology(const RawSurface& raw, const SurfaceCheckOptions& 
                          "vertex coordinate beyond 1e30 in magnitude (areas and "
                          "volumes would overflow): " +
                              to_string(raw.points[v]));
-  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+  Box box = Box::empty();
   for (const auto& t : raw.tris)
-    for (int v : t) {
-      lo = lo.cwiseMin(raw.points[v]);
-      hi = hi.cwiseMax(raw.points[v]);
-    }
-  const double diag = (hi - lo).norm();
-  if (!(diag > 0)) throw InputError(path, "all vertices coincide");
+    for (int v : t) box.extend(raw.points[v]);
+  return box;
+}
 
-  CheckedSurface S;
+// The triangles on the welded points (no zero-area one), and into S.points the used points in
+// first-use order.
+std::vector<std::array<int, 3>> welded_triangles(const RawSurface& raw, double tol, double diag,
+                                                 CheckedSurface& S) {
   std::vector<Vec3> welded;
-  std::vector<int> map = weld(raw.points, opt.weld_tolerance * diag, welded);
+  std::vector<int> map = weld(raw.points, tol, welded);
   std::vector<std::array<int, 3>> tris;
   tris.reserve(raw.tris.size());
   for (size_t t = 0; t < raw.tris.size(); ++t) {
@@ -135,7 +133,6 @@ CheckedSurface check_topology(const RawSurface& raw, const SurfaceCheckOptions& 
                        "zero-area (degenerate) triangle at " + to_string(welded[w[0]]));
     tris.push_back(w);
   }
-  // Keep only used points, in first-use order.
   std::vector<int> used(welded.size(), -1);
   for (auto& t : tris)
     for (int& v : t) {
@@ -145,36 +142,41 @@ CheckedSurface check_topology(const RawSurface& raw, const SurfaceCheckOptions& 
       }
       v = used[v];
     }
-  const int nv = static_cast<int>(S.points.size());
-  const int nt = static_cast<int>(tris.size());
+  return tris;
+}
 
-  // Edges: each must be used by exactly two triangles, in opposite directions. Uses are
-  // visited by (smaller vertex, larger vertex, triangle): rows by the smaller vertex, each row
-  // (a vertex's few edges) sorted.
-  struct EdgeUse {
-    int a, b, tri;
-    bool forward;
-  };
+struct EdgeUse {
+  int a, b, tri;
+  bool forward;
+};
+
+// Every triangle's edges as (smaller vertex, larger vertex, triangle), in that order: rows by
+// the smaller vertex, each row (a vertex's few edges) sorted.
+std::vector<EdgeUse> sorted_edge_uses(const std::vector<std::array<int, 3>>& tris, int nv) {
+  const int nt = static_cast<int>(tris.size());
   std::vector<EdgeUse> uses(3 * static_cast<size_t>(nt));
   for (int t = 0; t < nt; ++t)
     for (int k = 0; k < 3; ++k) {
       int a = tris[t][k], b = tris[t][(k + 1) % 3];
       uses[3 * t + k] = {std::min(a, b), std::max(a, b), t, a < b};
     }
-  {
-    const Rows rows(nv, 3 * nt, [&](int u) { return uses[u].a; });
-    std::vector<EdgeUse> sorted;
-    sorted.reserve(uses.size());
-    for (int v = 0; v < nv; ++v) {
-      const size_t from = sorted.size();
-      for (int r = rows.start[v]; r < rows.start[v + 1]; ++r) sorted.push_back(uses[rows.item[r]]);
-      std::sort(sorted.begin() + from, sorted.end(), [](const EdgeUse& x, const EdgeUse& y) {
-        return x.b != y.b ? x.b < y.b : x.tri < y.tri;
-      });
-    }
-    uses = std::move(sorted);
+  const Rows rows(nv, 3 * nt, [&](int u) { return uses[u].a; });
+  std::vector<EdgeUse> sorted;
+  sorted.reserve(uses.size());
+  for (int v = 0; v < nv; ++v) {
+    const size_t from = sorted.size();
+    for (int r = rows.start[v]; r < rows.start[v + 1]; ++r) sorted.push_back(uses[rows.item[r]]);
+    std::sort(sorted.begin() + from, sorted.end(), [](const EdgeUse& x, const EdgeUse& y) {
+      return x.b != y.b ? x.b < y.b : x.tri < y.tri;
+    });
   }
-  UnionFind uf(nt);
+  return sorted;
+}
+
+// Each edge used by exactly two triangles, in opposite directions; joins the triangles across
+// each edge in `uf` (the shells).
+void check_edges(const RawSurface& raw, const CheckedSurface& S, const std::vector<EdgeUse>& uses,
+                 UnionFind& uf) {
   long open = 0;
   size_t first_open = 0;
   for (size_t i = 0; i < uses.size();) {
@@ -202,31 +204,40 @@ CheckedSurface check_topology(const RawSurface& raw, const SurfaceCheckOptions& 
                                            " boundary edges, e.g. " + to_string(S.points[e.a]) +
                                            "-" + to_string(S.points[e.b]));
   }
-  // Vertices: the link of each vertex must be one cycle (one fan of triangles).
-  {
-    const Rows corners(nv, 3 * nt, [&](int c) { return tris[c / 3][c % 3]; });
-    std::vector<std::array<int, 2>> L;
-    for (int v = 0; v < nv; ++v) {
-      L.clear();
-      for (int r = corners.start[v]; r < corners.start[v + 1]; ++r) {
-        const int t = corners.item[r] / 3, k = corners.item[r] % 3;
-        L.push_back({tris[t][(k + 1) % 3], tris[t][(k + 2) % 3]});
-      }
-      std::sort(L.begin(), L.end());
-      size_t steps = 0;
-      int cur = L[0][0];
-      do {
-        auto it = std::lower_bound(L.begin(), L.end(), std::array<int, 2>{cur, -1});
-        if (it == L.end() || (*it)[0] != cur) break;
-        cur = (*it)[1];
-        ++steps;
-      } while (cur != L[0][0] && steps <= L.size());
-      if (steps != L.size())
-        throw InputError(path, "non-manifold vertex at " + to_string(S.points[v]) +
-                                   " (two or more triangle fans meet there)");
+}
+
+// The link of each vertex must be one cycle (one fan of triangles).
+void check_vertex_links(const std::string& path, const CheckedSurface& S,
+                        const std::vector<std::array<int, 3>>& tris) {
+  const int nv = static_cast<int>(S.points.size()), nt = static_cast<int>(tris.size());
+  const Rows corners(nv, 3 * nt, [&](int c) { return tris[c / 3][c % 3]; });
+  std::vector<std::array<int, 2>> L;
+  for (int v = 0; v < nv; ++v) {
+    L.clear();
+    for (int r = corners.start[v]; r < corners.start[v + 1]; ++r) {
+      const int t = corners.item[r] / 3, k = corners.item[r] % 3;
+      L.push_back({tris[t][(k + 1) % 3], tris[t][(k + 2) % 3]});
     }
+    std::sort(L.begin(), L.end());
+    size_t steps = 0;
+    int cur = L[0][0];
+    do {
+      auto it = std::lower_bound(L.begin(), L.end(), std::array<int, 2>{cur, -1});
+      if (it == L.end() || (*it)[0] != cur) break;
+      cur = (*it)[1];
+      ++steps;
+    } while (cur != L[0][0] && steps <= L.size());
+    if (steps != L.size())
+      throw InputError(path, "non-manifold vertex at " + to_string(S.points[v]) +
+                                 " (two or more triangle fans meet there)");
   }
-  // Shells and their orientation.
+}
+
+// Shells numbered by their first triangle; a shell enclosing negative volume about `ref` is
+// inverted and flipped.
+void orient_shells(CheckedSurface& S, std::vector<std::array<int, 3>>& tris, UnionFind& uf,
+                   const Vec3& ref) {
+  const int nt = static_cast<int>(tris.size());
   S.shell.assign(nt, -1);
   std::vector<int> root_shell(nt, -1);
   for (int t = 0; t < nt; ++t) {
@@ -235,7 +246,6 @@ CheckedSurface check_topology(const RawSurface& raw, const SurfaceCheckOptions& 
     S.shell[t] = root_shell[r];
   }
   const auto shell_tris = by_shell(S);
-  const Vec3 ref = 0.5 * (lo + hi);
   for (int s = 0; s < S.shell_count; ++s) {
     double vol = 0;
     for (int t : shell_tris[s])
@@ -246,6 +256,20 @@ CheckedSurface check_topology(const RawSurface& raw, const SurfaceCheckOptions& 
       for (int t : shell_tris[s]) std::swap(tris[t][1], tris[t][2]);
     }
   }
+}
+
+}  // namespace
+
+CheckedSurface check_topology(const RawSurface& raw, const SurfaceCheckOptions& opt) {
+  const Box box = checked_box(raw);
+  const double diag = (box.hi - box.lo).norm();
+  if (!(diag > 0)) throw InputError(raw.path, "all vertices coincide");
+  CheckedSurface S;
+  std::vector<std::array<int, 3>> tris = welded_triangles(raw, opt.weld_tolerance * diag, diag, S);
+  UnionFind uf(static_cast<int>(tris.size()));
+  check_edges(raw, S, sorted_edge_uses(tris, static_cast<int>(S.points.size())), uf);
+  check_vertex_links(raw.path, S, tris);
+  orient_shells(S, tris, uf, 0.5 * (box.lo + box.hi));
   S.tris = std::move(tris);
   return S;
 }

@@ -30,13 +30,42 @@ class Report : public Stage {
     print_ = p.flag("print", true, "print the summary on stderr");
     where_ = p.where("json");
   }
-  std::vector<std::string> needs() const override { return {"layers"}; }
+  // Needs only the wall: after classify and normals alone (pipelines/inspect.yaml) it reports
+  // what they found; the counts and coverage need the layers.
+  std::vector<std::string> needs() const override { return {"surface"}; }
   std::vector<Destination> writes() const override {
     if (json_.empty()) return {};
     return {{json_, where_, "report"}};
   }
 
   void run(Context& ctx) override {
+    if (ctx.has.count("layers"))
+      report_mesh(ctx);
+    else if (print_)
+      print_surface(ctx);
+    if (!json_.empty()) {  // renamed into place with the mesh when the run is done
+      AtomicFile& f = ctx.outputs.add(json_);
+      ctx.report.write(f.stream());
+      f.stream() << "\n";
+    }
+  }
+
+ private:
+  // No layers built: the wall, its ridges and node classes (the classify stage's counts).
+  void print_surface(Context& ctx) const {
+    auto& o = ctx.out();
+    o << "prismesh report (no layers built)\n  wall: " << ctx.surface.n_faces() << " triangles, "
+      << ctx.surface.n_vertices() << " nodes, " << ctx.patch_names.size() << " patch(es)\n";
+    if (const Json* c = ctx.report.find("classification")) {
+      o << "  ridges: " << c->find("convex_ridges")->number() << " convex, "
+        << c->find("concave_ridges")->number() << " concave edges\n  node classes:";
+      for (const auto& [k, v] : c->find("node_classes")->members())
+        if (v.number() > 0) o << " " << k << " " << v.number();
+      o << "\n";
+    }
+  }
+
+  void report_mesh(Context& ctx) const {
     const VolumeMesh& M = ctx.mesh;
     long layer_tets = 0, inviscid = 0;
     for (const auto& i : M.info[static_cast<int>(CellType::tet)])
@@ -50,15 +79,50 @@ class Report : public Stage {
     c["layer_tets"] = Json(layer_tets);
     c["inviscid_tets"] = Json(inviscid);
     c["wall_triangles"] = Json(static_cast<long>(ctx.surface.n_faces()));
-    // Smallest scaled corner Jacobian of the boundary-layer cells, by what made them: from the
-    // check before the write, or the check's cell pass when nothing was written.
+    report_cells(ctx);
+    const Coverage wall = report_coverage(ctx);
+    const double total =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - ctx.started).count();
+    ctx.report["timings_s"]["total"] = Json(total);
+    if (!print_) return;
+    auto& o = ctx.out();
+    char buf[256];
+    o << "prismesh report\n";
+    std::snprintf(buf, sizeof buf,
+                  "  vertices %ld  elements %ld: prisms %ld  hexes %ld  pyramids %ld  "
+                  "layer tets %ld  inviscid tets %ld\n",
+                  static_cast<long>(M.points.size()), static_cast<long>(M.cell_count()),
+                  static_cast<long>(M.prisms.size()), static_cast<long>(M.hexes.size()),
+                  static_cast<long>(M.pyramids.size()), layer_tets, inviscid);
+    o << buf;
+    std::snprintf(buf, sizeof buf,
+                  "  layers: N = %d, h1 = %.6g, r = %.6g, H = %.6g, coverage %.4f (area %.4f, "
+                  "mean height %.4f, min %.4f, stopped %.4f; true gaps %.4f)\n",
+                  ctx.law.n, ctx.law.h1, ctx.law.r, ctx.law.total(), wall.faces_full,
+                  wall.area_full, wall.mean_ratio, wall.min_ratio, wall.area_stopped,
+                  wall.area_gap);
+    o << buf;
+    o << "  seconds:";
+    for (const auto& [k, v] : ctx.report["timings_s"].members()) {
+      if (k == "total") continue;
+      std::snprintf(buf, sizeof buf, " %s %.3f", k.c_str(), v.number());
+      o << buf;
+    }
+    std::snprintf(buf, sizeof buf, "  (total %.3f)\n", total);
+    o << buf;
+  }
+
+  // The smallest scaled corner Jacobian of the boundary-layer cells by what made them (from the
+  // check before the write, or the check's cell pass when nothing was written), and the cells
+  // by what made them and by type (the blends a user sees in ParaView's `kind`).
+  static void report_cells(Context& ctx) {
+    const VolumeMesh& M = ctx.mesh;
     Json& q = ctx.report["layer_quality"];
     q = Json::object();
     const CheckResult quality = ctx.check ? *ctx.check : check_cells(M);
     for (int k = 0; k < 5; ++k)
       if (quality.min_scaled_jacobian_by_kind[k] <= 1.0)
         q[name(static_cast<CellKind>(k))] = Json(quality.min_scaled_jacobian_by_kind[k]);
-    // Cells by what made them and by type (the blends a user sees in ParaView's `kind`).
     std::array<std::array<long, cell_type_count>, 6> kinds{};
     for (int t = 0; t < cell_type_count; ++t)
       for (const auto& i : M.info[t]) ++kinds[static_cast<int>(i.kind)][t];
@@ -73,6 +137,10 @@ class Report : public Stage {
       }
       if (total) by_kind[name(static_cast<CellKind>(k))] = entry;
     }
+  }
+
+  // The wall's layer coverage (coverage.h), whole and per patch; returns the whole wall's.
+  static Coverage report_coverage(Context& ctx) {
     const std::vector<Coverage> covered = layer_coverage(ctx);
     const Coverage& wall = covered.front();
     Json& layers = ctx.report["layers"];
@@ -86,46 +154,9 @@ class Report : public Stage {
     patches = Json::object();
     for (size_t k = 1; k < covered.size(); ++k)
       patches[covered[k].patch] = coverage_json(covered[k]);
-    const double total =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - ctx.started).count();
-    ctx.report["timings_s"]["total"] = Json(total);
-    if (print_) {
-      auto& o = ctx.out();
-      char buf[256];
-      o << "prismesh report\n";
-      std::snprintf(buf, sizeof buf,
-                    "  vertices %ld  elements %ld: prisms %ld  hexes %ld  pyramids %ld  "
-                    "layer tets %ld  inviscid tets %ld\n",
-                    static_cast<long>(M.points.size()), static_cast<long>(M.cell_count()),
-                    static_cast<long>(M.prisms.size()), static_cast<long>(M.hexes.size()),
-                    static_cast<long>(M.pyramids.size()), layer_tets, inviscid);
-      o << buf;
-      std::snprintf(buf, sizeof buf,
-                    "  layers: N = %d, h1 = %.6g, r = %.6g, H = %.6g, coverage %.4f (area %.4f, "
-                    "mean height %.4f, min %.4f, stopped %.4f; true gaps %.4f)\n",
-                    ctx.law.n, ctx.law.h1, ctx.law.r, ctx.law.total(), wall.faces_full,
-                    wall.area_full, wall.mean_ratio, wall.min_ratio, wall.area_stopped,
-                    wall.area_gap);
-      o << buf;
-      if (const Json* t = ctx.report.find("timings_s")) {
-        o << "  seconds:";
-        for (const auto& [k, v] : t->members()) {
-          if (k == "total") continue;
-          std::snprintf(buf, sizeof buf, " %s %.3f", k.c_str(), v.number());
-          o << buf;
-        }
-        std::snprintf(buf, sizeof buf, "  (total %.3f)\n", total);
-        o << buf;
-      }
-    }
-    if (!json_.empty()) {  // renamed into place with the mesh when the run is done
-      AtomicFile& f = ctx.outputs.add(json_);
-      ctx.report.write(f.stream());
-      f.stream() << "\n";
-    }
+    return wall;
   }
 
- private:
   std::string json_, where_;
   bool print_;
 };
@@ -133,6 +164,7 @@ class Report : public Stage {
 }  // namespace
 
 PRISMESH_STAGE(Report, "report",
-               "Table-3-style counts, timings per stage, coverage, node classes; stderr and JSON");
+               "Table-3 counts, cells by kind, layer quality, coverage by faces and area (full, "
+               "stopped, true gaps) per patch, timings; stderr and JSON");
 
 }  // namespace prismesh

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <map>
 
-#include "plugins/smooth_normals/laplacian.h"
+#include "core/layers/laplacian.h"
 
 namespace prismesh {
 
@@ -18,7 +18,7 @@ SaddleSmoothing smooth_saddle_blends(Context& ctx, int rings, int iterations, do
   std::vector<char> in(m.n_vertices(), 0);
   std::vector<VH> region;
   for (auto v : m.vertices())
-    if (cls[v] == NodeClass::non_lipschitz) in[v.idx()] = 1, region.push_back(v);
+    if (ctx.templates.of(cls[v])->smooths_ridges()) in[v.idx()] = 1, region.push_back(v);
   SaddleSmoothing out;
   if (region.empty()) return out;
   for (int r = 0; r < rings; ++r)

@@ -12,8 +12,8 @@ struct SaddleSmoothing {
   long curves = 0, moves = 0;
 };
 
-// Smooths the group directions of the ridge nodes within `rings` convex-ridge steps of a
-// non-Lipschitz node.
+// Smooths the group directions of the ridge nodes within `rings` convex-ridge steps of a node
+// whose template smooths its ridges (BlendTemplate::smooths_ridges: the saddle's).
 SaddleSmoothing smooth_saddle_blends(Context& ctx, int rings, int iterations, double margin);
 
 }  // namespace prismesh

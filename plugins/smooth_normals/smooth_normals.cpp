@@ -2,8 +2,8 @@
 // concave regions (nodes whose template asks for it: concave ridges, cusps and corners) and a
 // few rings of neighbours, keeping every direction visible from its faces (ALGORITHM.md Sec. 6,
 // paper Sec. II-B, Fig. 7).
+#include "core/layers/laplacian.h"
 #include "core/stage.h"
-#include "plugins/smooth_normals/laplacian.h"
 #include "plugins/smooth_normals/saddle_blends.h"
 
 namespace prismesh {
@@ -52,6 +52,7 @@ class SmoothNormals : public Stage {
 }  // namespace
 
 PRISMESH_STAGE(SmoothNormals, "smooth_normals",
-               "Laplacian smoothing of single normals over concave regions, keeping visibility");
+               "Laplacian smoothing of single normals over concave regions, visibility kept (Sec. "
+               "II-B, Fig. 7), and of the blend normals along ridges through saddles (Fig. 13)");
 
 }  // namespace prismesh

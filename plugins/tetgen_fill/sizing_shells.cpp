@@ -2,27 +2,15 @@
 //
 // Why: TetGen interpolates the -m targets inside its tets. Between the envelope (targets of its
 // edge lengths) and the farfield box (L) its first tets span the whole gap, so the grading out
-// there is whatever that interpolation gives (edge/distance about 0.3 on the family, finer on
-// the default capsule), and its refinement wastes most of its work: on the family's mesh 2 it
-// aborted 57% of its splits. Shells with their own targets state the grading and cut those
-// spans. Grading 0.2 (the default) against none (tets, TetGen s, min dihedral, tets below 15):
-//   family (bench/family.sh) mesh 0 414k/321k, 7.5/5.2 deg, 551/1397; mesh 1 596k/613k, 7.1/7.0,
-//   894/1287; mesh 2 884k/1.11M, 8.7/13.6 s, 7.0/6.9, 1627/1550.
-//   bundled capsule 218k/130k, 8.8/3.9, 131/444; catalog 01 5.5/4.2, 248/369; 02 7.0/6.5,
-//   272/385; 03 4.1/5.2, 227/468; 04 6.2/4.9, 265/454; 05 5.2/3.8, 284/500; 06 6.8/7.2, 290/551;
-//   07 7.5/6.4, 187/512; 08 8.4/5.7, 171/780; 09 7.2/4.1, 852/1279; 10a 6.3/4.9, 251/570; 10b
-//   6.1/5.2, 214/832; 11 wing 583k/481k, 7.0/11.3 s, 1.3/2.0, 5504/6860; 12a plate 3.8/5.1,
-//   2119/1942; 12b 5.8/2.8, 1750/2541. TetGen's time within +-25% on the catalog but the wing's.
-// Fewer tets below the bound on 14 of 15 (in all 12765 against 18487), a better worst angle on
-// 11 of 15. The tets below 15 deg sit at the envelope either way (on 12a 96% within 0.06 chord
-// of the wall, where -Y keeps TetGen from splitting the envelope's faces; on family mesh 2 within
-// 0.1 of the envelope); the worst ones can be made of envelope points alone (12a's at 0.25), so
-// the worst angle changes by chance with where TetGen's refinement passes.
-// Grading 0.25: mesh 2 730k tets in 8.6 s but 3128 below 15 (0.43%); catalog 15016 below 15,
-// 12a 2.4 deg. 0.15: mesh 2 1.14M tets, 11.8 s, 7.2 deg, 991 below 15. 0.35 (an earlier family):
-// 11 wing 2.2% below 15.
-// The first version placed the shells by the chord (2, 8, 32 chords): on 09, whose chord is its
-// length, that first shell sat 21 diameters out and its angles fell to 1.2 deg.
+// there is whatever that interpolation gives, and its refinement wastes most of its work
+// (aborted splits). Shells with their own targets state the grading and cut those spans. At the
+// default grading 0.2 the catalog and the family get fewer tets below 15 deg than with none,
+// and fine meshes fewer tets in less TetGen time; coarser gradings trade more tets below 15 deg
+// for fewer tets, finer ones the reverse (bench/RESULTS.md, 2026-12-21). The tets below 15 deg
+// sit at the envelope either way, where -Y keeps TetGen from splitting the envelope's faces; the
+// worst can be made of envelope points alone, so the worst angle changes by chance with where
+// TetGen's refinement passes. The shells are placed by the wall's spacing, not by the chord: a
+// first shell at 2 chords sat 21 diameters out on a long thin body, and its angles fell.
 #include "plugins/tetgen_fill/sizing_shells.h"
 
 #include <algorithm>

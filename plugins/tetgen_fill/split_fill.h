@@ -1,15 +1,12 @@
 // prismesh — the inviscid region as two TetGen inputs, cut at the first sizing shell: an inner
 // part (envelope to shell) and an outer one (shell to farfield), filled by two workers at once.
 // The shell's lattice triangles become a facet of both, kept by -Y as every input facet is, so
-// the two fills meet face to face with no point added on the cut. On the family's mesh 2 the two
-// parts took 9.7 and 3.9 s of TetGen against 14.4 s for the whole (2.07M tets either way, min
-// dihedral 7.3 / 5.6 against 6.3 deg); on the bundled capsule 0.64 and 0.48 against 0.95 s.
-// The parts' sizes follow from the shell: 66% and 34% of the tets on mesh 2, 48% and 52% on the
-// capsule. Tried and left: one more shell nearer, where a model of the count balanced the parts
-// (mesh 2: cut at 1.11, 1.06M and 0.98M tets, whole run 9.0-9.8 s against 11.0-11.1 an hour
-// before at the first shell), but a box's target follows its distance from the wall's box, finer
-// than the body's own distance asks where the body fills its box poorly: 11-19% more tets on the
-// catalog's round bodies (07, 08, 10a, 10b), where cutting at the first shell adds none.
+// the two fills meet face to face with no point added on the cut, and the tet count and angles
+// are those of one call. The parts' sizes follow from the shell, so they are not balanced (the
+// inner part is the larger on fine meshes). Tried and left: a shell nearer the wall where a
+// model of the count balances the parts; but a box's target follows its distance from the wall's
+// box, finer than the body's own distance asks where the body fills its box poorly, which adds
+// tets on round bodies, where cutting at the first shell adds none (bench/RESULTS.md).
 #pragma once
 #include <array>
 #include <memory>

@@ -54,12 +54,11 @@ class TetgenFill : public Stage {
     angle_ = p.number("min_dihedral", 15, "TetGen dihedral angle bound, degrees (-q)",
                       Range{0, 30, false, false});
     // Bounded: below 0.2 the targets fall far under the envelope edges -Y keeps, and TetGen's
-    // count grows as 1/size_scale^3 while its quality falls (default wall: 0.25 -> 481k tets,
-    // min dihedral 2.1 deg; 0.1 -> 2.1M tets in 36 s, 5% below 15 deg; 1e-6 never ends).
+    // count grows as 1/size_scale^3 while its quality falls (at 1e-6 it never ends).
     size_scale_ = p.number("size_scale", 1.0, "multiplies the target lengths at the envelope",
                            Range::between(0.2, 10));
-    // On by default: fewer tets below TetGen's angle bound on 14 of the 15 bundled and catalog
-    // surfaces and a third less of TetGen's time on the family's mesh 2 (sizing_shells.cpp).
+    // On by default: fewer tets below TetGen's angle bound on nearly every bundled and catalog
+    // surface, and less of TetGen's time on fine meshes (sizing_shells.cpp, bench/RESULTS.md).
     grading_ = p.number("grading", 0.2,
                         "edge length per distance from the wall on the sizing shells, boxes "
                         "from 4 envelope spacings / grading out (sizing_shells.h); 0: none, "
@@ -92,15 +91,59 @@ class TetgenFill : public Stage {
   }
 
   void run(Context& ctx) override {
-    VolumeMesh& M = ctx.mesh;
     std::vector<int> global;
     std::vector<Vec3> shells;
     FillLayout layout;
     double estimate = 0;
     const TetgenInput in = input(ctx, &global, &shells, &layout, &estimate);
     std::vector<FillPart> P = parts(in, layout);
-    // A part whose input is as it was started ahead keeps its worker; the others start again.
     const bool ahead = !jobs_.empty();
+    const size_t reused = start_workers(P);
+    add_farfield(ctx, shells);
+    ctx.out() << "      TetGen -" << in.switches << " on " << in.points.size() << " points, "
+              << in.triangles.size() << " boundary triangles"
+              << (P.size() > 1 ? ", in two parts cut at the first sizing shell" : "")
+              << (!ahead ? ""
+                  : reused == P.size()
+                      ? " (started ahead)"
+                      : " (restarted: the envelope changed after it started ahead)")
+              << "\n";
+    if (!save_input_.empty()) save_tetgen_input(in, save_input_);
+    const auto t0 = std::chrono::steady_clock::now();
+    check_beside(ctx, global);
+    const auto t1 = std::chrono::steady_clock::now();
+    FinishedFill done = finish_fill(jobs_, P, in);
+    if (!done.split_failed.empty())
+      ctx.out() << "      the two parts failed (" << done.split_failed
+                << "); TetGen again on the whole\n";
+    Json& r = ctx.report["fill"];
+    r["switches"] = in.switches;
+    r["started_ahead"] = Json(ahead && reused == P.size());
+    report_workers(r, done);
+    r["check_beside_s"] = Json(std::chrono::duration<double>(t1 - t0).count());  // beside TetGen
+    r["waited_s"] = Json(  // for TetGen, after that check
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
+    const Taken taken = take_tets(ctx, P, done.outs, global);
+    const double worst = taken.tets ? std::acos(taken.worst_cos) * 180 / M_PI : 180;
+    r["inviscid_tets"] = Json(static_cast<long>(taken.tets));
+    r["estimated_tets"] = Json(estimate);  // before TetGen (fill_estimate.h)
+    r["steiner_points"] = Json(static_cast<long>(taken.new_points));
+    r["shell_points"] = Json(static_cast<long>(shells.size()));
+    if (P.size() > 1) r["cut_distance"] = Json(layout.cut_distance);
+    r["split_failed"] = done.split_failed;  // why the parts were filled again as one, or empty
+    r["min_dihedral_deg"] = Json(worst);
+    r["tets_below_dihedral_bound"] = Json(taken.below);
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  "%zu tets, %zu new points, min dihedral %.2f deg (%ld below %.4g)", taken.tets,
+                  taken.new_points, worst, taken.below, angle_);
+    ctx.out() << "      " << buf << "\n";
+  }
+
+ private:
+  // A part whose input is as it was started ahead keeps its worker; the others start again.
+  // Returns the number kept.
+  size_t start_workers(const std::vector<FillPart>& P) {
     size_t reused = 0;
     if (jobs_.size() != P.size()) jobs_.clear();
     jobs_.resize(P.size());
@@ -113,7 +156,13 @@ class TetgenFill : public Stage {
       jobs_[k] = std::make_unique<TetgenJob>(P[k].in);
     }
     ahead_parts_.clear();
-    // The farfield box joins the mesh after its points, as `input` numbered it.
+    return reused;
+  }
+
+  // The farfield box and the shells' points join the mesh after its points, as `input`
+  // numbered them; the box's triangles are the farfield patch.
+  static void add_farfield(Context& ctx, const std::vector<Vec3>& shells) {
+    VolumeMesh& M = ctx.mesh;
     const FarfieldBox& F = ctx.farfield;
     const int box = static_cast<int>(M.points.size());
     M.points.insert(M.points.end(), F.points.begin(), F.points.end());
@@ -124,158 +173,139 @@ class TetgenFill : public Stage {
       M.tri_tags.push_back(tag);
     }
     M.tags.push_back({tag, "farfield", BoundaryKind::farfield});
-    ctx.out() << "      TetGen -" << in.switches << " on " << in.points.size() << " points, "
-              << in.triangles.size() << " boundary triangles"
-              << (P.size() > 1 ? ", in two parts cut at the first sizing shell" : "")
-              << (!ahead ? ""
-                  : reused == P.size()
-                      ? " (started ahead)"
-                      : " (restarted: the envelope changed after it started ahead)")
-              << "\n";
-    if (!save_input_.empty()) save_tetgen_input(in, save_input_);
-    // The cells so far are final and TetGen runs in its workers, each on a core of its own:
-    // check them on what is left meanwhile (write finishes the check). TetGen attaches only at its
-    // input points.
-    const auto t0 = std::chrono::steady_clock::now();
-    {
-      std::vector<char> open(M.points.size(), 0);
-      for (int v : global) open[v] = 1;
-      // With the wall the write stage compares the mesh with (its check reuses this part's
-      // verdict where the mesh's extent and wall faces stayed the same).
-      const std::vector<std::array<Vec3, 3>> wall = face_triangles(ctx.surface);
-      CheckOptions opt;
-      opt.surface = &wall;
-      ctx.checked = check_first(M, std::move(open), opt);
-    }
-    const auto t1 = std::chrono::steady_clock::now();
-    FinishedFill done = finish_fill(jobs_, P, in);
-    std::vector<TetgenOutput>& outs = done.outs;
-    if (!done.split_failed.empty())
-      ctx.out() << "      the two parts failed (" << done.split_failed
-                << "); TetGen again on the whole\n";
-    // The parts run at once: the longer is TetGen's time on the run's path, and their peaks add
-    // up.
+  }
+
+  // The cells so far are final and TetGen runs in its workers, each on a core of its own: they
+  // are checked on what is left meanwhile (write finishes the check), with the wall the write
+  // stage compares the mesh with (its check reuses this part's verdict where the mesh's extent
+  // and wall faces stayed the same). TetGen attaches only at its input points.
+  static void check_beside(Context& ctx, const std::vector<int>& global) {
+    std::vector<char> open(ctx.mesh.points.size(), 0);
+    for (int v : global) open[v] = 1;
+    const std::vector<std::array<Vec3, 3>> wall = face_triangles(ctx.surface);
+    CheckOptions opt;
+    opt.surface = &wall;
+    ctx.checked = check_first(ctx.mesh, std::move(open), opt);
+  }
+
+  // The parts run at once: the longer is TetGen's time on the run's path, and their peaks add
+  // up.
+  static void report_workers(Json& r, const FinishedFill& done) {
     double tetgen_s = 0, worker_mb = 0;
     Json parts_s = Json::array(), parts_tets = Json::array();
-    for (size_t k = 0; k < outs.size(); ++k) {
+    for (size_t k = 0; k < done.outs.size(); ++k) {
       tetgen_s = std::max(tetgen_s, done.seconds[k]), worker_mb += done.peak_mb[k];
       parts_s.push_back(Json(done.seconds[k]));
-      parts_tets.push_back(Json(outs[k].tets.size()));
+      parts_tets.push_back(Json(done.outs[k].tets.size()));
     }
-    const double waited_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-    const double check_s = std::chrono::duration<double>(t1 - t0).count();
+    r["tetgen_s"] = Json(tetgen_s);  // TetGen's own call in its worker, without our conversions
+    r["tetgen_parts_s"] = parts_s;   // each part's, inner then outer
+    r["tetgen_parts_tets"] = parts_tets;
+    r["worker_peak_mb"] = Json(worker_mb);  // the worker's own high-water mark
+  }
 
-    // Each part's points as mesh ids: its input points by the whole input's, its new points
-    // appended in order, part after part; its tets likewise, in TetGen's order.
-    size_t n = 0;
-    for (const TetgenOutput& o : outs) n += o.tets.size();
+  struct Quality {
+    double worst_cos = -1;  // of the smallest dihedral angle
+    long below = 0;
+  };
+  struct Taken {
+    size_t tets = 0, new_points = 0;
+    double worst_cos = -1;
+    long below = 0;
+  };
+
+  // Each part's points as mesh ids: its input points by the whole input's, its new points
+  // appended in order, part after part; its tets likewise, in TetGen's order, each tet wound
+  // positive and its smallest dihedral angle measured. TetGen's neighbours spare the final
+  // check a face index over its tets (verified there; the cut's faces, on no part's list, are
+  // paired with the boundary's).
+  Taken take_tets(Context& ctx, const std::vector<FillPart>& P, std::vector<TetgenOutput>& outs,
+                  const std::vector<int>& global) const {
+    VolumeMesh& M = ctx.mesh;
+    Taken taken;
+    for (const TetgenOutput& o : outs) taken.tets += o.tets.size();
     const size_t first = M.tets.size();
-    M.tets.resize(first + n);
-    M.info[static_cast<int>(CellType::tet)].resize(first + n, CellInfo{0, CellKind::inviscid, -1});
+    M.tets.resize(first + taken.tets);
+    M.info[static_cast<int>(CellType::tet)].resize(first + taken.tets,
+                                                   CellInfo{0, CellKind::inviscid, -1});
     bool claims = true;
     for (const TetgenOutput& o : outs) claims &= o.neighbours.size() == o.tets.size();
     std::vector<std::array<int, 4>> neighbours;  // the parts' claims, by tet of the whole
-    constexpr size_t chunk = 1 << 15;
-    struct Quality {
-      double worst_cos = -1;  // of the smallest dihedral angle
-      long below = 0;
-    };
-    const double bound_cos = std::cos(angle_ * M_PI / 180);
     std::vector<Quality> quality;
-    size_t offset = 0, new_points = 0;
+    size_t offset = 0;
     for (size_t k = 0; k < P.size(); ++k) {
       TetgenOutput& out = outs[k];
-      const std::vector<Vec3>& in_points = P[k].in.points;
-      const int n_in = static_cast<int>(in_points.size());
+      const int n_in = static_cast<int>(P[k].in.points.size());
       std::vector<int> id(n_in + out.new_points.size());
       for (int l = 0; l < n_in; ++l) id[l] = global[P[k].whole[l]];
       for (size_t l = 0; l < out.new_points.size(); ++l)
         id[n_in + l] = static_cast<int>(M.points.size() + l);
       M.points.insert(M.points.end(), out.new_points.begin(), out.new_points.end());
-      new_points += out.new_points.size();
-      // The corners are read from TetGen's own points (its input's, then the new ones): the same
-      // values as the mesh's, but compact (the envelope's lie one per column in the mesh's).
-      // TetGen lists its tets in no spatial order, so each tet's corners are misses; fetched 16
-      // tets ahead they overlap (mesh 2: 0.20 -> 0.05 s with the leaner dihedral above).
-      auto corner = [&](int v) -> const Vec3& {
-        return v < n_in ? in_points[v] : out.new_points[v - n_in];
-      };
-      constexpr size_t lead = 16;
-      const size_t m = out.tets.size(), at = first + offset;
-      std::vector<Quality> part(range_count(m, chunk));
-      parallel_ranges(m, chunk, [&](size_t c, size_t b, size_t e) {
-        Quality q;
-        for (size_t i = b; i < e; ++i) {
-          if (i + lead < e)
-            for (int v : out.tets[i + lead]) __builtin_prefetch(&corner(v));
-          auto t = out.tets[i];
-          const bool flip = orient3d(corner(t[0]), corner(t[1]), corner(t[2]), corner(t[3])) < 0;
-          if (flip) std::swap(t[2], t[3]);
-          if (claims) {
-            auto& nb = out.neighbours[i];
-            for (int& j : nb) j = j < 0 ? -1 : j + static_cast<int>(offset);
-            if (flip) std::swap(nb[2], nb[3]);  // neighbours by corner
-          }
-          M.tets[at + i] = {id[t[0]], id[t[1]], id[t[2]], id[t[3]]};
-          const double cos_d =
-              smallest_dihedral_cos(corner(t[0]), corner(t[1]), corner(t[2]), corner(t[3]));
-          q.worst_cos = std::max(q.worst_cos, cos_d);
-          q.below += cos_d > bound_cos;
-        }
-        part[c] = q;
-      });
+      taken.new_points += out.new_points.size();
+      const std::vector<Quality> part =
+          convert_part(P[k].in.points, out, id, claims, offset, M.tets.data() + first + offset);
       quality.insert(quality.end(), part.begin(), part.end());
       if (claims && neighbours.empty())
         neighbours = std::move(out.neighbours);
       else if (claims)
         neighbours.insert(neighbours.end(), out.neighbours.begin(), out.neighbours.end());
-      offset += m;
+      offset += out.tets.size();
     }
-    // TetGen's neighbours spare the final check a face index over its tets (verified there; the
-    // cut's faces, on no part's list, are paired with the boundary's).
     if (claims) ctx.checked.tet_neighbours = std::move(neighbours);
-    double worst_cos = -1;
-    long below = 0;
-    for (const Quality& q : quality) worst_cos = std::max(worst_cos, q.worst_cos), below += q.below;
-    const double worst = n ? std::acos(worst_cos) * 180 / M_PI : 180;
-    Json& r = ctx.report["fill"];
-    r["switches"] = in.switches;
-    r["started_ahead"] = Json(ahead && reused == P.size());
-    r["tetgen_s"] = Json(tetgen_s);  // TetGen's own call in its worker, without our conversions
-    r["tetgen_parts_s"] = parts_s;   // each part's, inner then outer
-    r["tetgen_parts_tets"] = parts_tets;
-    r["check_beside_s"] = Json(check_s);    // the layer cells' check while TetGen ran
-    r["waited_s"] = Json(waited_s);         // for TetGen, after that check
-    r["worker_peak_mb"] = Json(worker_mb);  // the worker's own high-water mark
-    r["inviscid_tets"] = Json(static_cast<long>(n));
-    r["estimated_tets"] = Json(estimate);  // before TetGen (fill_estimate.h)
-    r["steiner_points"] = Json(static_cast<long>(new_points));
-    r["shell_points"] = Json(static_cast<long>(shells.size()));
-    if (P.size() > 1) r["cut_distance"] = Json(layout.cut_distance);
-    r["split_failed"] = done.split_failed;  // why the parts were filled again as one, or empty
-    r["min_dihedral_deg"] = Json(worst);
-    r["tets_below_dihedral_bound"] = Json(below);
-    char buf[160];
-    std::snprintf(buf, sizeof buf,
-                  "%zu tets, %zu new points, min dihedral %.2f deg (%ld below %.4g)", n, new_points,
-                  worst, below, angle_);
-    ctx.out() << "      " << buf << "\n";
+    for (const Quality& q : quality)
+      taken.worst_cos = std::max(taken.worst_cos, q.worst_cos), taken.below += q.below;
+    return taken;
   }
 
- private:
+  // One part's tets into `to` (mesh ids by `id`), on threads in fixed chunks. The corners are
+  // read from TetGen's own points (its input's, then the new ones): the same values as the
+  // mesh's, but compact (the envelope's lie one per column in the mesh's). TetGen lists its tets
+  // in no spatial order, so each tet's corners are misses; fetched 16 tets ahead they overlap.
+  std::vector<Quality> convert_part(const std::vector<Vec3>& in_points, TetgenOutput& out,
+                                    const std::vector<int>& id, bool claims, size_t offset,
+                                    std::array<int, 4>* to) const {
+    const int n_in = static_cast<int>(in_points.size());
+    auto corner = [&](int v) -> const Vec3& {
+      return v < n_in ? in_points[v] : out.new_points[v - n_in];
+    };
+    constexpr size_t chunk = 1 << 15, lead = 16;
+    const double bound_cos = std::cos(angle_ * M_PI / 180);
+    const size_t m = out.tets.size();
+    std::vector<Quality> part(range_count(m, chunk));
+    parallel_ranges(m, chunk, [&](size_t c, size_t b, size_t e) {
+      Quality q;
+      for (size_t i = b; i < e; ++i) {
+        if (i + lead < e)
+          for (int v : out.tets[i + lead]) __builtin_prefetch(&corner(v));
+        auto t = out.tets[i];
+        const bool flip = orient3d(corner(t[0]), corner(t[1]), corner(t[2]), corner(t[3])) < 0;
+        if (flip) std::swap(t[2], t[3]);
+        if (claims) {
+          auto& nb = out.neighbours[i];
+          for (int& j : nb) j = j < 0 ? -1 : j + static_cast<int>(offset);
+          if (flip) std::swap(nb[2], nb[3]);  // neighbours by corner
+        }
+        to[i] = {id[t[0]], id[t[1]], id[t[2]], id[t[3]]};
+        const double cos_d =
+            smallest_dihedral_cos(corner(t[0]), corner(t[1]), corner(t[2]), corner(t[3]));
+        q.worst_cos = std::max(q.worst_cos, cos_d);
+        q.below += cos_d > bound_cos;
+      }
+      part[c] = q;
+    });
+    return part;
+  }
+
   // TetGen's input: the envelope then the farfield box, points numbered in order of first use;
   // `global` (if given) gets each input point's mesh id, the farfield's counted from the end of
   // the mesh's points. Targets: the mean length of the incident envelope edges (Sec. II-F),
   // scaled, and the farfield's own (its edge length). TetGen interpolates them over the region,
-  // so the box's target sets most of the count, and its time is least near it (family mesh 0:
-  // x0.7 467k tets 4.6 s, x1 267k 4.4 s, x1.5 154k 6.4 s, x3 67k 27.7 s; on mesh 2 TetGen
-  // aborts 57% of its splits: a point within half a target of a vertex, or encroaching a facet -Y
-  // keeps). Measured on mesh 2 and left out: seeding the region with a graded cloud of our own
-  // points halved TetGen's time at the same count but left 2.5-4% of the tets below 15 deg
-  // (min 1.7-3.6) against 0.9% (min 5.2); a background sizing mesh (-m with .b.*) gave far more
-  // tets for the same targets. A few sparse boxes of points, the sizing shells, do help (on by
-  // default: sizing_shells.cpp).
+  // so the box's target sets most of the count, and TetGen's time is least near the box's own
+  // edge length (coarser targets abort more of its splits: a point within half a target of a
+  // vertex, or encroaching a facet -Y keeps). Left out, for quality: seeding the region with a
+  // graded cloud of our own points (faster, but several times more tets below 15 deg), and a
+  // background sizing mesh (-m with .b.*: far more tets for the same targets). A few sparse
+  // boxes of points, the sizing shells, do help (on by default: sizing_shells.cpp).
   TetgenInput input(const Context& ctx, std::vector<int>* global, std::vector<Vec3>* shells,
                     FillLayout* layout, double* estimate = nullptr) const {
     const VolumeMesh& M = ctx.mesh;
@@ -393,7 +423,9 @@ class TetgenFill : public Stage {
 
 }  // namespace
 
-PRISMESH_STAGE(TetgenFill, "tetgen_fill",
-               "fill between the layer envelope and the farfield with TetGen (-pYqm)");
+PRISMESH_STAGE(
+    TetgenFill, "tetgen_fill",
+    "TetGen -pYqm between the envelope and the farfield (boundary kept; sizes from the envelope, "
+    "the sizing shells and L), in workers started as soon as both exist (Sec. II-F)");
 
 }  // namespace prismesh

@@ -103,6 +103,7 @@ class Write : public Stage {
 }  // namespace
 
 PRISMESH_STAGE(Write, "write",
-               "validate the mesh, then write .ugrid/.lb8.ugrid/.b8.ugrid/.msh/.vtu by file name");
+               "validate (as prismesh check, and wall = input), then write "
+               ".ugrid/.lb8.ugrid/.b8.ugrid/.msh/.vtu by file name; all outputs or none");
 
 }  // namespace prismesh

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "core/io/surface_file.h"
+#include "core/node_class.h"
 #include "core/shapes/shapes.h"
 #include "tests/e2e/cli.h"
 
@@ -307,11 +308,18 @@ TEST(Cli, ListHelpVersionAndUnknownCommand) {
                         "write", "report"})
     EXPECT_NE(l.out.find(s), std::string::npos) << s;
   EXPECT_NE(l.out.find("plugins/layers/layers.cpp:"), std::string::npos) << l.out;
-  for (const char* t :
-       {"convex_convex_ridge/fan", "convex_convex_ridge/single_hex", "convex_cusp/wedge",
-        "complex_corner/ridge_pairs", "non_lipschitz/shared_fan", "pure_convex_corner/centroid_cap",
-        "concave_concave_ridge/single_normal"})
-    EXPECT_NE(l.out.find(t), std::string::npos) << t;
+  // Every node class has a default template, listed with its source file.
+  for (int c = 0; c < node_class_count; ++c) {
+    const std::string cls = std::string("\n  ") + name(static_cast<NodeClass>(c)) + "/";
+    size_t at = l.out.find(cls);
+    bool has_default = false;
+    for (; at != std::string::npos; at = l.out.find(cls, at + 1)) {
+      const std::string line = l.out.substr(at + 1, l.out.find('\n', at + 1) - at - 1);
+      EXPECT_NE(line.find("[plugins/blend/"), std::string::npos) << line;
+      has_default |= line.find(" * ") != std::string::npos;
+    }
+    EXPECT_TRUE(has_default) << cls;
+  }
   EXPECT_EQ(l.out.find("node classes without a template"), std::string::npos)
       << "every class has one";
   EXPECT_EQ(run_command(testing::prismesh_bin() + " --help").exit_code, 0);

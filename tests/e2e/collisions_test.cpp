@@ -35,10 +35,11 @@ YAML::Node mesh(const std::string& stl, const std::string& out, bool all_layers 
     EXPECT_EQ(mc.exit_code, 0) << mc.out;
   }
   YAML::Node rep = YAML::LoadFile(out + ".json");
-  if (all_layers)
+  if (all_layers) {
     EXPECT_EQ(rep["cells_by_kind"]["layer"]["prism"].as<long>(),
               rep["layers"]["N"].as<long>() * rep["surface"]["triangles"].as<long>())
         << "N layers on every wall face";
+  }
   return rep;
 }
 
@@ -124,7 +125,9 @@ TEST_P(TwoSpheres, FrontsKeepAGap) {
   EXPECT_NEAR(least, rep["collisions"]["min_height_ratio"].as<double>(), 1e-12);
   EXPECT_EQ(L["area_stopped"].as<double>(), 0.0);
   EXPECT_EQ(L["patches"]["wall"]["area_full"].as<double>(), area);  // the one patch is the wall
-  if (area < 1) EXPECT_LT(mean, 1.0);
+  if (area < 1) {
+    EXPECT_LT(mean, 1.0);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Gaps, TwoSpheres, ::testing::Values(1.0, 0.1, 0.03, 0.01, 0.005));
@@ -191,7 +194,9 @@ TEST(Collisions, StopsLayersShortWhereHeightRunsOut) {
         << gap;
     EXPECT_NEAR(c["min_height_ratio"].as<double>(), 0.02, 1e-12) << gap;  // reduced, then stopped
     EXPECT_GT(rep["fill"]["inviscid_tets"].as<long>(), 0) << gap;
-    if (std::string(gap) == "0.000001") EXPECT_EQ(L["min_height_ratio"].as<double>(), 0.0);
+    if (std::string(gap) == "0.000001") {
+      EXPECT_EQ(L["min_height_ratio"].as<double>(), 0.0);
+    }
   }
 }
 

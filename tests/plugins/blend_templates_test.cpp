@@ -95,6 +95,25 @@ TEST_P(CubeTemplates, ExactElementCounts) {
 
 INSTANTIATE_TEST_SUITE_P(Ridges, CubeTemplates, ::testing::Values("fan", "single_hex"));
 
+// A template's own keys (normals.templates.<class>): the fan's width halves the outer blend
+// cells' width, so the cube's chains get finer fans, still one size along all 12 and valid.
+TEST(TemplateParameters, FanWidthRefinesTheFans) {
+  int segments[2] = {0, 0};
+  int k = 0;
+  for (const char* width : {"1", "0.5"}) {
+    Context ctx = testing::run_layers(
+        testing::cube(4), std::string("cube_width_") + width, "{h1: 0.004, N: 3, H: 0.3}",
+        std::string("{convex_convex_ridge: {template: fan, width: ") + width + "}}");
+    ASSERT_EQ(testing::layer_mesh_problem(ctx), "") << width;
+    const Json* chains = ctx.report.find("layers")->find("fans")->find("chains_by_segments");
+    ASSERT_EQ(chains->size(), 1u) << width;
+    segments[k++] = std::stoi(chains->members()[0].first);
+  }
+  EXPECT_EQ(segments[0], 2);
+  EXPECT_GE(segments[1], 3);
+  EXPECT_LE(segments[1], 4);
+}
+
 // Fans are capped where the first-layer blend cells would be slivers: on cube edges 0.25 long
 // at h1 = 5e-4 such a cell's aspect ratio is above 1600 at any segment angle, so a bound of 500
 // leaves one segment across 90 degrees (the nearest to the best angle), while the outer layer
@@ -162,6 +181,23 @@ TEST(PlateauFixtures, EveryHandledClassGivesAValidConformalLayerMesh) {
     EXPECT_TRUE(seen.count(c)) << name(c);
 }
 
+// The one table of defaults names a registered template of the right class for every class,
+// and a registered template is either some class's default or an alternative to it.
+TEST(TemplateChoice, EveryClassHasARegisteredDefault) {
+  std::vector<std::pair<std::string, Params>> none;
+  const TemplateChoice t = choose_templates(none);
+  for (int c = 0; c < node_class_count; ++c) {
+    const NodeClass cls = static_cast<NodeClass>(c);
+    const auto* e = template_registry().find(default_template(cls));
+    ASSERT_NE(e, nullptr) << name(cls);
+    EXPECT_EQ(e->make.cls, cls) << e->name;
+    EXPECT_NE(t.of(cls), nullptr) << name(cls);
+    EXPECT_EQ(t.names[c], e->name);
+  }
+  for (const auto* e : template_registry().sorted())
+    EXPECT_EQ(e->name.rfind(std::string(name(e->make.cls)) + "/", 0), 0u) << e->name;
+}
+
 TEST(TemplateChoice, UnknownTemplateOrClassFailsAtLoad) {
   auto err = [](const std::string& t) {
     try {
@@ -174,11 +210,25 @@ TEST(TemplateChoice, UnknownTemplateOrClassFailsAtLoad) {
     }
     return std::string();
   };
-  EXPECT_NE(err("{convex_convex_ridge: spline}")
-                .find("no blend template 'spline' for convex_convex_ridge (valid: fan, single_hex, "
-                      "refuse)"),
-            std::string::npos);
+  // The error lists the class's templates as registered.
+  std::string valid;
+  for (const auto* e : template_registry().sorted())
+    if (e->make.cls == NodeClass::convex_convex_ridge)
+      valid += e->name.substr(std::string("convex_convex_ridge/").size()) + ", ";
+  EXPECT_NE(valid.find("fan, "), std::string::npos);
+  EXPECT_NE(
+      err("{convex_convex_ridge: spline}")
+          .find("no blend template 'spline' for convex_convex_ridge (valid: " + valid + "refuse)"),
+      std::string::npos);
   EXPECT_NE(err("{ridge: fan}").find("unknown node class 'ridge'"), std::string::npos);
+  // A template's keys are checked like a stage's, with the file line.
+  const std::string typo = err("{convex_convex_ridge: {template: fan, widht: 2}}");
+  EXPECT_NE(typo.find("p.yaml:4"), std::string::npos) << typo;
+  EXPECT_NE(typo.find("unknown key 'widht'"), std::string::npos) << typo;
+  EXPECT_NE(typo.find("valid: template, width, max_segments"), std::string::npos) << typo;
+  EXPECT_NE(err("{convex_convex_ridge: {width: -1}}")
+                .find("normals.templates.convex_convex_ridge.width must be between 0.01 and 100"),
+            std::string::npos);
 }
 
 }  // namespace prismesh

@@ -4,9 +4,9 @@
 // as it does with the heights stage, which only reduces.
 #include <gtest/gtest.h>
 
+#include "core/layers/rebuild.h"
 #include "core/pipeline.h"
 #include "core/shapes/shapes.h"
-#include "plugins/heights/rebuild.h"
 #include "tests/fixtures/fan_fixture.h"
 #include "tests/fixtures/layer_run.h"
 

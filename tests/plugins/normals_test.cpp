@@ -6,7 +6,7 @@
 #include "core/geometry/node_normal.h"
 #include "core/shapes/shapes.h"
 #include "core/stage.h"
-#include "plugins/blend/single_curve.h"
+#include "plugins/blend/groups.h"
 #include "plugins/classify/classify_surface.h"
 #include "tests/fixtures/fan_fixture.h"
 #include "tests/fixtures/layer_run.h"
@@ -34,16 +34,15 @@ TEST(NodeNormal, MostVisibleImprovesTheWorstFace) {
 
 namespace {
 
-// A template that never finds a configuration: what the normals stage does then. (Every real
-// template emits a cusp stack where a fan ends at its node: SingleCurveTemplate.)
-class FindsNothing : public SingleCurveTemplate {
+// A template that never finds a configuration: what the normals stage does then.
+class FindsNothing : public BlendTemplate {
  public:
   NodeGroups groups(const SurfaceMesh&, const NodeStar& s, const NormalOptions&) const override {
     throw GeometryError("no configuration found (test) at node " + std::to_string(s.v.idx()));
   }
 };
 PRISMESH_TEMPLATE(FindsNothing, NodeClass::pure_convex_corner, "finds_nothing",
-                  "test only: throws for every node", false);
+                  "test only: throws for every node");
 
 std::unique_ptr<Stage> normals_stage() {
   YAML::Node params = YAML::Load("{templates: {complex_corner: refuse}}");

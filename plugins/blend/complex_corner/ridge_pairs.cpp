@@ -6,9 +6,9 @@
 // ridge ends at the node as a cusp (its faces share the group's curve there). If no pair gives
 // two visible groups, the node falls back to the corner cap over all its groups.
 #include "core/errors.h"
-#include "plugins/blend/edge_stacks.h"
+#include "core/layers/edge_stacks.h"
+#include "plugins/blend/groups.h"
 #include "plugins/blend/pure_convex_corner/centroid_cap.h"
-#include "plugins/blend/single_curve.h"
 
 namespace prismesh {
 namespace {
@@ -44,6 +44,6 @@ class RidgePairs : public CentroidCap {
 }  // namespace
 
 PRISMESH_TEMPLATE(RidgePairs, NodeClass::complex_corner, "ridge_pairs",
-                  "two convex ridges share the fan, the others end as cusps (Sec. II-D-4)", true);
+                  "two convex ridges share the fan, the others end as cusps (Sec. II-D-4)");
 
 }  // namespace prismesh

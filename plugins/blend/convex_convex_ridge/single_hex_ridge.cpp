@@ -1,8 +1,9 @@
 // prismesh — template convex_convex_ridge/single_hex: the simpler alternative to the fan, no
-// intermediate directions: one blend cell per layer across each ridge (a prism in layer 1,
-// hexes above). Coarser outer blend cells; select it in YAML with
+// intermediate directions: one blend cell per layer across each ridge chain through these nodes
+// (a prism in layer 1, hexes above). Coarser outer blend cells; a chain between two corners
+// (no ridge node on it) keeps the fans its corners' templates ask for. Select it in YAML with
 //   normals: {templates: {convex_convex_ridge: single_hex}}
-#include "plugins/blend/single_curve.h"
+#include "plugins/blend/groups.h"
 
 namespace prismesh {
 namespace {
@@ -10,12 +11,12 @@ namespace {
 class SingleHexRidge : public ConvexGroupsTemplate {
  public:
   int fan_segments(double, double, double) const override { return 1; }
-  void edge_elements(BlendBuilder& b, EH e) const override { edge_stack(b, e); }
+  int max_fan_segments() const override { return 1; }
 };
 
 }  // namespace
 
 PRISMESH_TEMPLATE(SingleHexRidge, NodeClass::convex_convex_ridge, "single_hex",
-                  "two groups, no fan: one blend prism/hex per layer across the ridge", false);
+                  "two groups, no fan: one blend prism/hex per layer across the ridge");
 
 }  // namespace prismesh

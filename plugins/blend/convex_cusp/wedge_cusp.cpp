@@ -6,12 +6,12 @@
 // neighbour, the cusp stack fills the five-vertex wedge of layer 1 (Sec. II-C, Fig. 8; see
 // edge_stacks.h) with prisms above.
 #include "core/errors.h"
-#include "plugins/blend/single_curve.h"
+#include "plugins/blend/groups.h"
 
 namespace prismesh {
 namespace {
 
-class WedgeCusp : public SingleCurveTemplate {
+class WedgeCusp : public BlendTemplate {
  public:
   explicit WedgeCusp(bool smoothed = false, bool always_split = false)
       : smoothed_(smoothed), always_split_(always_split) {}
@@ -77,12 +77,12 @@ class SplitWedgeCusp : public WedgeCusp {
 
 PRISMESH_TEMPLATE(
     WedgeCusp, NodeClass::convex_cusp, "wedge",
-    "one normal if visible (else two groups); the cusp wedge as 2 tets per fan segment", true);
+    "one normal if visible (else two groups); the cusp wedge as 2 tets per fan segment");
 PRISMESH_TEMPLATE(
     SmoothedWedgeCusp, NodeClass::convex_concave_ridge, "wedge",
-    "one smoothed normal if visible (else two groups); cusp wedge on the convex ridge", true);
+    "one smoothed normal if visible (else two groups); cusp wedge on the convex ridge");
 PRISMESH_TEMPLATE(
     SplitWedgeCusp, NodeClass::mostly_concave_corner, "wedge",
-    "two groups at the convex ridge and the most convex edge; cusp wedge (Sec. II-D-2)", true);
+    "two groups at the convex ridge and the most convex edge; cusp wedge (Sec. II-D-2)");
 
 }  // namespace prismesh

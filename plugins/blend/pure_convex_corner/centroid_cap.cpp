@@ -8,8 +8,8 @@
 #include <cmath>
 
 #include "core/errors.h"
-#include "plugins/blend/edge_stacks.h"
-#include "plugins/blend/single_curve.h"
+#include "core/layers/edge_stacks.h"
+#include "plugins/blend/groups.h"
 
 namespace prismesh {
 
@@ -83,7 +83,6 @@ void CentroidCap::node_elements(BlendBuilder& b, VH v) const {
 }
 
 PRISMESH_TEMPLATE(CentroidCap, NodeClass::pure_convex_corner, "centroid_cap",
-                  "groups at the ridges; cap over the fans from one centroid curve; tet + prisms",
-                  false);
+                  "groups at the ridges; cap over the fans from one centroid curve; tet + prisms");
 
 }  // namespace prismesh

@@ -3,7 +3,7 @@
 // triangles from one curve at its centroid direction (the paper's fallback); under each cap
 // triangle a tet in layer 1 and prisms above.
 #pragma once
-#include "plugins/blend/single_curve.h"
+#include "plugins/blend/groups.h"
 
 namespace prismesh {
 

@@ -39,8 +39,8 @@ class SphereCap : public CentroidCap {
     double edge = 0, radius = 0;
     for (int k = 0; k < m; ++k) edge += arc(d[k], d[(k + 1) % m]) / m, radius += arc(d[k], c) / m;
     const int rings = edge > 0 ? std::max(0, static_cast<int>(std::lround(radius / edge)) - 1) : 0;
-    const auto set = OpenMesh::getProperty<OpenMesh::VertexHandle, NormalSet>(ctx.surface,
-                                                                               prop::normal_set);
+    const auto set =
+        OpenMesh::getProperty<OpenMesh::VertexHandle, NormalSet>(ctx.surface, prop::normal_set);
     std::vector<int> starts = side_starts(poly, set[v]);
     if (starts.empty() || starts.front() != 0)
       throw GeometryError("corner cap at node " + std::to_string(v.idx()) +
@@ -107,7 +107,6 @@ class SphereCap : public CentroidCap {
 }  // namespace
 
 PRISMESH_TEMPLATE(SphereCap, NodeClass::pure_convex_corner, "sphere_cap",
-                  "groups at the ridges; cap of spherical rings inside the fans; tet + prisms",
-                  true);
+                  "groups at the ridges; cap of spherical rings inside the fans; tet + prisms");
 
 }  // namespace prismesh

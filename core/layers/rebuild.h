@@ -1,5 +1,5 @@
 // prismesh — rebuilding the layer mesh after curve heights or directions changed (the mending
-// rounds of plugins/collisions/mend.h), and grading of per-node height scales.
+// rounds of core/layers/mend.h), and grading of per-node height scales.
 #pragma once
 #include <string>
 #include <vector>
@@ -9,7 +9,9 @@
 
 namespace prismesh {
 
-// Points, wall prisms, blends and the outer split again, from the current curve scales.
+// Points and wall prisms again from the current curve scales, and the blends and the outer split
+// where the pipeline has built them (ctx.has "blends", "envelope"): a rebuild makes what the
+// stages made, no more.
 void rebuild_layers(Context& ctx);
 // Per-node height scale: the smallest scale of the node's curves.
 std::vector<double> node_scales(const Context& ctx);

@@ -7,7 +7,7 @@
 //     2 pyramids around a Steiner point cannot pass a corner test: the wedge's two quads meet
 //     along both edges at the single-curve node, so it has no solid angle there.)
 #pragma once
-#include "plugins/blend/builder.h"
+#include "core/layers/builder.h"
 
 namespace prismesh {
 

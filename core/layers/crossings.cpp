@@ -1,5 +1,5 @@
 // prismesh — curve/element crossings, envelope folds and invalid cells of the layer mesh.
-#include "plugins/collisions/crossings.h"
+#include "core/layers/crossings.h"
 
 #include <algorithm>
 #include <atomic>
@@ -8,8 +8,8 @@
 #include "core/geometry/adt.h"
 #include "core/geometry/crossing_triangles.h"
 #include "core/geometry/intersect.h"
+#include "core/layers/rebuild.h"
 #include "core/parallel.h"
-#include "plugins/heights/rebuild.h"
 
 namespace prismesh {
 namespace {
@@ -24,9 +24,9 @@ constexpr size_t cell_chunk = 1 << 16;  // cells per thread range
 // Each column of layer cells over a wall node is cut into this many blocks by height, so a
 // group's box is tight around its cells: a whole column's box on a curved wall (a tilted
 // stack, H long) is met by the segments of curves far from its cells, and every cell of each
-// group met is box-tested, a cost growing like (H / spacing)^2 x N per curve (family mesh 0/1/2,
-// H = 0.42: 0.21/0.70/2.0 s by columns, 0.21/0.39/0.80 s by 4 blocks; 8 or 16 make the tree the
-// cost).
+// group met is box-tested, a cost growing like (H / spacing)^2 x N per curve. Four blocks keep
+// that cost near linear down the paper's family; more make the tree itself the cost
+// (bench/RESULTS.md, 2026-12-17).
 constexpr int column_blocks = 4;
 
 // The block of each point's layer: surface nodes 0, layer point i by the height of layer i in

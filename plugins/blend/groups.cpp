@@ -1,5 +1,5 @@
 // prismesh — shared group helpers of the templates.
-#include "plugins/blend/single_curve.h"
+#include "plugins/blend/groups.h"
 
 #include "core/errors.h"
 

@@ -1,22 +1,23 @@
 // prismesh — layer rebuild and height scales.
-#include "plugins/heights/rebuild.h"
+#include "core/layers/rebuild.h"
 
 #include <deque>
 
 #include "core/errors.h"
-#include "plugins/blends/emit_blends.h"
-#include "plugins/layers/layer_mesh.h"
-#include "plugins/outer_split/split_outer.h"
+#include "core/layers/emit_blends.h"
+#include "core/layers/layer_mesh.h"
+#include "core/layers/split_outer.h"
 
 namespace prismesh {
 
 void rebuild_layers(Context& ctx) {
+  const bool blends = ctx.has.count("blends"), split = ctx.has.count("envelope");
   do {
     place_points(ctx);
     face_prisms(ctx);
-    emit_blends(ctx);
+    if (blends) emit_blends(ctx);
   } while (layers_stopped(ctx) && trim_unused_layers(ctx));
-  split_outer(ctx);
+  if (split) split_outer(ctx);
 }
 
 std::vector<double> node_scales(const Context& ctx) {

@@ -1,19 +1,14 @@
-// prismesh — base of templates whose node may keep one growth curve across an edge: a blended
-// edge reaching it from a fan is a cusp stack, emitted by this node (paper Sec. II-C).
+// prismesh — how the templates group a node's faces (paper Sec. II-A): the shared helpers and
+// the base of the templates that split at convex ridges.
 #pragma once
 #include "core/blend_template.h"
-#include "plugins/blend/edge_stacks.h"
+#include "core/layers/edge_stacks.h"
 
 namespace prismesh {
 
-class SingleCurveTemplate : public BlendTemplate {
- public:
-  void edge_elements(BlendBuilder& b, EH e) const override { cusp_stack(b, e); }
-};
-
 // Templates whose node's faces split into groups at its convex ridges (ridges, dual convex and
 // saddle nodes, pure convex corners).
-class ConvexGroupsTemplate : public SingleCurveTemplate {
+class ConvexGroupsTemplate : public BlendTemplate {
  public:
   NodeGroups groups(const SurfaceMesh& m, const NodeStar& s, const NormalOptions& o) const override;
 };

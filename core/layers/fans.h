@@ -1,7 +1,7 @@
 // prismesh — fans across blended edges (ALGORITHM.md Sec. 3, paper Sec. II-B): intermediate
 // growth directions between the group directions on either side of an edge, by spherical
 // interpolation. Edges dividing at a two-group node share that node's fan, so they form chains
-// with one fan size each (blend hexes conform along a ridge); the ridge template decides it.
+// with one fan size each (blend hexes conform along a ridge); the nodes' templates decide it.
 #pragma once
 #include <array>
 #include <map>
@@ -25,11 +25,11 @@ using EndCurves = std::array<std::array<int, 2>, 2>;
 EndCurves end_curves(const SurfaceMesh& m, CornerCurves& corner, OpenMesh::EdgeHandle e);
 
 // Fills prop::edge_fan for every edge and adds the fan curves to ctx.curves. A chain's fan
-// size is the largest its ridge template asks for, capped so the first-layer blend cells (edge
-// length L along the ridge, h1 high, a segment angle phi wide) keep OpenFOAM's aspect ratio,
-// about (2 L / h1) (1 + sin(phi / 2)) / sin(phi), at most max_aspect (checkMesh fails a mesh
-// above 1000): finer fans on a long edge make slivers solvers reject.
-FanSummary build_fans(Context& ctx, const BlendTemplate& ridge, double total_height,
-                      double first_height, double max_aspect);
+// size is the most the templates of its dividing ends ask for (BlendTemplate::fan_segments,
+// max_fan_segments), capped so the first-layer blend cells (edge length L along the ridge, h1
+// high, a segment angle phi wide) keep OpenFOAM's aspect ratio, about
+// (2 L / h1) (1 + sin(phi / 2)) / sin(phi), at most max_aspect (checkMesh fails a mesh above
+// 1000): finer fans on a long edge make slivers solvers reject.
+FanSummary build_fans(Context& ctx, double total_height, double first_height, double max_aspect);
 
 }  // namespace prismesh

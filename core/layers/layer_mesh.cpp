@@ -1,5 +1,5 @@
 // prismesh — layer points and wall prisms.
-#include "plugins/layers/layer_mesh.h"
+#include "core/layers/layer_mesh.h"
 
 #include <algorithm>
 

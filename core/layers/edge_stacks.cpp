@@ -1,5 +1,5 @@
 // prismesh — edge blend stacks.
-#include "plugins/blend/edge_stacks.h"
+#include "core/layers/edge_stacks.h"
 
 #include <sstream>
 

@@ -1,5 +1,5 @@
 // prismesh — Laplacian smoothing of growth directions.
-#include "plugins/smooth_normals/laplacian.h"
+#include "core/layers/laplacian.h"
 
 #include <algorithm>
 

@@ -15,8 +15,8 @@
 #include <functional>
 #include <string>
 
-#include "plugins/collisions/crossings.h"
-#include "plugins/heights/rebuild.h"
+#include "core/layers/crossings.h"
+#include "core/layers/rebuild.h"
 
 namespace prismesh {
 

@@ -1,5 +1,5 @@
 // prismesh — blend builder.
-#include "plugins/blend/builder.h"
+#include "core/layers/builder.h"
 
 #include <algorithm>
 #include <vector>
