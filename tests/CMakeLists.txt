@@ -1,22 +1,14 @@
 find_package(GTest 1.12 CONFIG REQUIRED)
 include(GoogleTest)
 
-add_library(prismesh_fixtures STATIC fixtures/fan_fixture.cpp fixtures/volume_fixture.cpp
-  fixtures/layer_run.cpp fixtures/mutate.cpp)
+file(GLOB fixture_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/*.cpp)
+add_library(prismesh_fixtures STATIC ${fixture_sources})
 target_link_libraries(prismesh_fixtures PUBLIC prismesh_core GTest::gtest)
 
-add_executable(unit_tests
-  core/node_class_test.cpp core/growth_test.cpp core/cell_aspect_test.cpp core/pipeline_test.cpp
-  core/mesh_check_test.cpp core/wall_distance_test.cpp
-  core/mesh_file_test.cpp core/intersect_test.cpp core/shapes_test.cpp core/surface_file_test.cpp
-  core/parallel_test.cpp core/face_index_test.cpp core/readers_fuzz_test.cpp
-  core/input_file_test.cpp core/polygon_test.cpp core/atomic_file_test.cpp core/destinations_test.cpp
-  plugins/classify_test.cpp plugins/normals_test.cpp plugins/growth_params_test.cpp
-  plugins/surface_checks_test.cpp plugins/tetgen_call_test.cpp plugins/tetgen_fill_test.cpp
-  plugins/sizing_shells_test.cpp plugins/split_fill_test.cpp
-  plugins/tetgen_job_test.cpp
-  plugins/blend_templates_test.cpp plugins/collisions_fold_test.cpp
-  plugins/layer_offset_test.cpp)
+# Every *_test.cpp under tests/core and tests/plugins is a unit test: a new test is a new file.
+file(GLOB unit_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/plugins/*_test.cpp)
+add_executable(unit_tests ${unit_test_sources})
 target_link_libraries(unit_tests PRIVATE prismesh_plugins prismesh_fixtures GTest::gtest_main)
 add_dependencies(unit_tests prismesh-tetgen)  # the fill runs TetGen in it
 if(PRISMESH_SANITIZE)
@@ -42,9 +34,8 @@ else()
   set(meshcheck_bin "")
 endif()
 
-add_executable(e2e_tests e2e/cli.cpp e2e/smooth_bodies_test.cpp e2e/bad_input_test.cpp
-  e2e/sharp_bodies_test.cpp e2e/collisions_test.cpp e2e/corners_test.cpp e2e/fuzz_cli_test.cpp
-  e2e/outputs_test.cpp e2e/realcad_test.cpp)
+file(GLOB e2e_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/e2e/*.cpp)
+add_executable(e2e_tests ${e2e_sources})
 target_link_libraries(e2e_tests PRIVATE prismesh_fixtures GTest::gtest_main)
 target_compile_definitions(e2e_tests PRIVATE
   PRISMESH_BIN="$<TARGET_FILE:prismesh>" MESHCHECK_BIN="${meshcheck_bin}"
@@ -64,6 +55,26 @@ if(PRISMESH_SANITIZE)
     TEST_FILTER "*BadInput*:Cli.*:FuzzCli.*:Outputs.*:*SmoothBody*capsule:Determinism.*:*SharpBody*flat_cylinder:Corners/Catalog.DefaultPipelineIsValid/0:Corners/Catalog.DefaultPipelineIsValid/5:Collisions.ReducesDownToTheSmallestScaleNotPastIt:Collisions.StopsLayersShortWhereHeightRunsOut")
 else()
   gtest_discover_tests(e2e_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endif()
+
+# The sources keep the repository's .clang-format (.ci/setup --tests installs clang-format).
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT AND NOT PRISMESH_SANITIZE)
+  add_test(NAME clang_format
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/format_check.sh ${CLANG_FORMAT} ${PROJECT_SOURCE_DIR})
+endif()
+
+# Plugins include core/ and their own folder only (CONTRIBUTING.md).
+add_test(NAME plugins_include_only_core
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/layering_check.sh ${PROJECT_SOURCE_DIR})
+
+# CONTRIBUTING.md's recipe proved: a new template in one new file builds (in a copy of the
+# checkout), is listed, and meshes the unit box. A whole build: in the Release tree only.
+if(EXISTS "${PRISMESH_SHARED_DIR}/geometry/catalog/01_unit_box.stl" AND NOT PRISMESH_SANITIZE)
+  add_test(NAME contributing_new_template
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/new_template_proof.sh ${PROJECT_SOURCE_DIR}
+            ${PRISMESH_SHARED_DIR}/geometry/catalog/01_unit_box.stl)
+  set_tests_properties(contributing_new_template PROPERTIES TIMEOUT 900)
 endif()
 
 if(EXISTS "${PRISMESH_SHARED_DIR}/tools/openfoam/env.sh" AND NOT PRISMESH_SANITIZE)

@@ -54,8 +54,13 @@ std::string temp_dir(const std::string& name) {
 
 YAML::Node mesh_and_check(const std::string& stl, const std::string& out, bool one_patch,
                           const std::string& extra) {
-  Run r = run_command(prismesh_bin() + " run " + source_dir() + "/pipelines/default.yaml --input " +
-                      stl + " --output " + out + " --report " + out + ".json " + extra);
+  return mesh_and_check_with(source_dir() + "/pipelines/default.yaml", stl, out, one_patch, extra);
+}
+
+YAML::Node mesh_and_check_with(const std::string& pipeline, const std::string& stl,
+                               const std::string& out, bool one_patch, const std::string& extra) {
+  Run r = run_command(prismesh_bin() + " run " + pipeline + " --input " + stl + " --output " + out +
+                      " --report " + out + ".json " + extra);
   EXPECT_EQ(r.exit_code, 0) << stl << ": " << r.err.substr(r.err.rfind('\n', r.err.size() - 2));
   if (r.exit_code) return YAML::Node();
   Run own = run_command(prismesh_bin() + " check " + out + " --surface " + stl);

@@ -27,5 +27,9 @@ bool file_exists(const std::string& path);
 // compares one wall tag with the input) and returns the report, or a null node if it failed.
 YAML::Node mesh_and_check(const std::string& stl, const std::string& out, bool one_patch,
                           const std::string& extra = "");
+// The same with another pipeline file.
+YAML::Node mesh_and_check_with(const std::string& pipeline, const std::string& stl,
+                               const std::string& out, bool one_patch,
+                               const std::string& extra = "");
 
 }  // namespace prismesh::testing
