@@ -16,6 +16,7 @@
 #include "core/stage.h"
 #include "plugins/layers/first_height.h"
 #include "plugins/layers/growth_params.h"
+#include "plugins/layers/yplus.h"
 
 namespace prismesh {
 namespace {
@@ -28,6 +29,9 @@ class Layers : public Stage {
         p.number_or_auto("r", "growth ratio; auto = 1.2 (or solved)", Range{0, 100, true, false});
     q_.n = p.integer_or_auto("N", "number of layers; auto = from H", Range{1, 10000});
     q_.H = p.number_or_auto("H", "total layer height; auto = 0.01 chord", Range::positive());
+    y_ = YplusRequest::read(p, q_.h1.has_value());
+    if (y_.given() && q_.r && q_.n && q_.H)
+      p.fail("yplus", "sets h1, so at most two of r, N and H may be given");
     keep_h1_ = p.choice("reduce", "ratio", {"ratio", "scale"},
                         "how a reduced curve's layers shrink: ratio keeps h1 (and y+) and lowers "
                         "the growth ratio; scale shrinks every layer alike (the paper)") == "ratio";
@@ -44,8 +48,11 @@ class Layers : public Stage {
   std::vector<std::string> provides() const override { return {"layers"}; }
 
   void run(Context& ctx) override {
-    const double floor = q_.h1 ? 0 : aspect_first_height(ctx.surface, ctx.curves, fan_aspect_);
-    ResolvedGrowth g = resolve_growth(q_, ctx.chord, floor);
+    GrowthRequest q = q_;
+    if (y_.given()) q.h1 = yplus_height(*y_.yplus, y_.re(ctx.chord), ctx.chord);
+    const double floor = q.h1 ? 0 : aspect_first_height(ctx.surface, ctx.curves, fan_aspect_);
+    ResolvedGrowth g = resolve_growth(q, ctx.chord, floor);
+    if (y_.given()) g.derived = y_.derived(ctx.chord) + (g.derived.empty() ? "" : "; " + g.derived);
     ctx.law = g.law;
     ctx.law.keep_h1 = keep_h1_;
     const GrowthLaw& law = ctx.law;
@@ -75,6 +82,11 @@ class Layers : public Stage {
     r["N"] = Json(law.n);
     r["H"] = Json(law.total());
     r["derived"] = g.derived;
+    if (y_.given()) {
+      r["yplus"] = Json(*y_.yplus);
+      r["reynolds"] = Json(y_.re(ctx.chord));
+      r["skin_friction"] = Json(skin_friction(y_.re(ctx.chord)));  // White's, yplus.h
+    }
     r["coverage"] = Json(1.0);
     Json& fj = r["fans"];
     fj["blended_edges"] = Json(fans.blended_edges);
@@ -137,6 +149,7 @@ class Layers : public Stage {
   }
 
   GrowthRequest q_;
+  YplusRequest y_;
   double fan_aspect_;
   double stretch_;
   bool keep_h1_;

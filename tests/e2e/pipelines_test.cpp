@@ -35,7 +35,7 @@ bool writes_a_mesh(const std::string& pipeline) {
 
 TEST(Pipelines, ShipsTheOnesAUserStartsFrom) {
   const auto names = shipped_pipelines();
-  for (const char* n : {"default", "inspect", "single_hex_ridges", "laminar"})
+  for (const char* n : {"default", "inspect", "single_hex_ridges", "laminar", "rans_wing"})
     EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
 }
 
@@ -53,6 +53,12 @@ TEST_P(ShippedPipeline, RunsEndToEnd) {
       YAML::Node r = testing::mesh_and_check_with(pipeline, walls[k], out + ".ugrid", true);
       ASSERT_TRUE(r) << walls[k];
       EXPECT_GT(r["counts"]["prisms"].as<long>(), 0) << walls[k];
+      if (GetParam() == "rans_wing") {  // h1 from y+ = 1 at Re = 3e6 per chord 1 (yplus.h)
+        EXPECT_EQ(r["layers"]["yplus"].as<double>(), 1.0);
+        EXPECT_NEAR(r["layers"]["h1"].as<double>(), 8.48e-6, 2e-8);
+        EXPECT_NE(r["layers"]["derived"].as<std::string>().find("h1 from y+ = 1 at Re = 3e+06"),
+                  std::string::npos);
+      }
       continue;
     }
     testing::Run run = testing::run_command(testing::prismesh_bin() + " run " + pipeline +
