@@ -16,6 +16,7 @@
 #include "core/errors.h"
 #include "core/io/atomic_file.h"
 #include "core/io/input_file.h"
+#include "core/io/su2_file.h"
 
 namespace prismesh {
 namespace {
@@ -513,7 +514,9 @@ MeshFormat mesh_format(const std::string& path) {
   if (ends_with(path, ".ugrid")) return MeshFormat::ugrid_ascii;
   if (ends_with(path, ".msh")) return MeshFormat::msh;
   if (ends_with(path, ".vtu")) return MeshFormat::vtu;
-  throw InputError(path, "unknown mesh format (use .ugrid, .lb8.ugrid, .b8.ugrid, .msh or .vtu)");
+  if (ends_with(path, ".su2")) return MeshFormat::su2;
+  throw InputError(path,
+                   "unknown mesh format (use .ugrid, .lb8.ugrid, .b8.ugrid, .msh, .vtu or .su2)");
 }
 
 std::vector<std::string> mesh_files(const std::string& path) {
@@ -537,6 +540,9 @@ void write_mesh(const VolumeMesh& m, const std::string& path, StagedFiles& files
     case MeshFormat::vtu:
       write_vtu(m, path, files);
       break;
+    case MeshFormat::su2:
+      write_su2(m, path, files);
+      break;
   }
 }
 
@@ -548,8 +554,9 @@ void write_mesh(const VolumeMesh& m, const std::string& path) {
 
 VolumeMesh read_mesh(const std::string& path) {
   MeshFormat f = mesh_format(path);
-  if (f == MeshFormat::vtu)
-    throw InputError(path, "reading .vtu is not supported; check .ugrid or .msh");
+  if (f == MeshFormat::vtu || f == MeshFormat::su2)
+    throw InputError(path, "reading " + path.substr(path.rfind('.')) +
+                               " is not supported; check .ugrid or .msh");
   if (f == MeshFormat::msh) return read_msh(path);
   return read_ugrid(path, f);
 }

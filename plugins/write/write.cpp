@@ -22,7 +22,7 @@ class Write : public Stage {
  public:
   explicit Write(Params& p) {
     outputs_ = p.texts("output", {"mesh.lb8.ugrid"},
-                       "mesh file(s): .ugrid, .lb8.ugrid, .b8.ugrid (+ .mapbc), .msh, .vtu");
+                       "mesh file(s): .ugrid, .lb8.ugrid, .b8.ugrid (+ .mapbc), .msh, .vtu, .su2");
     for (const auto& o : outputs_) {
       try {
         mesh_format(o);
@@ -104,6 +104,6 @@ class Write : public Stage {
 
 PRISMESH_STAGE(Write, "write",
                "validate (as prismesh check, and wall = input), then write "
-               ".ugrid/.lb8.ugrid/.b8.ugrid/.msh/.vtu by file name; all outputs or none");
+               ".ugrid/.lb8.ugrid/.b8.ugrid/.msh/.vtu/.su2 by file name; all outputs or none");
 
 }  // namespace prismesh

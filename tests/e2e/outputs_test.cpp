@@ -93,6 +93,29 @@ TEST(Outputs, MeshAndReportAppearTogetherUnderLongNames) {
                                                    ".mapbc\np.yaml\nr.json\n");
 }
 
+// The same run written as .msh and .su2 at once: the SU2 file has every cell and point of the
+// mesh (the Gmsh file's counts), and one marker per patch whose faces are the boundary's.
+TEST(Outputs, Su2HasTheMeshesCellsAndPatches) {
+  const Fixture f = fixture("su2");
+  const testing::Run r = run(f, "--set write.output=[m.msh,m.su2] --report r.json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const YAML::Node rep = YAML::LoadFile(f.dir + "/r.json");
+  const std::string su2 = testing::read_file(f.dir + "/m.su2");
+  auto value = [&](const std::string& key, size_t from = 0) {
+    const size_t at = su2.find(key, from);
+    EXPECT_NE(at, std::string::npos) << key;
+    return at == std::string::npos ? -1L : std::stol(su2.substr(at + key.size()));
+  };
+  EXPECT_EQ(value("\nNELEM= "), rep["counts"]["elements"].as<long>());
+  EXPECT_EQ(value("\nNPOIN= "), rep["counts"]["vertices"].as<long>());
+  EXPECT_EQ(value("\nNMARK= "), 2);
+  const size_t wall = su2.find("MARKER_TAG= body\n"), far = su2.find("MARKER_TAG= farfield\n");
+  ASSERT_NE(wall, std::string::npos);
+  ASSERT_NE(far, std::string::npos);
+  EXPECT_EQ(value("MARKER_ELEMS= ", wall), rep["counts"]["wall_triangles"].as<long>());
+  EXPECT_GT(value("MARKER_ELEMS= ", far), 0);
+}
+
 // SIGTERM while the files are being written: no temporary is left, the previous output stays.
 // The signal races the run's end (a temporary seen just before the renames, the run gone when
 // the signal is sent): then the outputs are whole and new, and the case is tried again.

@@ -24,8 +24,7 @@ TEST(Yplus, WhitesFlatPlateAtHandComputedPoints) {
   // h1 is linear in y+ and in the reference length, and falls as Re^(-13/14): a little slower
   // than 1/Re, as the skin friction falls too.
   EXPECT_NEAR(yplus_height(30, 3e6, 2), 60 * yplus_height(1, 3e6, 1), 1e-18);
-  EXPECT_NEAR(yplus_height(1, 6e6, 1) / yplus_height(1, 3e6, 1), std::pow(2.0, -13.0 / 14),
-              1e-12);
+  EXPECT_NEAR(yplus_height(1, 6e6, 1) / yplus_height(1, 3e6, 1), std::pow(2.0, -13.0 / 14), 1e-12);
 }
 
 Params layer_params(const std::string& yaml) {
