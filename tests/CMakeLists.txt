@@ -105,6 +105,17 @@ if(EXISTS "${PRISMESH_SHARED_DIR}/tools/openfoam/env.sh" AND NOT PRISMESH_SANITI
       list(APPEND bodies "${body}")
     endif()
   endforeach()
+  # The polyMesh writer, straight into a case (no gmshToFoam): ridges and corners, a saddle
+  # (hexes, pyramids and the blends beside them), and real CAD.
+  foreach(name 01_unit_box 06_two_cubes_saddle)
+    add_test(NAME openfoam_polymesh_${name}_mesh_ok
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/openfoam_polymesh_check.sh $<TARGET_FILE:prismesh>
+              ${PROJECT_SOURCE_DIR} ${PRISMESH_SHARED_DIR} ${catalog}/${name}.stl)
+  endforeach()
+  add_test(NAME openfoam_polymesh_09_wrench_mesh_ok
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/openfoam_polymesh_check.sh $<TARGET_FILE:prismesh>
+            ${PROJECT_SOURCE_DIR} ${PRISMESH_SHARED_DIR}
+            ${PRISMESH_SHARED_DIR}/geometry/realcad/09_wrench.stl)
   foreach(body ${bodies})
     string(REPLACE "|" ";" parts "${body}")
     list(GET parts 0 name)

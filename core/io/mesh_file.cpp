@@ -15,6 +15,7 @@
 
 #include "core/errors.h"
 #include "core/io/atomic_file.h"
+#include "core/io/foam_file.h"
 #include "core/io/input_file.h"
 #include "core/io/su2_file.h"
 
@@ -509,6 +510,7 @@ VolumeMesh read_msh(const std::string& path) {
 }  // namespace
 
 MeshFormat mesh_format(const std::string& path) {
+  if (is_polymesh(path)) return MeshFormat::foam;
   if (ends_with(path, ".lb8.ugrid")) return MeshFormat::ugrid_lb8;
   if (ends_with(path, ".b8.ugrid")) return MeshFormat::ugrid_b8;
   if (ends_with(path, ".ugrid")) return MeshFormat::ugrid_ascii;
@@ -516,13 +518,15 @@ MeshFormat mesh_format(const std::string& path) {
   if (ends_with(path, ".vtu")) return MeshFormat::vtu;
   if (ends_with(path, ".su2")) return MeshFormat::su2;
   throw InputError(path,
-                   "unknown mesh format (use .ugrid, .lb8.ugrid, .b8.ugrid, .msh, .vtu or .su2)");
+                   "unknown mesh format (use .ugrid, .lb8.ugrid, .b8.ugrid, .msh, .vtu, .su2 or "
+                   "an OpenFOAM case's constant/polyMesh directory)");
 }
 
 std::vector<std::string> mesh_files(const std::string& path) {
   const MeshFormat f = mesh_format(path);
   if (f == MeshFormat::ugrid_ascii || f == MeshFormat::ugrid_lb8 || f == MeshFormat::ugrid_b8)
     return {path, mapbc_path(path)};
+  if (f == MeshFormat::foam) return polymesh_files(path);
   return {path};
 }
 
@@ -543,6 +547,9 @@ void write_mesh(const VolumeMesh& m, const std::string& path, StagedFiles& files
     case MeshFormat::su2:
       write_su2(m, path, files);
       break;
+    case MeshFormat::foam:
+      write_polymesh(m, path, files);
+      break;
   }
 }
 
@@ -554,9 +561,8 @@ void write_mesh(const VolumeMesh& m, const std::string& path) {
 
 VolumeMesh read_mesh(const std::string& path) {
   MeshFormat f = mesh_format(path);
-  if (f == MeshFormat::vtu || f == MeshFormat::su2)
-    throw InputError(path, "reading " + path.substr(path.rfind('.')) +
-                               " is not supported; check .ugrid or .msh");
+  if (f == MeshFormat::vtu || f == MeshFormat::su2 || f == MeshFormat::foam)
+    throw InputError(path, "reading this format is not supported; check .ugrid or .msh");
   if (f == MeshFormat::msh) return read_msh(path);
   return read_ugrid(path, f);
 }

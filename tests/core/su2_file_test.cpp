@@ -90,31 +90,8 @@ double vtk_volume(const Su2& s, int type, const std::vector<int>& v) {
   return vol;
 }
 
-// Every cell type: the sample of mesh_file_test (hex, pyramid, tets) beside two prisms.
-VolumeMesh every_type() {
-  VolumeMesh m = testing::two_prism_cube();
-  const int base = static_cast<int>(m.points.size());
-  for (int z = 0; z < 2; ++z)
-    for (auto xy : {std::array<int, 2>{2, 0}, {3, 0}, {3, 1}, {2, 1}})
-      m.points.emplace_back(xy[0], xy[1], z);
-  m.points.emplace_back(2.5, 0.5, 1.6);
-  int h[8], pyr[5] = {base + 4, base + 5, base + 6, base + 7, base + 8};
-  for (int k = 0; k < 8; ++k) h[k] = base + k;
-  m.add(CellType::hex, h, {});
-  m.add(CellType::pyramid, pyr, {});
-  m.points.emplace_back(2.5, 0.5, -0.8);
-  int t[4] = {base + 0, base + 1, base + 9, base + 2};
-  if (orient3d(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]) < 0)
-    std::swap(t[0], t[1]);
-  m.add(CellType::tet, t, {});
-  m.tris.clear(), m.quads.clear(), m.tri_tags.clear(), m.quad_tags.clear();
-  testing::close_boundary(m, 1);
-  m.tags = {{1, "body with spaces", BoundaryKind::wall}};
-  return m;
-}
-
 TEST(Su2File, EveryCellPositiveByVtksFacesAndMarkersComplete) {
-  const VolumeMesh m = every_type();
+  const VolumeMesh m = testing::every_cell_type();
   ASSERT_TRUE(check_cells(m).ok);
   const std::string path = ::testing::TempDir() + "/every_type.su2";
   write_mesh(m, path);

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# prismesh e2e — the polyMesh writer: a default-pipeline mesh written straight into an OpenFOAM
+# case's constant/polyMesh (no gmshToFoam), then checkMesh must say "Mesh OK." (its verdict read
+# from the log: checkMesh exits 0 even on failure), and the boundary file must give the wall
+# patch type wall and the farfield type patch.
+# usage: openfoam_polymesh_check.sh PRISMESH SOURCE_DIR SHARED_DIR SURFACE
+set -euo pipefail
+bin=$1 source=$2 shared=$3 surface=$4
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cp -r "$shared/tools/openfoam/case-skeleton" "$work/case"
+chmod -R u+w "$work/case"
+mkdir -p "$work/case/constant/polyMesh"
+"$bin" run "$source/pipelines/default.yaml" --input "$surface" \
+  --output "$work/case/constant/polyMesh" --report "$work/r.json" 2>"$work/run.log" \
+  || { tail -1 "$work/run.log"; exit 1; }
+boundary=$work/case/constant/polyMesh/boundary
+grep -q 'type            wall;' "$boundary" || { echo "no wall patch"; cat "$boundary"; exit 1; }
+grep -A2 '^    farfield$' "$boundary" | grep -q 'type            patch;' \
+  || { echo "the farfield is not a patch"; cat "$boundary"; exit 1; }
+bash "$shared/tools/openfoam/check_mesh_verdict.sh" "$work/case"
+grep -q '^Mesh OK\.$' "$work/case/log.checkMesh"
+# The cells checkMesh counts are the run's.
+cells=$(awk '/^ +cells:/{print $2; exit}' "$work/case/log.checkMesh")
+grep -q "\"elements\": $cells," "$work/r.json" || { echo "checkMesh counts $cells cells"; exit 1; }
