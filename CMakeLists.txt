@@ -36,6 +36,14 @@ set_target_properties(tetgen::tetgen PROPERTIES
   INTERFACE_INCLUDE_DIRECTORIES ${TETGEN_INCLUDE_DIR}
   INTERFACE_COMPILE_DEFINITIONS TETLIBRARY)
 
+# CGNS (Debian libcgns-dev) for the .cgns writer; like TetGen it ships no CMake config.
+find_path(CGNS_INCLUDE_DIR cgnslib.h REQUIRED)
+find_library(CGNS_LIBRARY cgns REQUIRED)
+add_library(cgns::cgns UNKNOWN IMPORTED)
+set_target_properties(cgns::cgns PROPERTIES
+  IMPORTED_LOCATION ${CGNS_LIBRARY}
+  INTERFACE_INCLUDE_DIRECTORIES ${CGNS_INCLUDE_DIR})
+
 add_subdirectory(core)
 add_subdirectory(plugins)
 add_subdirectory(apps)

@@ -4,6 +4,7 @@
 file(GLOB_RECURSE core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(prismesh_core STATIC ${core_sources})
 target_include_directories(prismesh_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(prismesh_core PUBLIC OpenMeshCore Eigen3::Eigen yaml-cpp Threads::Threads)
+target_link_libraries(prismesh_core PUBLIC OpenMeshCore Eigen3::Eigen yaml-cpp Threads::Threads
+  PRIVATE cgns::cgns)
 target_compile_definitions(prismesh_core PUBLIC _USE_MATH_DEFINES
   PRISMESH_VERSION="${PROJECT_VERSION}")

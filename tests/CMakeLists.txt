@@ -9,7 +9,8 @@ target_link_libraries(prismesh_fixtures PUBLIC prismesh_core GTest::gtest)
 file(GLOB unit_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/plugins/*_test.cpp)
 add_executable(unit_tests ${unit_test_sources})
-target_link_libraries(unit_tests PRIVATE prismesh_plugins prismesh_fixtures GTest::gtest_main)
+target_link_libraries(unit_tests PRIVATE prismesh_plugins prismesh_fixtures GTest::gtest_main
+  cgns::cgns)
 add_dependencies(unit_tests prismesh-tetgen)  # the fill runs TetGen in it
 if(PRISMESH_SANITIZE)
   set(sanitizer_env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/lsan.supp")
@@ -67,6 +68,14 @@ endif()
 # Plugins include core/ and their own folder only (CONTRIBUTING.md).
 add_test(NAME plugins_include_only_core
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/layering_check.sh ${PROJECT_SOURCE_DIR})
+
+# The .cgns writer against the CGNS tools (.ci/setup --tests installs cgns-convert).
+find_program(CGNSCHECK cgnscheck)
+if(CGNSCHECK AND NOT PRISMESH_SANITIZE AND EXISTS "${PRISMESH_SHARED_DIR}/geometry/catalog")
+  add_test(NAME cgns_06_two_cubes_saddle_checked
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/cgns_check.sh $<TARGET_FILE:prismesh>
+            ${PROJECT_SOURCE_DIR} ${PRISMESH_SHARED_DIR}/geometry/catalog/06_two_cubes_saddle.stl)
+endif()
 
 # CONTRIBUTING.md's recipe proved: a new template in one new file builds (in a copy of the
 # checkout), is listed, and meshes the unit box. A whole build: in the Release tree only.

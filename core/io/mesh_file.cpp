@@ -15,6 +15,7 @@
 
 #include "core/errors.h"
 #include "core/io/atomic_file.h"
+#include "core/io/cgns_file.h"
 #include "core/io/foam_file.h"
 #include "core/io/input_file.h"
 #include "core/io/su2_file.h"
@@ -517,9 +518,11 @@ MeshFormat mesh_format(const std::string& path) {
   if (ends_with(path, ".msh")) return MeshFormat::msh;
   if (ends_with(path, ".vtu")) return MeshFormat::vtu;
   if (ends_with(path, ".su2")) return MeshFormat::su2;
-  throw InputError(path,
-                   "unknown mesh format (use .ugrid, .lb8.ugrid, .b8.ugrid, .msh, .vtu, .su2 or "
-                   "an OpenFOAM case's constant/polyMesh directory)");
+  if (ends_with(path, ".cgns")) return MeshFormat::cgns;
+  throw InputError(
+      path,
+      "unknown mesh format (use .ugrid, .lb8.ugrid, .b8.ugrid, .msh, .vtu, .su2, .cgns or "
+      "an OpenFOAM case's constant/polyMesh directory)");
 }
 
 std::vector<std::string> mesh_files(const std::string& path) {
@@ -550,6 +553,9 @@ void write_mesh(const VolumeMesh& m, const std::string& path, StagedFiles& files
     case MeshFormat::foam:
       write_polymesh(m, path, files);
       break;
+    case MeshFormat::cgns:
+      write_cgns(m, path, files);
+      break;
   }
 }
 
@@ -561,7 +567,8 @@ void write_mesh(const VolumeMesh& m, const std::string& path) {
 
 VolumeMesh read_mesh(const std::string& path) {
   MeshFormat f = mesh_format(path);
-  if (f == MeshFormat::vtu || f == MeshFormat::su2 || f == MeshFormat::foam)
+  if (f == MeshFormat::vtu || f == MeshFormat::su2 || f == MeshFormat::foam ||
+      f == MeshFormat::cgns)
     throw InputError(path, "reading this format is not supported; check .ugrid or .msh");
   if (f == MeshFormat::msh) return read_msh(path);
   return read_ugrid(path, f);

@@ -21,10 +21,10 @@ namespace {
 class Write : public Stage {
  public:
   explicit Write(Params& p) {
-    outputs_ =
-        p.texts("output", {"mesh.lb8.ugrid"},
-                "mesh file(s): .ugrid, .lb8.ugrid, .b8.ugrid (+ .mapbc), .msh, .vtu, .su2, or an "
-                "OpenFOAM case's constant/polyMesh directory");
+    outputs_ = p.texts(
+        "output", {"mesh.lb8.ugrid"},
+        "mesh file(s): .ugrid, .lb8.ugrid, .b8.ugrid (+ .mapbc), .msh, .vtu, .su2, .cgns, or an "
+        "OpenFOAM case's constant/polyMesh directory");
     for (const auto& o : outputs_) {
       try {
         mesh_format(o);
@@ -106,7 +106,7 @@ class Write : public Stage {
 
 PRISMESH_STAGE(Write, "write",
                "validate (as prismesh check, and wall = input), then write "
-               ".ugrid/.lb8.ugrid/.b8.ugrid/.msh/.vtu/.su2 or a polyMesh directory by name; all "
-               "outputs or none");
+               ".ugrid/.lb8.ugrid/.b8.ugrid/.msh/.vtu/.su2/.cgns or a polyMesh directory by name; "
+               "all outputs or none");
 
 }  // namespace prismesh
