@@ -69,12 +69,28 @@ endif()
 add_test(NAME plugins_include_only_core
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/layering_check.sh ${PROJECT_SOURCE_DIR})
 
-# The .cgns writer against the CGNS tools (.ci/setup --tests installs cgns-convert).
+# The solver outputs on the sphere and the catalog wing, each read by the solver world's own
+# tools: .su2 by Debian's python3-meshio (an independent reader), .cgns by cgnscheck and
+# cgns_to_aflr3 (cgns-convert); .ci/setup --tests installs both. (The polyMesh writer is checked
+# by checkMesh with the OpenFOAM tests below.)
+set(solver_bodies 08_sphere 11_naca0012_wing)
+execute_process(COMMAND /usr/bin/python3 -c "import meshio" RESULT_VARIABLE no_meshio
+                OUTPUT_QUIET ERROR_QUIET)
 find_program(CGNSCHECK cgnscheck)
-if(CGNSCHECK AND NOT PRISMESH_SANITIZE AND EXISTS "${PRISMESH_SHARED_DIR}/geometry/catalog")
-  add_test(NAME cgns_06_two_cubes_saddle_checked
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/cgns_check.sh $<TARGET_FILE:prismesh>
-            ${PROJECT_SOURCE_DIR} ${PRISMESH_SHARED_DIR}/geometry/catalog/06_two_cubes_saddle.stl)
+if(NOT PRISMESH_SANITIZE AND EXISTS "${PRISMESH_SHARED_DIR}/geometry/catalog")
+  foreach(name ${solver_bodies})
+    set(surface ${PRISMESH_SHARED_DIR}/geometry/catalog/${name}.stl)
+    if(no_meshio EQUAL 0)
+      add_test(NAME su2_${name}_read_by_meshio
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/su2_meshio_check.py $<TARGET_FILE:prismesh>
+                ${PROJECT_SOURCE_DIR}/pipelines/default.yaml ${surface})
+    endif()
+    if(CGNSCHECK)
+      add_test(NAME cgns_${name}_checked
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/cgns_check.sh $<TARGET_FILE:prismesh>
+                ${PROJECT_SOURCE_DIR} ${surface})
+    endif()
+  endforeach()
 endif()
 
 # CONTRIBUTING.md's recipe proved: a new template in one new file builds (in a copy of the
@@ -115,8 +131,10 @@ if(EXISTS "${PRISMESH_SHARED_DIR}/tools/openfoam/env.sh" AND NOT PRISMESH_SANITI
     endif()
   endforeach()
   # The polyMesh writer, straight into a case (no gmshToFoam): ridges and corners, a saddle
-  # (hexes, pyramids and the blends beside them), and real CAD.
-  foreach(name 01_unit_box 06_two_cubes_saddle)
+  # (hexes, pyramids and the blends beside them), the sphere and the wing, and real CAD. (The
+  # wing's mesh is checked this way only: through gmshToFoam it took most of a minute more.)
+  list(REMOVE_ITEM bodies "11_naca0012_wing|${catalog}/11_naca0012_wing.stl")
+  foreach(name 01_unit_box 06_two_cubes_saddle 08_sphere 11_naca0012_wing)
     add_test(NAME openfoam_polymesh_${name}_mesh_ok
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/openfoam_polymesh_check.sh $<TARGET_FILE:prismesh>
               ${PROJECT_SOURCE_DIR} ${PRISMESH_SHARED_DIR} ${catalog}/${name}.stl)
