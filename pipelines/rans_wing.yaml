@@ -1,6 +1,6 @@
 # prismesh for a RANS wing (turbulent, wall-resolved: y+ about 1). The first height comes from the
 # target y+ and the Reynolds number per reference length, by White's flat-plate skin friction
-# (plugins/layers/yplus.h; the run prints the h1 it chose): at Re = 3e6, y+ = 1 is h1 = 8.5e-6
+# (core/yplus.h; the run prints the h1 it chose): at Re = 3e6, y+ = 1 is h1 = 8.5e-6
 # chord. The layers reach 0.02 chord (a turbulent boundary layer is about 0.37 Re^-0.2 of the
 # chord thick at the trailing edge: 0.019 at Re = 3e6), growing by 1.2 (N follows).
 #   build/bin/prismesh run pipelines/rans_wing.yaml --input wing.stl --set read_surface.chord=C

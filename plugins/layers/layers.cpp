@@ -85,7 +85,7 @@ class Layers : public Stage {
     if (y_.given()) {
       r["yplus"] = Json(*y_.yplus);
       r["reynolds"] = Json(y_.re(ctx.chord));
-      r["skin_friction"] = Json(skin_friction(y_.re(ctx.chord)));  // White's, yplus.h
+      r["skin_friction"] = Json(skin_friction(y_.re(ctx.chord)));  // White's, core/yplus.h
     }
     r["coverage"] = Json(1.0);
     Json& fj = r["fans"];

@@ -1,16 +1,10 @@
-// prismesh — first height from y+.
+// prismesh — the layers stage's y+ keys.
 #include "plugins/layers/yplus.h"
 
 #include <cmath>
 #include <sstream>
 
 namespace prismesh {
-
-double skin_friction(double re) { return 0.026 * std::pow(re, -1.0 / 7); }
-
-double yplus_height(double yplus, double re, double chord) {
-  return yplus * chord / (re * std::sqrt(skin_friction(re) / 2));
-}
 
 YplusRequest YplusRequest::read(Params& p, bool h1_given) {
   YplusRequest q;

@@ -1,21 +1,13 @@
-// prismesh — the first layer height from a target y+ (issue 20): h1 = y+ nu / u_tau at the
-// wall of a turbulent flat plate of the reference length, u_tau = U sqrt(Cf / 2), with White's
-// skin-friction correlation Cf = 0.026 Re^(-1/7) (F. M. White, Fluid Mechanics; the one the
-// common y+ calculators use). In reference lengths: h1 / L = y+ / (Re sqrt(Cf / 2)), Re = U L / nu.
-// y+ is taken at the first layer's top (the first point off the wall, where vertex-centred
-// solvers such as SU2 and FUN3D evaluate it).
+// prismesh — the layers stage's y+ keys (core/yplus.h has the correlation): yplus with
+// reynolds, or with velocity, density and viscosity.
 #pragma once
 #include <optional>
 #include <string>
 
 #include "core/params.h"
+#include "core/yplus.h"
 
 namespace prismesh {
-
-// White's turbulent flat-plate skin-friction coefficient at Reynolds number re.
-double skin_friction(double re);
-// The first height, in the units of `chord` (the reference length of re), for y+ at re.
-double yplus_height(double yplus, double re, double chord);
 
 // The layers stage's y+ keys: yplus with reynolds, or with velocity, density and viscosity
 // (Re = density velocity chord / viscosity). Reading them checks the combination (h1 and yplus

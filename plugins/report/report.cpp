@@ -2,12 +2,15 @@
 // (coverage.h: by faces and by area, per patch) and node classes; a human summary on stderr
 // and, if asked, JSON.
 #include <array>
+#include <cmath>
 #include <cstdio>
 
 #include "core/io/atomic_file.h"
 #include "core/mesh_check.h"
 #include "core/stage.h"
+#include "core/yplus.h"
 #include "plugins/report/coverage.h"
+#include "plugins/report/first_heights.h"
 
 namespace prismesh {
 namespace {
@@ -81,6 +84,7 @@ class Report : public Stage {
     c["wall_triangles"] = Json(static_cast<long>(ctx.surface.n_faces()));
     report_cells(ctx);
     const Coverage wall = report_coverage(ctx);
+    const std::string heights = report_first_heights(ctx);
     const double total =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - ctx.started).count();
     ctx.report["timings_s"]["total"] = Json(total);
@@ -102,6 +106,7 @@ class Report : public Stage {
                   wall.area_full, wall.mean_ratio, wall.min_ratio, wall.area_stopped,
                   wall.area_gap);
     o << buf;
+    if (!heights.empty()) o << "  " << heights << "\n";
     o << "  seconds:";
     for (const auto& [k, v] : ctx.report["timings_s"].members()) {
       if (k == "total") continue;
@@ -137,6 +142,31 @@ class Report : public Stage {
       }
       if (total) by_kind[name(static_cast<CellKind>(k))] = entry;
     }
+  }
+
+  // The first layer's heights as built (first_heights.h) and, with the flow known, the y+ they
+  // give by the layers' correlation (core/yplus.h); returns the summary line.
+  static std::string report_first_heights(Context& ctx) {
+    const FirstHeights h = first_heights(ctx);
+    if (!h.curves) return "";
+    Json& layers = ctx.report["layers"];
+    Json& f = layers["first_height"];
+    f = Json::object();
+    f["min"] = Json(h.min), f["max"] = Json(h.max), f["mean"] = Json(h.mean);
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "first layer height %.4g to %.4g (mean %.4g)", h.min, h.max,
+                  h.mean);
+    std::string line = buf;
+    const Json* re = layers.find("reynolds");
+    if (!re) return line;
+    const double per_length = yplus_of(1, re->number(), ctx.chord);
+    Json& y = layers["yplus_estimate"];
+    y = Json::object();
+    y["min"] = Json(h.min * per_length), y["max"] = Json(h.max * per_length);
+    y["mean"] = Json(h.mean * per_length);
+    std::snprintf(buf, sizeof buf, "; y+ %.4g to %.4g (mean %.4g) at Re = %.4g", h.min * per_length,
+                  h.max * per_length, h.mean * per_length, re->number());
+    return line + buf;
   }
 
   // The wall's layer coverage (coverage.h), whole and per patch; returns the whole wall's.

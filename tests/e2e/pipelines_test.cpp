@@ -53,11 +53,17 @@ TEST_P(ShippedPipeline, RunsEndToEnd) {
       YAML::Node r = testing::mesh_and_check_with(pipeline, walls[k], out + ".ugrid", true);
       ASSERT_TRUE(r) << walls[k];
       EXPECT_GT(r["counts"]["prisms"].as<long>(), 0) << walls[k];
-      if (GetParam() == "rans_wing") {  // h1 from y+ = 1 at Re = 3e6 per chord 1 (yplus.h)
+      if (GetParam() == "rans_wing") {  // h1 from y+ = 1 at Re = 3e6 per chord 1 (core/yplus.h)
         EXPECT_EQ(r["layers"]["yplus"].as<double>(), 1.0);
         EXPECT_NEAR(r["layers"]["h1"].as<double>(), 8.48e-6, 2e-8);
         EXPECT_NE(r["layers"]["derived"].as<std::string>().find("h1 from y+ = 1 at Re = 3e+06"),
                   std::string::npos);
+        // The y+ of the heights built brackets the target: curves keep h1 (reduce: ratio) or are
+        // stretched where the wall closes round them.
+        const YAML::Node y = r["layers"]["yplus_estimate"];
+        EXPECT_LE(y["min"].as<double>(), 1 + 1e-9);
+        EXPECT_GE(y["max"].as<double>(), 1 - 1e-9);
+        EXPECT_GT(y["min"].as<double>(), 0.1);
       }
       continue;
     }

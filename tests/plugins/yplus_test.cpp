@@ -1,6 +1,6 @@
-// prismesh tests — the first height from y+ (plugins/layers/yplus.h): White's correlation at
-// hand-computed points, the flow given as Re or as velocity, density and viscosity, and the
-// combinations that are refused before any meshing.
+// prismesh tests — the first height from y+ (core/yplus.h, plugins/layers/yplus.h): White's
+// correlation at hand-computed points, the flow given as Re or as velocity, density and viscosity,
+// and the combinations that are refused before any meshing.
 #include "plugins/layers/yplus.h"
 
 #include <gtest/gtest.h>
