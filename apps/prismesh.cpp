@@ -16,6 +16,7 @@
 #include "core/io/slice_svg.h"
 #include "core/io/surface_file.h"
 #include "core/mesh_check.h"
+#include "core/mesh_quality.h"
 #include "core/pipeline.h"
 #include "core/shapes/shapes.h"
 
@@ -106,6 +107,7 @@ int cmd_check(int argc, char** argv) {
               r.exposed_faces, r.interior_faces, r.min_scaled_jacobian);
   std::printf("  cell volume %.12g, boundary volume %.12g\n", r.cell_volume, r.boundary_volume);
   for (const auto& f : r.failures) std::printf("  FAIL %s\n", f.c_str());
+  if (r.ok) std::printf("  %s\n", quality_line(mesh_quality(m)).c_str());
   std::printf("%s\n", r.ok ? "valid" : "INVALID");
   return r.ok ? 0 : 1;
 }

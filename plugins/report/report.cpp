@@ -7,6 +7,7 @@
 
 #include "core/io/atomic_file.h"
 #include "core/mesh_check.h"
+#include "core/mesh_quality.h"
 #include "core/stage.h"
 #include "core/yplus.h"
 #include "plugins/report/coverage.h"
@@ -31,6 +32,9 @@ class Report : public Stage {
   explicit Report(Params& p) {
     json_ = p.text("json", "", "write the report as JSON to this file; --report sets it");
     print_ = p.flag("print", true, "print the summary on stderr");
+    quality_ = p.flag("quality", true,
+                      "OpenFOAM's aspect ratio, non-orthogonality and skewness of the filled mesh "
+                      "(core/mesh_quality.h); false skips their pass over every face");
     where_ = p.where("json");
   }
   // Needs only the wall: after classify and normals alone (pipelines/inspect.yaml) it reports
@@ -85,6 +89,16 @@ class Report : public Stage {
     report_cells(ctx);
     const Coverage wall = report_coverage(ctx);
     const std::string heights = report_first_heights(ctx);
+    std::string quality;
+    if (quality_ && ctx.has.count("volume")) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const MeshQuality mq = mesh_quality(M);
+      ctx.report["quality"] = quality_json(mq);
+      ctx.report["quality"]["seconds"] =
+          Json(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      quality = quality_line(mq) + "\n  worst non-orthogonality: " + mq.worst_non_orthogonality +
+                "; worst skewness: " + mq.worst_skewness;
+    }
     const double total =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - ctx.started).count();
     ctx.report["timings_s"]["total"] = Json(total);
@@ -107,6 +121,7 @@ class Report : public Stage {
                   wall.area_gap);
     o << buf;
     if (!heights.empty()) o << "  " << heights << "\n";
+    if (!quality.empty()) o << "  quality: " << quality << "\n";
     o << "  seconds:";
     for (const auto& [k, v] : ctx.report["timings_s"].members()) {
       if (k == "total") continue;
@@ -188,7 +203,7 @@ class Report : public Stage {
   }
 
   std::string json_, where_;
-  bool print_;
+  bool print_, quality_;
 };
 
 }  // namespace

@@ -23,3 +23,20 @@ grep -q '^Mesh OK\.$' "$work/case/log.checkMesh"
 # The cells checkMesh counts are the run's.
 cells=$(awk '/^ +cells:/{print $2; exit}' "$work/case/log.checkMesh")
 grep -q "\"elements\": $cells," "$work/r.json" || { echo "checkMesh counts $cells cells"; exit 1; }
+# The report's quality figures (core/mesh_quality.h: OpenFOAM's definitions) are checkMesh's.
+/usr/bin/python3 - "$work/r.json" "$work/case/log.checkMesh" <<'PY'
+import json, re, sys
+q = json.load(open(sys.argv[1]))["quality"]
+log = open(sys.argv[2]).read()
+foam = {
+    "max_aspect_ratio": float(re.search(r"Max aspect ratio = ([-+\deE.]+)", log).group(1)),
+    "max_non_orthogonality_deg": float(re.search(r"non-orthogonality Max: ([-+\deE.]+)", log).group(1)),
+    "mean_non_orthogonality_deg": float(re.search(r"average: ([-+\deE.]+)", log).group(1)),
+    "max_skewness": float(re.search(r"Max skewness = ([-+\deE.]+)", log).group(1)),
+}
+bad = [f"{k}: ours {q[k]:.6g}, checkMesh {v:.6g}" for k, v in foam.items()
+       if abs(q[k] - v) > 0.01 * abs(v) + 1e-9]
+if bad:
+    sys.exit("quality differs from checkMesh: " + "; ".join(bad))
+print("quality as checkMesh's: " + ", ".join(f"{k} {v:.5g}" for k, v in foam.items()))
+PY
