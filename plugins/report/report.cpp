@@ -27,14 +27,19 @@ Json coverage_json(const Coverage& c) {
   return j;
 }
 
+// Above this many cells `quality: auto` skips the quality pass: it takes about a second per
+// million cells (bench/RESULTS.md), a large share of a run that size.
+constexpr size_t auto_quality_cells = 2000000;
+
 class Report : public Stage {
  public:
   explicit Report(Params& p) {
     json_ = p.text("json", "", "write the report as JSON to this file; --report sets it");
     print_ = p.flag("print", true, "print the summary on stderr");
-    quality_ = p.flag("quality", true,
-                      "OpenFOAM's aspect ratio, non-orthogonality and skewness of the filled mesh "
-                      "(core/mesh_quality.h); false skips their pass over every face");
+    quality_ = p.choice("quality", "auto", {"auto", "true", "false"},
+                        "OpenFOAM's aspect ratio, non-orthogonality and skewness of the filled "
+                        "mesh (core/mesh_quality.h); auto: up to 2M cells, where the pass over "
+                        "every face is a small part of the run");
     where_ = p.where("json");
   }
   // Needs only the wall: after classify and normals alone (pipelines/inspect.yaml) it reports
@@ -90,7 +95,11 @@ class Report : public Stage {
     const Coverage wall = report_coverage(ctx);
     const std::string heights = report_first_heights(ctx);
     std::string quality;
-    if (quality_ && ctx.has.count("volume")) {
+    const bool want =
+        quality_ == "true" || (quality_ == "auto" && M.cell_count() <= auto_quality_cells);
+    if (quality_ == "auto" && !want)
+      quality = "skipped above 2M cells (report.quality=true computes it, or prismesh check)";
+    if (want && ctx.has.count("volume")) {
       const auto t0 = std::chrono::steady_clock::now();
       const MeshQuality mq = mesh_quality(M);
       ctx.report["quality"] = quality_json(mq);
@@ -203,7 +212,8 @@ class Report : public Stage {
   }
 
   std::string json_, where_;
-  bool print_, quality_;
+  bool print_;
+  std::string quality_;
 };
 
 }  // namespace
