@@ -130,26 +130,25 @@ if(EXISTS "${PRISMESH_SHARED_DIR}/tools/openfoam/env.sh" AND NOT PRISMESH_SANITI
       list(APPEND bodies "${body}")
     endif()
   endforeach()
-  # The polyMesh writer, straight into a case (no gmshToFoam): ridges and corners, a saddle
-  # (hexes, pyramids and the blends beside them), the sphere and the wing, and real CAD. (The
-  # wing's mesh is checked this way only: through gmshToFoam it took most of a minute more.)
-  list(REMOVE_ITEM bodies "11_naca0012_wing|${catalog}/11_naca0012_wing.stl")
-  foreach(name 01_unit_box 06_two_cubes_saddle 08_sphere 11_naca0012_wing)
-    add_test(NAME openfoam_polymesh_${name}_mesh_ok
-      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/openfoam_polymesh_check.sh $<TARGET_FILE:prismesh>
-              ${PROJECT_SOURCE_DIR} ${PRISMESH_SHARED_DIR} ${catalog}/${name}.stl)
-  endforeach()
-  add_test(NAME openfoam_polymesh_09_wrench_mesh_ok
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/openfoam_polymesh_check.sh $<TARGET_FILE:prismesh>
-            ${PROJECT_SOURCE_DIR} ${PRISMESH_SHARED_DIR}
-            ${PRISMESH_SHARED_DIR}/geometry/realcad/09_wrench.stl)
+  # Each mesh written straight into a case as a polyMesh (no gmshToFoam), its checkMesh verdict,
+  # patch types and quality figures checked (openfoam_polymesh_check.sh); a few also through
+  # Gmsh's .msh and gmshToFoam, the route the .msh writer serves.
   foreach(body ${bodies})
     string(REPLACE "|" ";" parts "${body}")
     list(GET parts 0 name)
     list(GET parts 1 input)
     add_test(NAME openfoam_${name}_mesh_ok
-      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/openfoam_check.sh $<TARGET_FILE:prismesh>
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/openfoam_polymesh_check.sh $<TARGET_FILE:prismesh>
               ${PROJECT_SOURCE_DIR} ${PRISMESH_SHARED_DIR} "${input}")
     set_tests_properties(openfoam_${name}_mesh_ok PROPERTIES TIMEOUT 300)
+  endforeach()
+  foreach(body "sphere|shape:sphere radius=0.5 spacing=0.05" "01_unit_box|${catalog}/01_unit_box.stl")
+    string(REPLACE "|" ";" parts "${body}")
+    list(GET parts 0 name)
+    list(GET parts 1 input)
+    add_test(NAME openfoam_gmsh_${name}_mesh_ok
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/openfoam_check.sh $<TARGET_FILE:prismesh>
+              ${PROJECT_SOURCE_DIR} ${PRISMESH_SHARED_DIR} "${input}")
+    set_tests_properties(openfoam_gmsh_${name}_mesh_ok PROPERTIES TIMEOUT 300)
   endforeach()
 endif()

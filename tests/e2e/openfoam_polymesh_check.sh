@@ -3,11 +3,20 @@
 # case's constant/polyMesh (no gmshToFoam), then checkMesh must say "Mesh OK." (its verdict read
 # from the log: checkMesh exits 0 even on failure), and the boundary file must give the wall
 # patch type wall and the farfield type patch.
-# usage: openfoam_polymesh_check.sh PRISMESH SOURCE_DIR SHARED_DIR SURFACE
+# usage: openfoam_polymesh_check.sh PRISMESH SOURCE_DIR SHARED_DIR SURFACE[.gz]|shape:ARGS
 set -euo pipefail
 bin=$1 source=$2 shared=$3 surface=$4
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+if [[ $surface == shape:* ]]; then
+  # shellcheck disable=SC2086
+  "$bin" shape ${surface#shape:} --output "$work/body.stl"
+  surface=$work/body.stl
+elif [[ $surface == *.gz ]]; then
+  base=$(basename "${surface%.gz}")
+  zcat "$surface" > "$work/$base"
+  surface=$work/$base
+fi
 cp -r "$shared/tools/openfoam/case-skeleton" "$work/case"
 chmod -R u+w "$work/case"
 mkdir -p "$work/case/constant/polyMesh"

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 
+#include "core/yplus.h"
 #include "tests/e2e/cli.h"
 
 namespace prismesh {
@@ -55,7 +56,9 @@ TEST_P(ShippedPipeline, RunsEndToEnd) {
       EXPECT_GT(r["counts"]["prisms"].as<long>(), 0) << walls[k];
       if (GetParam() == "rans_wing") {  // h1 from y+ = 1 at Re = 3e6 per chord 1 (core/yplus.h)
         EXPECT_EQ(r["layers"]["yplus"].as<double>(), 1.0);
-        EXPECT_NEAR(r["layers"]["h1"].as<double>(), 8.48e-6, 2e-8);
+        const double h1 = r["layers"]["h1"].as<double>();
+        EXPECT_NEAR(h1, yplus_height(1, 3e6, 1), 1e-6 * h1);  // the correlation, to 1e-6
+        EXPECT_NEAR(h1, 8.4833e-6, 1e-9);                     // and by hand
         EXPECT_NE(r["layers"]["derived"].as<std::string>().find("h1 from y+ = 1 at Re = 3e+06"),
                   std::string::npos);
         // The y+ of the heights built brackets the target: curves keep h1 (reduce: ratio) or are
