@@ -15,10 +15,12 @@
 
 #include "core/errors.h"
 #include "core/io/atomic_file.h"
+#include "core/io/bin_out.h"
 #include "core/io/cgns_file.h"
 #include "core/io/foam_file.h"
 #include "core/io/input_file.h"
 #include "core/io/su2_file.h"
+#include "core/io/vtu_file.h"
 
 namespace prismesh {
 namespace {
@@ -38,32 +40,6 @@ std::string mapbc_path(const std::string& path) {
     if (ends_with(base, s)) base = base.substr(0, base.size() - std::strlen(s));
   return base + ".mapbc";
 }
-
-// Buffered binary writer with optional byte swapping.
-class BinOut {
- public:
-  BinOut(std::ofstream& os, bool big) : os_(os), swap_(big), buf_(new unsigned char[size]) {}
-  ~BinOut() { flush(); }
-  template <class T>
-  void put(T v) {
-    if (n_ + sizeof(T) > size) flush();
-    unsigned char* b = buf_.get() + n_;
-    std::memcpy(b, &v, sizeof(T));
-    if (swap_) std::reverse(b, b + sizeof(T));
-    n_ += sizeof(T);
-  }
-  void flush() {
-    os_.write(reinterpret_cast<const char*>(buf_.get()), static_cast<std::streamsize>(n_));
-    n_ = 0;
-  }
-
- private:
-  static constexpr size_t size = 1 << 20;
-  std::ofstream& os_;
-  bool swap_;
-  std::unique_ptr<unsigned char[]> buf_;
-  size_t n_ = 0;
-};
 
 void write_mapbc(const VolumeMesh& m, const std::string& path, StagedFiles& files) {
   AtomicFile& f = files.add(path);
@@ -145,95 +121,6 @@ void write_msh(const VolumeMesh& m, const std::string& path, StagedFiles& files)
   for (const auto& c : m.prisms) elem(6, volume_tag, c.data(), 6);
   for (const auto& c : m.hexes) elem(5, volume_tag, c.data(), 8);
   os << "$EndElements\n";
-}
-
-void write_vtu(const VolumeMesh& m, const std::string& path, StagedFiles& files) {
-  AtomicFile& f = files.add(path);
-  auto& os = f.stream();
-  const size_t nc = m.cell_count();
-  size_t nconn =
-      4 * m.tets.size() + 5 * m.pyramids.size() + 6 * m.prisms.size() + 8 * m.hexes.size();
-  struct Array {
-    const char* type;
-    const char* name;
-    int comps;
-    size_t bytes;
-  };
-  std::vector<Array> arrays = {{"Float64", "Points", 3, 24 * m.points.size()},
-                               {"Int64", "connectivity", 1, 8 * nconn},
-                               {"Int64", "offsets", 1, 8 * nc},
-                               {"UInt8", "types", 1, nc},
-                               {"Int32", "element_type", 1, 4 * nc},
-                               {"Int32", "layer", 1, 4 * nc},
-                               {"Int32", "kind", 1, 4 * nc},
-                               {"Int32", "node_class", 1, 4 * nc}};
-  std::vector<size_t> offset(arrays.size());
-  size_t o = 0;
-  for (size_t i = 0; i < arrays.size(); ++i) {
-    offset[i] = o;
-    o += 8 + arrays[i].bytes;
-  }
-  auto da = [&](size_t i) {
-    os << "<DataArray type=\"" << arrays[i].type << "\" Name=\"" << arrays[i].name
-       << "\" NumberOfComponents=\"" << arrays[i].comps << "\" format=\"appended\" offset=\""
-       << offset[i] << "\"/>\n";
-  };
-  os << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
-        "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n<UnstructuredGrid>\n<Piece "
-        "NumberOfPoints=\""
-     << m.points.size() << "\" NumberOfCells=\"" << nc << "\">\n<Points>\n";
-  da(0);
-  os << "</Points>\n<Cells>\n";
-  da(1);
-  da(2);
-  da(3);
-  os << "</Cells>\n<CellData Scalars=\"kind\">\n";
-  da(4);
-  da(5);
-  da(6);
-  da(7);
-  os << "</CellData>\n</Piece>\n</UnstructuredGrid>\n<AppendedData encoding=\"raw\">\n_";
-  BinOut b(os, false);
-  b.put(static_cast<std::uint64_t>(arrays[0].bytes));
-  for (const auto& p : m.points)
-    for (int d = 0; d < 3; ++d) b.put(p[d]);
-  b.put(static_cast<std::uint64_t>(arrays[1].bytes));
-  static const int vtk_type[] = {10, 14, 13, 12};
-  for (int t = 0; t < cell_type_count; ++t) {
-    CellType ct = static_cast<CellType>(t);
-    for (size_t i = 0; i < m.count(ct); ++i) {
-      const int* v = m.cell(ct, i);
-      if (ct == CellType::prism) {  // VTK wedge: (0,1,2) normal points away from (3,4,5)
-        for (int k : {0, 2, 1, 3, 5, 4}) b.put(static_cast<std::int64_t>(v[k]));
-      } else {
-        for (int k = 0; k < cell_nodes(ct); ++k) b.put(static_cast<std::int64_t>(v[k]));
-      }
-    }
-  }
-  b.put(static_cast<std::uint64_t>(arrays[2].bytes));
-  std::int64_t off = 0;
-  for (int t = 0; t < cell_type_count; ++t)
-    for (size_t i = 0; i < m.count(static_cast<CellType>(t)); ++i)
-      b.put(off += cell_nodes(static_cast<CellType>(t)));
-  b.put(static_cast<std::uint64_t>(arrays[3].bytes));
-  for (int t = 0; t < cell_type_count; ++t)
-    for (size_t i = 0; i < m.count(static_cast<CellType>(t)); ++i)
-      b.put(static_cast<std::uint8_t>(vtk_type[t]));
-  auto per_cell = [&](auto value) {
-    b.put(static_cast<std::uint64_t>(4 * nc));
-    for (int t = 0; t < cell_type_count; ++t)
-      for (size_t i = 0; i < m.count(static_cast<CellType>(t)); ++i)
-        b.put(static_cast<std::int32_t>(value(t, i)));
-  };
-  auto inf = [&](int t, size_t i) -> CellInfo {
-    return i < m.info[t].size() ? m.info[t][i] : CellInfo{};
-  };
-  per_cell([](int t, size_t) { return t; });
-  per_cell([&](int t, size_t i) { return inf(t, i).layer; });
-  per_cell([&](int t, size_t i) { return static_cast<int>(inf(t, i).kind); });
-  per_cell([&](int t, size_t i) { return inf(t, i).node_class; });
-  b.flush();
-  os << "\n</AppendedData>\n</VTKFile>\n";
 }
 
 // A mesh file from a pipe is read whole, up to this.
@@ -530,6 +417,7 @@ std::vector<std::string> mesh_files(const std::string& path) {
   if (f == MeshFormat::ugrid_ascii || f == MeshFormat::ugrid_lb8 || f == MeshFormat::ugrid_b8)
     return {path, mapbc_path(path)};
   if (f == MeshFormat::foam) return polymesh_files(path);
+  if (f == MeshFormat::vtu) return {path, vtu_boundary_path(path)};
   return {path};
 }
 

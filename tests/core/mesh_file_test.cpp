@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <fstream>
+#include <set>
 
 #include "core/errors.h"
 #include "core/mesh_check.h"
@@ -91,6 +92,27 @@ TEST(MeshFile, VtuHasCellData) {
   std::string s((std::istreambuf_iterator<char>(in)), {});
   for (const char* name : {"Name=\"layer\"", "Name=\"kind\"", "Name=\"node_class\"",
                            "NumberOfCells=\"6\"", "NumberOfPoints=\"10\""})
+    EXPECT_NE(s.find(name), std::string::npos) << name;
+}
+
+// Beside NAME.vtu, NAME_boundary.vtu: every boundary face on the points it uses, a patch tag and
+// kind per face, so ParaView colours the boundary by patch.
+TEST(MeshFile, VtuBoundaryHasEveryFaceByPatch) {
+  VolumeMesh m = sample();
+  const std::string path = ::testing::TempDir() + "/b.vtu";
+  EXPECT_EQ(mesh_files(path),
+            (std::vector<std::string>{path, ::testing::TempDir() + "/b_boundary.vtu"}));
+  write_mesh(m, path);
+  std::ifstream in(::testing::TempDir() + "/b_boundary.vtu", std::ios::binary);
+  std::string s((std::istreambuf_iterator<char>(in)), {});
+  std::set<int> used;
+  for (const auto& t : m.tris) used.insert(t.begin(), t.end());
+  for (const auto& q : m.quads) used.insert(q.begin(), q.end());
+  const std::string counts = "NumberOfPoints=\"" + std::to_string(used.size()) +
+                             "\" NumberOfCells=\"" +
+                             std::to_string(m.tris.size() + m.quads.size()) + "\"";
+  EXPECT_NE(s.find(counts), std::string::npos) << counts;
+  for (const char* name : {"Name=\"patch\"", "Name=\"patch_kind\"", "Scalars=\"patch\""})
     EXPECT_NE(s.find(name), std::string::npos) << name;
 }
 

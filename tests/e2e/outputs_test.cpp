@@ -125,7 +125,7 @@ TEST(Outputs, AnInterruptedRunLeavesNoTemporary) {
   write_stl_binary(f.input, s.points, s.tris);
   bool interrupted = false;
   for (int attempt = 0; attempt < 5 && !interrupted; ++attempt) {
-    run_command("rm -f " + f.dir + "/m.vtu");
+    run_command("rm -f " + f.dir + "/m.vtu " + f.dir + "/m_boundary.vtu");
     std::ofstream(f.dir + "/m.ugrid") << "previous";
     // Polls for a temporary and sends SIGTERM as soon as one exists.
     const testing::Run r = run_command(
@@ -141,7 +141,8 @@ TEST(Outputs, AnInterruptedRunLeavesNoTemporary) {
       EXPECT_EQ(testing::read_file(f.dir + "/m.ugrid"), "previous");
     } else {  // the run finished first: everything new, nothing half-done
       EXPECT_NE(r.out.find("status 0"), std::string::npos) << r.out;
-      EXPECT_EQ(run_command("ls -A " + f.dir).out, "in.stl\nm.mapbc\nm.ugrid\nm.vtu\np.yaml\n");
+      EXPECT_EQ(run_command("ls -A " + f.dir).out,
+                "in.stl\nm.mapbc\nm.ugrid\nm.vtu\nm_boundary.vtu\np.yaml\n");
     }
   }
   EXPECT_TRUE(interrupted) << "five runs ended before the signal reached them";

@@ -138,7 +138,7 @@ TEST(Determinism, RunsOnOneAndTwoThreadsGiveIdenticalFiles) {
                     run + ".lb8.ugrid," + dir + "/" + run + ".msh," + dir + "/" + run + ".vtu]");
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
-  for (const char* ext : {".lb8.ugrid", ".mapbc", ".msh", ".vtu"}) {
+  for (const char* ext : {".lb8.ugrid", ".mapbc", ".msh", ".vtu", "_boundary.vtu"}) {
     const std::string a = testing::read_file(dir + "/a" + ext),
                       b = testing::read_file(dir + "/b" + ext),
                       c = testing::read_file(dir + "/c" + ext);
