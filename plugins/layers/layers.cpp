@@ -16,6 +16,7 @@
 #include "core/stage.h"
 #include "plugins/layers/first_height.h"
 #include "plugins/layers/growth_params.h"
+#include "plugins/layers/isotropic_stop.h"
 #include "plugins/layers/yplus.h"
 
 namespace prismesh {
@@ -32,6 +33,14 @@ class Layers : public Stage {
     y_ = YplusRequest::read(p, q_.h1.has_value());
     if (y_.given() && q_.r && q_.n && q_.H)
       p.fail("yplus", "sets h1, so at most two of r, N and H may be given");
+    isotropic_ = p.choice("stop", "height", {"height", "isotropic"},
+                          "where the layers end: height (at H, or after N) or isotropic (N where "
+                          "a layer is as thick as the wall's median edge, the fill's size there; "
+                          "H follows)") == "isotropic";
+    if (isotropic_ && (q_.n || q_.H))
+      p.fail("stop", "isotropic sets N and H from the wall: give neither");
+    if (isotropic_ && q_.r && !(*q_.r > 1))
+      p.fail("stop", "isotropic needs layers that grow: r above 1");
     keep_h1_ = p.choice("reduce", "ratio", {"ratio", "scale"},
                         "how a reduced curve's layers shrink: ratio keeps h1 (and y+) and lowers "
                         "the growth ratio; scale shrinks every layer alike (the paper)") == "ratio";
@@ -52,6 +61,7 @@ class Layers : public Stage {
     if (y_.given()) q.h1 = yplus_height(*y_.yplus, y_.re(ctx.chord), ctx.chord);
     const double floor = q.h1 ? 0 : aspect_first_height(ctx.surface, ctx.curves, fan_aspect_);
     ResolvedGrowth g = resolve_growth(q, ctx.chord, floor);
+    if (isotropic_) g = isotropic_growth(ctx, q, g);
     if (y_.given()) g.derived = y_.derived(ctx.chord) + (g.derived.empty() ? "" : "; " + g.derived);
     ctx.law = g.law;
     ctx.law.keep_h1 = keep_h1_;
@@ -103,6 +113,24 @@ class Layers : public Stage {
   }
 
  private:
+  // The isotropy stop: h1 as resolved (given, from y+, or auto), r as given or 1.2, N the first
+  // count whose last layer reaches the wall's median edge; H follows.
+  static ResolvedGrowth isotropic_growth(const Context& ctx, GrowthRequest q,
+                                         const ResolvedGrowth& first) {
+    const double edge = median_edge_length(ctx.surface);
+    q.h1 = first.law.h1;
+    q.r = q.r.value_or(1.2);
+    q.n = isotropic_layers(*q.h1, *q.r, edge);
+    q.H.reset();
+    ResolvedGrowth g = resolve_growth(q, ctx.chord, 0);
+    std::ostringstream d;
+    d.precision(4);
+    const std::string h1_part = first.derived.substr(0, first.derived.find(';'));
+    if (h1_part.rfind("h1", 0) == 0) d << h1_part << "; ";
+    d << "N where a layer reaches the wall's median edge " << edge << " (isotropic stop)";
+    g.derived = d.str();
+    return g;
+  }
   // A first height below one ulp of the wall's coordinates rounds the first layer onto the wall:
   // no collision repair can mend that (at 1e-300 it tried for minutes on 27M flat cells).
   static void refuse_unresolved(double h1, double largest_coordinate) {
@@ -150,6 +178,7 @@ class Layers : public Stage {
 
   GrowthRequest q_;
   YplusRequest y_;
+  bool isotropic_ = false;
   double fan_aspect_;
   double stretch_;
   bool keep_h1_;
