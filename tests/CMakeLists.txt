@@ -133,22 +133,19 @@ if(EXISTS "${PRISMESH_SHARED_DIR}/tools/openfoam/env.sh" AND NOT PRISMESH_SANITI
   # Each mesh written straight into a case as a polyMesh (no gmshToFoam), its checkMesh verdict,
   # patch types and quality figures checked (openfoam_polymesh_check.sh); a few also through
   # Gmsh's .msh and gmshToFoam, the route the .msh writer serves.
-  foreach(body ${bodies})
-    string(REPLACE "|" ";" parts "${body}")
-    list(GET parts 0 name)
-    list(GET parts 1 input)
-    add_test(NAME openfoam_${name}_mesh_ok
-      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/openfoam_polymesh_check.sh $<TARGET_FILE:prismesh>
-              ${PROJECT_SOURCE_DIR} ${PRISMESH_SHARED_DIR} "${input}")
-    set_tests_properties(openfoam_${name}_mesh_ok PROPERTIES TIMEOUT 300)
-  endforeach()
-  foreach(body "sphere|shape:sphere radius=0.5 spacing=0.05" "01_unit_box|${catalog}/01_unit_box.stl")
-    string(REPLACE "|" ";" parts "${body}")
-    list(GET parts 0 name)
-    list(GET parts 1 input)
-    add_test(NAME openfoam_gmsh_${name}_mesh_ok
-      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/openfoam_check.sh $<TARGET_FILE:prismesh>
-              ${PROJECT_SOURCE_DIR} ${PRISMESH_SHARED_DIR} "${input}")
-    set_tests_properties(openfoam_gmsh_${name}_mesh_ok PROPERTIES TIMEOUT 300)
-  endforeach()
+  # One test per "name|surface" body: openfoam_PREFIXname_mesh_ok running SCRIPT on it.
+  function(openfoam_tests prefix script)
+    foreach(body ${ARGN})
+      string(REPLACE "|" ";" parts "${body}")
+      list(GET parts 0 name)
+      list(GET parts 1 input)
+      add_test(NAME openfoam_${prefix}${name}_mesh_ok
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/${script} $<TARGET_FILE:prismesh>
+                ${PROJECT_SOURCE_DIR} ${PRISMESH_SHARED_DIR} "${input}")
+      set_tests_properties(openfoam_${prefix}${name}_mesh_ok PROPERTIES TIMEOUT 300)
+    endforeach()
+  endfunction()
+  openfoam_tests("" openfoam_polymesh_check.sh ${bodies})
+  openfoam_tests(gmsh_ openfoam_check.sh "sphere|shape:sphere radius=0.5 spacing=0.05"
+                 "01_unit_box|${catalog}/01_unit_box.stl")
 endif()

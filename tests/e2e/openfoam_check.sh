@@ -7,15 +7,7 @@ set -euo pipefail
 bin=$1 source=$2 shared=$3 surface=$4
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-if [[ $surface == shape:* ]]; then
-  # shellcheck disable=SC2086
-  "$bin" shape ${surface#shape:} --output "$work/body.stl"
-  surface=$work/body.stl
-elif [[ $surface == *.gz ]]; then
-  base=$(basename "${surface%.gz}")
-  zcat "$surface" > "$work/$base"
-  surface=$work/$base
-fi
+. "$(dirname "$0")/surface_input.sh"
 "$bin" run "$source/pipelines/default.yaml" --input "$surface" --output "$work/mesh.msh" 2>"$work/run.log" \
   || { tail -1 "$work/run.log"; exit 1; }
 cp -r "$shared/tools/openfoam/case-skeleton" "$work/case"
