@@ -6,6 +6,7 @@
 #include <map>
 
 #include "core/errors.h"
+#include "core/io/text_out.h"
 #include "core/poly_faces.h"
 
 namespace prismesh {
@@ -18,28 +19,9 @@ void header(std::ostream& os, const char* cls, const char* object, const std::st
   os << "    location    \"constant/polyMesh\";\n    object      " << object << ";\n}\n\n";
 }
 
-// Buffered formatted lines (millions of them).
-class Out {
- public:
-  explicit Out(std::ostream& os) : os_(os) {}
-  ~Out() { os_.write(buf_.data(), static_cast<std::streamsize>(buf_.size())); }
-  template <class... A>
-  void put(const char* fmt, A... a) {
-    char line[160];
-    const int n = std::snprintf(line, sizeof line, fmt, a...);
-    buf_.append(line, static_cast<size_t>(n));
-    if (buf_.size() > (1 << 20))
-      os_.write(buf_.data(), static_cast<std::streamsize>(buf_.size())), buf_.clear();
-  }
-
- private:
-  std::ostream& os_;
-  std::string buf_;
-};
-
 void write_points(const VolumeMesh& m, std::ostream& os) {
   header(os, "vectorField", "points");
-  Out out(os);
+  TextOut out(os);
   out.put("%zu\n(\n", m.points.size());
   for (const auto& p : m.points) out.put("(%.17g %.17g %.17g)\n", p.x(), p.y(), p.z());
   out.put(")\n");
@@ -47,7 +29,7 @@ void write_points(const VolumeMesh& m, std::ostream& os) {
 
 void write_faces(const std::vector<PolyFace>& faces, std::ostream& os) {
   header(os, "faceList", "faces");
-  Out out(os);
+  TextOut out(os);
   out.put("%zu\n(\n", faces.size());
   for (const PolyFace& f : faces)
     if (f.cycle[3] < 0)
@@ -60,7 +42,7 @@ void write_faces(const std::vector<PolyFace>& faces, std::ostream& os) {
 void write_labels(const std::vector<PolyFace>& faces, bool owners, size_t count,
                   const std::string& note, std::ostream& os) {
   header(os, "labelList", owners ? "owner" : "neighbour", note);
-  Out out(os);
+  TextOut out(os);
   out.put("%zu\n(\n", count);
   for (size_t i = 0; i < count; ++i) out.put("%d\n", owners ? faces[i].owner : faces[i].neighbour);
   out.put(")\n");
@@ -90,16 +72,23 @@ void write_boundary(const VolumeMesh& m, const std::vector<PolyFace>& faces, siz
 
 }  // namespace
 
-bool is_polymesh(const std::string& path) {
-  std::string p = path;
+namespace {
+
+std::string without_trailing_slashes(std::string p) {
   while (p.size() > 1 && p.back() == '/') p.pop_back();
+  return p;
+}
+
+}  // namespace
+
+bool is_polymesh(const std::string& path) {
+  const std::string p = without_trailing_slashes(path);
   const size_t slash = p.rfind('/');
   return p.substr(slash == std::string::npos ? 0 : slash + 1) == "polyMesh";
 }
 
 std::vector<std::string> polymesh_files(const std::string& path) {
-  std::string dir = path;
-  while (dir.size() > 1 && dir.back() == '/') dir.pop_back();
+  const std::string dir = without_trailing_slashes(path);
   std::vector<std::string> out;
   for (const char* f : {"points", "faces", "owner", "neighbour", "boundary"})
     out.push_back(dir + "/" + f);

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <vector>
 
+#include "core/io/text_out.h"
+
 namespace prismesh {
 namespace {
 
@@ -19,28 +21,7 @@ std::string marker_tag(const std::string& name) {
   return s;
 }
 
-// Writes through a buffer: millions of short lines, each formatted with snprintf.
-class Lines {
- public:
-  explicit Lines(std::ostream& os) : os_(os) {}
-  ~Lines() { flush(); }
-  template <class... A>
-  void put(const char* fmt, A... a) {
-    if (n_ + 256 > sizeof buf_) flush();
-    n_ += static_cast<size_t>(std::snprintf(buf_ + n_, sizeof buf_ - n_, fmt, a...));
-  }
-  void flush() {
-    os_.write(buf_, static_cast<std::streamsize>(n_));
-    n_ = 0;
-  }
-
- private:
-  std::ostream& os_;
-  char buf_[1 << 16];
-  size_t n_ = 0;
-};
-
-void put_cells(const VolumeMesh& m, Lines& out) {
+void put_cells(const VolumeMesh& m, TextOut& out) {
   for (int t = 0; t < cell_type_count; ++t) {
     const CellType ct = static_cast<CellType>(t);
     for (size_t i = 0; i < m.count(ct); ++i) {
@@ -58,7 +39,7 @@ void put_cells(const VolumeMesh& m, Lines& out) {
   }
 }
 
-void put_markers(const VolumeMesh& m, Lines& out) {
+void put_markers(const VolumeMesh& m, TextOut& out) {
   out.put("NMARK= %zu\n", m.tags.size());
   for (const auto& tag : m.tags) {
     size_t n = 0;
@@ -80,7 +61,7 @@ void put_markers(const VolumeMesh& m, Lines& out) {
 
 void write_su2(const VolumeMesh& m, const std::string& path, StagedFiles& files) {
   AtomicFile& f = files.add(path);
-  Lines out(f.stream());
+  TextOut out(f.stream());
   out.put("%% prismesh: %zu cells (tet %zu, pyramid %zu, prism %zu, hex %zu)\n", m.cell_count(),
           m.tets.size(), m.pyramids.size(), m.prisms.size(), m.hexes.size());
   out.put("NDIME= 3\nNELEM= %zu\n", m.cell_count());

@@ -118,5 +118,18 @@ TEST(Su2File, EveryCellPositiveByVtksFacesAndMarkersComplete) {
   EXPECT_THROW(read_mesh(path), InputError);
 }
 
+// A line longer than the writer's buffer steps (a 300-character patch name) is written whole.
+TEST(Su2File, ALongPatchNameIsWrittenWhole) {
+  VolumeMesh m = testing::every_cell_type();
+  const std::string name(300, 'p');
+  m.tags = {{1, name, BoundaryKind::wall}};
+  const std::string path = ::testing::TempDir() + "/long_name.su2";
+  write_mesh(m, path);
+  const Su2 s = read_su2(path);
+  ASSERT_EQ(s.markers.size(), 1u);
+  EXPECT_EQ(s.markers.begin()->first, name);
+  EXPECT_EQ(s.cells.size(), m.cell_count());
+}
+
 }  // namespace
 }  // namespace prismesh
