@@ -191,6 +191,53 @@ std::vector<std::pair<std::string, Params>> Params::blocks(const std::string& ke
   return out;
 }
 
+std::vector<Params> Params::sequence(const std::string& key, const std::string& doc) {
+  docs_.push_back({key, doc, "[]", ""});
+  std::vector<Params> out;
+  if (!has(key)) return out;
+  const YAML::Node v = node_[key];
+  if (!v.IsSequence()) fail(key, "must be a list of mappings");
+  const auto cli = from_cli_.find(key);
+  for (size_t i = 0; i < v.size(); ++i) {
+    const YAML::Node entry = v[i];
+    if (!entry.IsMap()) fail(key, "entries must be mappings");
+    std::map<std::string, std::string> entry_cli;
+    if (cli != from_cli_.end())
+      for (const auto& kv : entry) entry_cli[kv.first.Scalar()] = cli->second;
+    Params p(entry, stage_ + "." + key + "[" + std::to_string(i) + "]", file_, entry_cli);
+    p.anchor_ =
+        cli != from_cli_.end() ? cli->second : file_ + ":" + std::to_string(entry.Mark().line + 1);
+    p.kind_ = "entry";
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+Params Params::block(const std::string& key, const std::string& doc) {
+  docs_.push_back({key, doc, "{}", ""});
+  YAML::Node v = has(key) ? node_[key] : YAML::Node(YAML::NodeType::Map);
+  if (!v.IsMap()) fail(key, "must be a mapping");
+  std::map<std::string, std::string> block_cli;
+  if (const auto cli = from_cli_.find(key); cli != from_cli_.end())
+    for (const auto& kv : v) block_cli[kv.first.Scalar()] = cli->second;
+  Params p(v, stage_ + "." + key, file_, block_cli);
+  p.anchor_ = where(key);
+  p.kind_ = "block";
+  return p;
+}
+
+std::vector<double> Params::numbers(const std::string& key, size_t count, const std::string& doc) {
+  const std::string allowed = std::to_string(count) + " numbers";
+  const YAML::Node v = value(key, doc, "none", allowed);
+  if (!v || v.IsNull()) return {};
+  if (!v.IsSequence() || v.size() != count) fail(key, "must be a list of " + allowed);
+  std::vector<double> out;
+  for (const auto& e : v) out.push_back(to_number(*this, key, e));
+  for (double x : out)
+    if (!std::isfinite(x)) fail(key, "must be finite numbers");
+  return out;
+}
+
 void Params::done() const {
   if (!node_ || !node_.IsMap()) return;
   for (const auto& kv : node_) {

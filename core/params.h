@@ -60,6 +60,17 @@ class Params {
                                                      const std::string& word_key,
                                                      const std::string& doc);
 
+  // A list of mappings (the fill's sizing regions), each a block of its own as blocks() makes
+  // them, named "<stage>.<key>[i]" and anchored at its entry's line.
+  std::vector<Params> sequence(const std::string& key, const std::string& doc);
+  // A nested mapping as a block of its own (a region's `wake: {length: ...}`).
+  Params block(const std::string& key, const std::string& doc);
+  // Exactly `count` finite numbers (`[x0, y0, z0, x1, y1, z1]`), or empty when absent.
+  std::vector<double> numbers(const std::string& key, size_t count, const std::string& doc);
+  bool has(const std::string& key) const {
+    return node_ && node_.IsMap() && node_[key] && !node_[key].IsNull();
+  }
+
   // Throws InputError for a key that no getter declared, listing the valid ones.
   void done() const;
   const std::vector<ParamDoc>& docs() const { return docs_; }

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "core/errors.h"
 #include "core/io/atomic_file.h"
@@ -94,14 +95,21 @@ long write_slice_svg(const VolumeMesh& m, const SliceOptions& o, const std::stri
   os << buf
      << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<g stroke=\"black\" "
         "stroke-width=\"0.4\">\n";
+  std::string points, first;
   for (const auto& poly : polys) {
-    os << "<polygon fill=\"" << fill[poly.type] << "\" points=\"";
+    // A section smaller than the picture's resolution (a thin layer's, far from the window's
+    // scale) prints as one point repeated and draws nothing: left out, the file is smaller.
+    points.clear();
+    bool visible = false;
     for (const auto& q : poly.p) {
-      std::snprintf(buf, sizeof buf, "%.2f,%.2f ", (q[0] - lo[0]) * sx,
-                    height - (q[1] - lo[1]) * sx);
-      os << buf;
+      const int n = std::snprintf(buf, sizeof buf, "%.2f,%.2f ", (q[0] - lo[0]) * sx,
+                                  height - (q[1] - lo[1]) * sx);
+      if (points.empty()) first.assign(buf, n);
+      visible |= first.compare(0, std::string::npos, buf, n) != 0;
+      points.append(buf, n);
     }
-    os << "\"/>\n";
+    if (visible)
+      os << "<polygon fill=\"" << fill[poly.type] << "\" points=\"" << points << "\"/>\n";
   }
   os << "</g>\n<g font-family=\"sans-serif\" font-size=\"14\">\n";
   const char* names[] = {"tet", "pyramid", "prism", "hex"};

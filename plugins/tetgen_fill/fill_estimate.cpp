@@ -20,8 +20,7 @@ double volume(const Vec3& lo, const Vec3& hi) {
 // fitted to 74 fills (the catalog and the bundled capsule at grading 0, 0.2, 0.5, size_scale
 // 0.5, farfield L = 1): the estimate is 0.55-1.94 times the tets TetGen made.
 constexpr double tets_per_cube = 7.3, tets_per_graded_cube = 4.9;
-// TetGen's interpolation of the targets alone grades about as a shell grading of 0.3.
-constexpr double ungraded = 0.3;
+constexpr double ungraded = ungraded_fill_grading;
 // Memory per tet: TetGen's own peak (about 300 bytes, DEPENDENCIES.md) and ours for the cell
 // and its check.
 constexpr double bytes_per_tet = 400;
@@ -52,10 +51,42 @@ double estimate_fill_tets(const TetgenInput& in, size_t envelope_triangles, cons
   return tets_per_cube * cubes + tets_per_graded_cube * graded;
 }
 
-void refuse_oversized_fill(double tets, double L, double grading) {
+double estimate_region_tets(const std::vector<SizingRegion>& regions, const Box& farfield,
+                            double grading) {
+  double tets = 0;
+  const double reach = (farfield.hi - farfield.lo).norm();
+  for (SizingRegion r : regions) {
+    if (r.kind == RegionKind::box) {
+      const Vec3 lo = r.o.cwiseMax(farfield.lo),
+                 hi = (r.o + Vec3(r.a, r.b, r.length)).cwiseMin(farfield.hi);
+      const Vec3 e = (hi - lo).cwiseMax(Vec3::Zero());
+      r.a = e.x(), r.b = e.y(), r.length = e.z();
+    }
+    r.length = std::min(r.length, reach);
+    if (!(r.volume() > 0)) continue;
+    const double cross = r.volume() / r.length, end = r.target(r.length);
+    // The integral of the cross-section over target^3 along the length.
+    const double cubes = r.growth > 0
+                             ? cross / (2 * r.growth) * (1 / (r.size * r.size) - 1 / (end * end))
+                             : r.volume() / (r.size * r.size * r.size);
+    const double graded = r.area() / (r.size * r.size) / (grading > 0 ? grading : ungraded);
+    tets += tets_per_cube * cubes + tets_per_graded_cube * graded;
+  }
+  return tets;
+}
+
+void refuse_oversized_fill(double tets, double L, double grading, double region_tets) {
   const double memory = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * sysconf(_SC_PAGE_SIZE);
   if (!(memory > 0) || tets * bytes_per_tet <= memory) return;
-  char b[320];
+  char b[400];
+  if (region_tets > 0.5 * tets) {
+    std::snprintf(b, sizeof b,
+                  "the inviscid fill would need some %.3g tetrahedra (%.3g GB), more than this "
+                  "machine's %.3g GB, %.3g of them for the sizing regions: raise their size or "
+                  "make them smaller",
+                  tets, tets * bytes_per_tet / 1e9, memory / 1e9, region_tets);
+    throw InputError("tetgen_fill.regions", b);
+  }
   std::snprintf(b, sizeof b,
                 "the inviscid fill would need some %.3g tetrahedra (%.3g GB), more than this "
                 "machine's %.3g GB: raise farfield.L (now %.4g) or tetgen_fill.grading (now %.4g), "

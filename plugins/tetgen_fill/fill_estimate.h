@@ -7,10 +7,15 @@
 #include <vector>
 
 #include "core/geometry/intersect.h"
+#include "plugins/tetgen_fill/sizing_regions.h"
 #include "plugins/tetgen_fill/sizing_shells.h"
 #include "plugins/tetgen_fill/tetgen_call.h"
 
 namespace prismesh {
+
+// How fast TetGen's own interpolation of the targets grows the size away from the envelope,
+// as a shell grading (fitted with the estimate below).
+constexpr double ungraded_fill_grading = 0.3;
 
 // Tetrahedra of the fill of `in`, whose first `envelope_triangles` triangles are the envelope's
 // (of bounding box `envelope` and largest target `envelope_target`); `grading`: the shells'
@@ -19,8 +24,13 @@ double estimate_fill_tets(const TetgenInput& in, size_t envelope_triangles, cons
                           double envelope_target, const std::vector<ShellBox>& shells,
                           const Box& farfield, double L, double grading);
 
+// Tetrahedra the sizing regions add: their volume at their targets and their graded halos,
+// each region cut to the farfield box's extent (boxes exactly, the others along their length).
+double estimate_region_tets(const std::vector<SizingRegion>& regions, const Box& farfield,
+                            double grading);
+
 // Throws InputError("tetgen_fill", ...) when `tets` would need more memory than this machine
-// has, naming the estimate and what sets it.
-void refuse_oversized_fill(double tets, double L, double grading);
+// has, naming the estimate and what sets it (`region_tets` of them the sizing regions').
+void refuse_oversized_fill(double tets, double L, double grading, double region_tets = 0);
 
 }  // namespace prismesh

@@ -19,15 +19,16 @@ std::array<FillPart, 2> split_fill(const TetgenInput& whole, const FillLayout& L
   // Inner: the envelope and the cut, the body's holes.
   FillPart& I = parts[0];
   take(I, 0, L.envelope_points);
-  take(I, L.cut_first, L.cut_end);
+  take(I, L.cut_first, L.inner_end);
   I.in.triangles.assign(whole.triangles.begin(), whole.triangles.begin() + L.envelope_triangles);
   const int shift = static_cast<int>(L.envelope_points) - static_cast<int>(L.cut_first);
   for (const auto& t : L.cut) I.in.triangles.push_back({t[0] + shift, t[1] + shift, t[2] + shift});
   I.in.holes = whole.holes;
-  // Outer: every point from the farfield's on (the other shells are free points there), the
-  // farfield and the cut, and everything inside the cut a hole.
+  // Outer: every point from the farfield's on but the regions' inside the cut (the other free
+  // points are outside it), the farfield and the cut, and everything inside the cut a hole.
   FillPart& O = parts[1];
-  take(O, L.envelope_points, whole.points.size());
+  take(O, L.envelope_points, L.cut_end);
+  take(O, L.inner_end, whole.points.size());
   const int back = static_cast<int>(L.envelope_points);
   for (size_t f = L.envelope_triangles; f < whole.triangles.size(); ++f) {
     const auto& t = whole.triangles[f];

@@ -26,13 +26,16 @@ struct FillPart {
 // The whole input's layout, as the fill builds it: points [0, envelope_points) of the envelope's
 // triangles [0, envelope_triangles), then the farfield's points (up to cut_first) and triangles
 // (the rest), then the first shell's points [cut_first, cut_end) with `cut` (whole indices) as
-// its faces, then the other shells' points, all outside the first. `inside`: a point inside the
-// cut (the hole of the outer part).
+// its faces, then the sizing regions' points inside it [cut_end, inner_end), then the other free
+// points, all outside the first shell. `inside`: a point inside the cut (the hole of the outer
+// part).
 struct FillLayout {
-  size_t envelope_points = 0, envelope_triangles = 0, cut_first = 0, cut_end = 0;
+  size_t envelope_points = 0, envelope_triangles = 0, cut_first = 0, cut_end = 0, inner_end = 0;
   std::vector<std::array<int, 3>> cut;
   Vec3 inside;
-  double cut_distance = 0;  // of the cut from the wall's box (reported)
+  double cut_distance = 0;   // of the cut from the wall's box (reported)
+  std::string uncut;         // why a fill with a first shell is not cut there (reported)
+  size_t region_points = 0;  // the sizing regions' points among the free ones (reported)
 };
 
 std::array<FillPart, 2> split_fill(const TetgenInput& whole, const FillLayout& L);

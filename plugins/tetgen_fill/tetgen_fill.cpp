@@ -19,7 +19,10 @@
 #include "core/mesh_check.h"
 #include "core/parallel.h"
 #include "core/stage.h"
+#include "plugins/tetgen_fill/envelope_clearance.h"
 #include "plugins/tetgen_fill/fill_estimate.h"
+#include "plugins/tetgen_fill/free_points.h"
+#include "plugins/tetgen_fill/sizing_regions.h"
 #include "plugins/tetgen_fill/sizing_shells.h"
 #include "plugins/tetgen_fill/split_fill.h"
 #include "plugins/tetgen_fill/tetgen_job.h"
@@ -71,6 +74,7 @@ class TetgenFill : public Stage {
                          "also write TetGen's input as PATH.node/.poly/.mtr (to inspect a "
                          "failure, or to time TetGen alone: bench/family.sh)");
     save_where_ = p.where("save_input");
+    regions_ = read_regions(p);
   }
   std::vector<std::string> needs() const override { return {"envelope", "farfield"}; }
   std::vector<Destination> writes() const override {
@@ -103,11 +107,15 @@ class TetgenFill : public Stage {
     ctx.out() << "      TetGen -" << in.switches << " on " << in.points.size() << " points, "
               << in.triangles.size() << " boundary triangles"
               << (P.size() > 1 ? ", in two parts cut at the first sizing shell" : "")
+              << (split_ && !layout.uncut.empty() ? ", in one call (" + layout.uncut + ")" : "")
               << (!ahead ? ""
                   : reused == P.size()
                       ? " (started ahead)"
                       : " (restarted: the envelope changed after it started ahead)")
               << "\n";
+    if (!regions_.empty())
+      ctx.out() << "      " << regions_.size() << " sizing region"
+                << (regions_.size() > 1 ? "s" : "") << ": " << layout.region_points << " points\n";
     if (!save_input_.empty()) save_tetgen_input(in, save_input_);
     const auto t0 = std::chrono::steady_clock::now();
     check_beside(ctx, global);
@@ -128,7 +136,10 @@ class TetgenFill : public Stage {
     r["inviscid_tets"] = Json(static_cast<long>(taken.tets));
     r["estimated_tets"] = Json(estimate);  // before TetGen (fill_estimate.h)
     r["steiner_points"] = Json(static_cast<long>(taken.new_points));
-    r["shell_points"] = Json(static_cast<long>(shells.size()));
+    r["shell_points"] = Json(static_cast<long>(shells.size() - layout.region_points));
+    r["regions"] = Json(static_cast<long>(regions_.size()));
+    r["region_points"] = Json(static_cast<long>(layout.region_points));
+    r["uncut"] = layout.uncut;  // why the fill was not cut at the first shell, or empty
     if (P.size() > 1) r["cut_distance"] = Json(layout.cut_distance);
     r["split_failed"] = done.split_failed;  // why the parts were filled again as one, or empty
     r["min_dihedral_deg"] = Json(worst);
@@ -357,29 +368,39 @@ class TetgenFill : public Stage {
     const std::vector<ShellBox> boxes =
         grading_ > 0 ? shell_boxes(wall, spacing, envelope, far, F.target, grading_)
                      : std::vector<ShellBox>{};
-    const double tets = estimate_fill_tets(in, layout->envelope_triangles, envelope, spacing, boxes,
-                                           far, F.target, grading_);
-    refuse_oversized_fill(tets, F.target, grading_);
+    const std::vector<SizingRegion> regions = place_regions(
+        regions_, std::vector<Vec3>(in.points.begin(), in.points.begin() + n_envelope));
+    const double region_tets = estimate_region_tets(regions, far, grading_);
+    const double tets = region_tets + estimate_fill_tets(in, layout->envelope_triangles, envelope,
+                                                         spacing, boxes, far, F.target, grading_);
+    refuse_oversized_fill(tets, F.target, grading_, region_tets);
     if (estimate) *estimate = tets;
-    if (grading_ > 0) {
-      // Free points after the box's, numbered so in the mesh too (run appends them there).
-      ShellPoints S = shell_points(boxes);
-      if (S.first) {
-        const Vec3& p = S.points[0];
-        layout->cut_distance = (wall.lo - p).cwiseMax(p - wall.hi).maxCoeff();
-      }
-      if (global)
-        for (size_t k = 0; k < S.points.size(); ++k)
-          global->push_back(first + static_cast<int>(F.points.size() + k));
-      const int cut = static_cast<int>(in.points.size());
-      layout->cut_first = cut, layout->cut_end = cut + S.first;
-      for (const auto& f : S.first_faces)
-        layout->cut.push_back({cut + f[0], cut + f[1], cut + f[2]});
-      layout->inside = 0.5 * (ctx.bbox_lo + ctx.bbox_hi);
-      in.points.insert(in.points.end(), S.points.begin(), S.points.end());
-      in.target.insert(in.target.end(), S.target.begin(), S.target.end());
-      if (shells) *shells = std::move(S.points);
+    std::unique_ptr<EnvelopeClearance> clearance;
+    if (!regions.empty())
+      clearance = std::make_unique<EnvelopeClearance>(
+          in.points, in.target,
+          std::vector<std::array<int, 3>>(in.triangles.begin(),
+                                          in.triangles.begin() + layout->envelope_triangles),
+          grading_ > 0 ? grading_ : ungraded_fill_grading);
+    // Free points after the box's, numbered so in the mesh too (run appends them there).
+    FreePoints S = free_points(boxes, regions, clearance.get(),
+                               FreePointFrame{wall, far, spacing, F.target, grading_});
+    if (S.cut) {
+      const Vec3& p = S.points[0];
+      layout->cut_distance = (wall.lo - p).cwiseMax(p - wall.hi).maxCoeff();
     }
+    if (global)
+      for (size_t k = 0; k < S.points.size(); ++k)
+        global->push_back(first + static_cast<int>(F.points.size() + k));
+    const int cut = static_cast<int>(in.points.size());
+    layout->cut_first = cut, layout->cut_end = cut + S.cut, layout->inner_end = cut + S.inner;
+    for (const auto& f : S.cut_faces) layout->cut.push_back({cut + f[0], cut + f[1], cut + f[2]});
+    layout->inside = 0.5 * (ctx.bbox_lo + ctx.bbox_hi);
+    layout->uncut = S.uncut;
+    layout->region_points = S.region_points;
+    in.points.insert(in.points.end(), S.points.begin(), S.points.end());
+    in.target.insert(in.target.end(), S.target.begin(), S.target.end());
+    if (shells) *shells = std::move(S.points);
     in.holes = ctx.holes;
     char sw[64];
     std::snprintf(sw, sizeof sw, "pYq%.4g/%.4gm", ratio_, angle_);
@@ -419,6 +440,7 @@ class TetgenFill : public Stage {
   std::string save_input_, save_where_;
   std::vector<std::unique_ptr<TetgenJob>> jobs_;  // TetGen started ahead, on ahead_parts_
   std::vector<FillPart> ahead_parts_;
+  std::vector<RegionSpec> regions_;
 };
 
 }  // namespace

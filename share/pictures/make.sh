@@ -14,3 +14,14 @@ picture() {  # name plane window
 picture 01_unit_box z=0.998 0.985,1.015,0.985,1.015
 picture 03_cube_missing_octant z=0.75 0.485,0.53,0.485,0.53
 picture 04_two_box y=0.69 0.785,0.825,0.49,0.53
+# The catalog wing at mid-span without and with a wake region (README, sizing regions).
+wake_picture() {  # name [--set ...]
+  local name=$1
+  shift
+  "$bin" run "$top/pipelines/default.yaml" --input "$catalog/11_naca0012_wing.stl" \
+    --output "$work/$name.lb8.ugrid" "$@" 2>/dev/null
+  "$bin" slice "$work/$name.lb8.ugrid" --plane y=1.5 --window -0.3,4.2,-0.9,0.9 \
+    --output "$top/share/pictures/$name.svg"
+}
+wake_picture 11_wing_plain
+wake_picture 11_wing_wake --set 'tetgen_fill.regions=[{wake: {length: 4, size: 0.02, growth: 0.05}}]'

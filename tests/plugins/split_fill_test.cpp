@@ -26,6 +26,7 @@ TEST(SplitFill, EachPartHasItsSideOfTheWholeInput) {
   const TetgenInput in = whole();
   FillLayout L;
   L.envelope_points = 3, L.envelope_triangles = 1, L.cut_first = 6, L.cut_end = 9;
+  L.inner_end = 9;
   L.cut = {{6, 7, 8}};
   L.inside = Vec3(0.5, 0.5, 0.5);
   const auto parts = split_fill(in, L);
@@ -43,6 +44,21 @@ TEST(SplitFill, EachPartHasItsSideOfTheWholeInput) {
       EXPECT_EQ(P->in.target[l], in.target[P->whole[l]]);
     }
   }
+}
+
+// A sizing region's free point inside the cut (point 9 here) is the inner part's, and only
+// its: the outer part's points skip it, its triangles keep their indices.
+TEST(SplitFill, RegionPointsInsideTheCutAreTheInnerPartsOnly) {
+  TetgenInput in = whole();
+  in.points.push_back(Vec3(20, 0, 0)), in.target.push_back(11);
+  FillLayout L;
+  L.envelope_points = 3, L.envelope_triangles = 1, L.cut_first = 6, L.cut_end = 9;
+  L.inner_end = 10;
+  L.cut = {{6, 7, 8}};
+  const auto parts = split_fill(in, L);
+  EXPECT_EQ(parts[0].whole, (std::vector<int>{0, 1, 2, 6, 7, 8, 9}));
+  EXPECT_EQ(parts[1].whole, (std::vector<int>{3, 4, 5, 6, 7, 8, 10}));
+  EXPECT_EQ(parts[1].in.triangles, (std::vector<std::array<int, 3>>{{0, 1, 2}, {3, 4, 5}}));
 }
 
 }  // namespace prismesh
