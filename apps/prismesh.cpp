@@ -4,6 +4,7 @@
 #include <cstring>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,7 @@
 #include "core/mesh_check.h"
 #include "core/mesh_quality.h"
 #include "core/pipeline.h"
+#include "core/progress.h"
 #include "core/shapes/shapes.h"
 
 namespace prismesh {
@@ -85,6 +87,10 @@ int cmd_check(int argc, char** argv) {
       throw InputError(a, "unexpected argument (one mesh file)");
   }
   if (mesh.empty()) throw InputError("check", "needs a MESH file");
+  const ProgressSetting ps = progress_setting_from_environment();
+  // On stderr while the check runs, gone before its result is printed on stdout.
+  std::optional<Progress> progress(std::in_place, std::cerr, "check", ps.mode, ps.first, ps.period);
+  progress->phase("reading " + mesh);
   VolumeMesh m = read_mesh(mesh);
   std::vector<std::array<Vec3, 3>> wall;
   CheckOptions opt;
@@ -99,7 +105,11 @@ int cmd_check(int argc, char** argv) {
                        "no boundary tag is marked farfield (missing .mapbc or names), so "
                        "the wall cannot be told apart");
   }
+  progress->phase("validating");
   CheckResult r = check_mesh(m, opt);
+  progress->phase("cell quality (OpenFOAM's measures)");
+  const std::string quality = r.ok ? quality_line(mesh_quality(m)) : "";
+  progress.reset();
   std::printf("%s: %zu points, %zu cells (tet %zu, pyramid %zu, prism %zu, hex %zu)\n",
               mesh.c_str(), m.points.size(), m.cell_count(), m.tets.size(), m.pyramids.size(),
               m.prisms.size(), m.hexes.size());
@@ -107,7 +117,7 @@ int cmd_check(int argc, char** argv) {
               r.exposed_faces, r.interior_faces, r.min_scaled_jacobian);
   std::printf("  cell volume %.12g, boundary volume %.12g\n", r.cell_volume, r.boundary_volume);
   for (const auto& f : r.failures) std::printf("  FAIL %s\n", f.c_str());
-  if (r.ok) std::printf("  %s\n", quality_line(mesh_quality(m)).c_str());
+  if (r.ok) std::printf("  %s\n", quality.c_str());
   std::printf("%s\n", r.ok ? "valid" : "INVALID");
   return r.ok ? 0 : 1;
 }

@@ -15,6 +15,7 @@
 #include "core/io/atomic_file.h"
 #include "core/json.h"
 #include "core/mesh_check.h"
+#include "core/progress.h"
 #include "core/surface_mesh.h"
 #include "core/volume_mesh.h"
 
@@ -67,7 +68,13 @@ struct Context {
   std::set<std::string> has;  // named data present
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
 
+  Progress* progress = nullptr;  // the running stage's (Pipeline::run)
+
   std::ostream& out() { return *log; }
+  // What the running stage does now, for its progress line (progress.h).
+  void phase(const std::string& what, double fraction = -1) {
+    if (progress) progress->phase(what, fraction);
+  }
 };
 
 }  // namespace prismesh

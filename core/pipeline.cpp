@@ -191,6 +191,23 @@ void guarded(const std::string& stage, F&& f) {
   }
 }
 
+// The stage's progress line for as long as it runs; the stage prints through it.
+class StageProgress {
+ public:
+  StageProgress(Context& ctx, const std::string& stage, const ProgressSetting& s)
+      : ctx_(ctx), log_(ctx.log), p_(*ctx.log, stage, s.mode, s.first, s.period) {
+    ctx.log = &p_.stream(), ctx.progress = &p_;
+  }
+  ~StageProgress() { ctx_.log = log_, ctx_.progress = nullptr; }
+  StageProgress(const StageProgress&) = delete;
+  StageProgress& operator=(const StageProgress&) = delete;
+
+ private:
+  Context& ctx_;
+  std::ostream* log_;
+  Progress p_;
+};
+
 }  // namespace
 
 void Pipeline::run(Context& ctx) const {
@@ -199,6 +216,10 @@ void Pipeline::run(Context& ctx) const {
   ctx.report["peak_rss_mb"] = Json::object();
   ctx.started = clock::now();
   std::vector<bool> offered(steps_.size(), false);
+  // A live line only on the terminal itself (tests may print the log elsewhere).
+  ProgressSetting progress = progress_setting_from_environment();
+  if (progress.mode == ProgressMode::live && ctx.log != &std::cerr)
+    progress = {ProgressMode::lines, 10, 10};
   auto ready = [&](const Step& s) {
     for (const auto& n : s.stage->needs())
       if (!ctx.has.count(n)) return false;
@@ -215,7 +236,10 @@ void Pipeline::run(Context& ctx) const {
     offered[i - 1] = true;
     ctx.out() << "[" << i << "/" << steps_.size() << "] " << s.name << "\n";
     const auto t0 = clock::now();
-    guarded(s.name, [&] { s.stage->run(ctx); });
+    {
+      StageProgress stage_progress(ctx, s.name, progress);
+      guarded(s.name, [&] { s.stage->run(ctx); });
+    }
     const double dt = std::chrono::duration<double>(clock::now() - t0).count();
     ctx.report["timings_s"][s.name] = Json(dt);
     // The process's high-water mark so far: the stage where it rises holds the peak.

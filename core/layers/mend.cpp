@@ -211,6 +211,11 @@ MendResult mend_layers(Context& ctx, const MendOptions& o, const std::function<F
       out.folds = static_cast<long>(f.folds.size()),
       out.invalid = static_cast<long>(f.invalid.size());
     if (f.empty()) break;
+    char phase[160];
+    std::snprintf(phase, sizeof phase,
+                  "round %d: mending %zu crossing curves, %zu envelope folds, %zu invalid cells",
+                  out.rounds + 1, f.crossings.size(), f.folds.size(), f.invalid.size());
+    ctx.phase(phase);
     const bool exhausted = out.rounds >= o.reduction.rounds;
     Plan p = mender.plan(f, exhausted);
     if (exhausted && !mender.stops(p))  // every node of the faults is bare already: cannot be

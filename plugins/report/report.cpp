@@ -92,7 +92,9 @@ class Report : public Stage {
     c["inviscid_tets"] = Json(inviscid);
     c["wall_triangles"] = Json(static_cast<long>(ctx.surface.n_faces()));
     report_cells(ctx);
+    ctx.phase("wall coverage and true gaps");
     const Coverage wall = report_coverage(ctx);
+    ctx.phase("first-layer heights");
     const std::string heights = report_first_heights(ctx);
     std::string quality;
     const bool want =
@@ -101,6 +103,7 @@ class Report : public Stage {
       quality = "skipped above 2M cells (report.quality=true computes it, or prismesh check)";
     if (want && ctx.has.count("volume")) {
       const auto t0 = std::chrono::steady_clock::now();
+      ctx.phase("cell quality (OpenFOAM's measures)");
       const MeshQuality mq = mesh_quality(M);
       ctx.report["quality"] = quality_json(mq);
       ctx.report["quality"]["seconds"] =

@@ -49,7 +49,8 @@ std::vector<FillPart> whole_part(const TetgenInput& whole) {
 }
 
 FinishedFill finish_fill(std::vector<std::unique_ptr<TetgenJob>>& jobs,
-                         std::vector<FillPart>& parts, const TetgenInput& whole) {
+                         std::vector<FillPart>& parts, const TetgenInput& whole,
+                         const std::function<void()>& restarted) {
   FinishedFill f;
   auto finish_all = [&] {
     for (auto& job : jobs) {
@@ -69,6 +70,7 @@ FinishedFill finish_fill(std::vector<std::unique_ptr<TetgenJob>>& jobs,
     jobs.clear();  // stops the other part's worker
     parts = whole_part(whole);
     jobs.push_back(std::make_unique<TetgenJob>(parts[0].in));
+    restarted();
     finish_all();
   }
   return f;

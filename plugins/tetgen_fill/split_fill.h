@@ -9,6 +9,7 @@
 // tets on round bodies, where cutting at the first shell adds none (bench/RESULTS.md).
 #pragma once
 #include <array>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -53,7 +54,9 @@ struct FinishedFill {
   std::vector<double> seconds, peak_mb;  // each call's TetGen time and worker high-water mark
   std::string split_failed;
 };
-FinishedFill finish_fill(std::vector<std::unique_ptr<TetgenJob>>& jobs,
-                         std::vector<FillPart>& parts, const TetgenInput& whole);
+// `restarted` is called when the whole is started in place of the parts.
+FinishedFill finish_fill(
+    std::vector<std::unique_ptr<TetgenJob>>& jobs, std::vector<FillPart>& parts,
+    const TetgenInput& whole, const std::function<void()>& restarted = [] {});
 
 }  // namespace prismesh

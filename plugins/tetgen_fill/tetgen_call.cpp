@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -64,7 +65,7 @@ class QuietStdout {
 
 }  // namespace
 
-TetgenOutput run_tetgen(const TetgenInput& in) {
+TetgenOutput run_tetgen(const TetgenInput& in, bool phases) {
   tetgenio tin, tout;
   tin.firstnumber = 0;
   tin.numberofpoints = static_cast<int>(in.points.size());
@@ -91,7 +92,7 @@ TetgenOutput run_tetgen(const TetgenInput& in) {
   for (size_t h = 0; h < in.holes.size(); ++h)
     for (int d = 0; d < 3; ++d) tin.holelist[3 * h + d] = in.holes[h][d];
 
-  std::string sw = in.switches + "nQz";
+  std::string sw = in.switches + (phases ? "nz" : "nQz");
   std::vector<char> buf(sw.begin(), sw.end());
   buf.push_back(0);
   tetgenbehavior b;
@@ -99,7 +100,8 @@ TetgenOutput run_tetgen(const TetgenInput& in) {
   {
     // TetGen prints its diagnostics to stdout even with -Q; keep them off the user's terminal
     // (the error is reported as one line below).
-    QuietStdout quiet;
+    std::optional<QuietStdout> quiet;
+    if (!phases) quiet.emplace();
     try {
       tetrahedralize(&b, &tin, &tout);
     } catch (int code) {

@@ -25,7 +25,9 @@ struct TetgenOutput {
   std::vector<std::array<int, 4>> neighbours;
 };
 
-TetgenOutput run_tetgen(const TetgenInput& in);
+// `phases`: TetGen prints its phases ("Refining mesh...") on stdout, for the worker's log;
+// else it is quiet and stdout is held off for the call.
+TetgenOutput run_tetgen(const TetgenInput& in, bool phases = false);
 // TetGen's -T tolerance for a boundary whose shortest edge is `shortest` inside a box of diagonal
 // `diagonal`: TetGen merges input points closer than T times the diagonal, which on a boundary it
 // must keep (-Y) turns into "the boundary intersects itself". Its default, 1e-8, unless that

@@ -99,6 +99,7 @@ class TetgenFill : public Stage {
     std::vector<Vec3> shells;
     FillLayout layout;
     double estimate = 0;
+    ctx.phase("TetGen's input: the envelope, the sizing shells and regions");
     const TetgenInput in = input(ctx, &global, &shells, &layout, &estimate);
     std::vector<FillPart> P = parts(in, layout);
     const bool ahead = !jobs_.empty();
@@ -118,9 +119,12 @@ class TetgenFill : public Stage {
                 << (regions_.size() > 1 ? "s" : "") << ": " << layout.region_points << " points\n";
     if (!save_input_.empty()) save_tetgen_input(in, save_input_);
     const auto t0 = std::chrono::steady_clock::now();
+    watch_workers(ctx);
     check_beside(ctx, global);
     const auto t1 = std::chrono::steady_clock::now();
-    FinishedFill done = finish_fill(jobs_, P, in);
+    FinishedFill done = finish_fill(jobs_, P, in, [&] { watch_workers(ctx); });
+    if (ctx.progress) ctx.progress->watch(nullptr);
+    ctx.phase("taking TetGen's tets");
     if (!done.split_failed.empty())
       ctx.out() << "      the two parts failed (" << done.split_failed
                 << "); TetGen again on the whole\n";
@@ -168,6 +172,28 @@ class TetgenFill : public Stage {
     }
     ahead_parts_.clear();
     return reused;
+  }
+
+  // The progress line while TetGen runs: each worker's phase and their memory.
+  void watch_workers(Context& ctx) const {
+    if (!ctx.progress) return;
+    std::vector<std::shared_ptr<WorkerWatch>> w;
+    for (const auto& job : jobs_)
+      if (job) w.push_back(job->watch());
+    ctx.progress->watch([w] {
+      std::string s = "TetGen";
+      double mb = 0;
+      for (size_t k = 0; k < w.size(); ++k) {
+        const double m = w[k]->memory_mb();
+        const std::string phase = m > 0 ? w[k]->phase() : "done";
+        mb += m;
+        s += w.size() == 1 ? ": " : k == 0 ? ", inner part: " : ", outer: ";
+        s += phase.empty() ? "starting" : phase;
+      }
+      char buf[48];
+      std::snprintf(buf, sizeof buf, "; %s %.0f MB", w.size() == 1 ? "worker" : "workers", mb);
+      return s + buf;
+    });
   }
 
   // The farfield box and the shells' points join the mesh after its points, as `input`

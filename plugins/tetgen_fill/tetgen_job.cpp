@@ -11,8 +11,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <string>
@@ -144,6 +147,7 @@ TetgenJob::TetgenJob(const TetgenInput& in) {
     w.array(in.holes);
     w.array(std::vector<char>(in.switches.begin(), in.switches.end()));
     out_fd_ = memory_file("prismesh-tetgen-output");
+    log_fd_ = memory_file("prismesh-tetgen-log");
   } catch (...) {
     ::close(in_fd);
     throw;
@@ -153,7 +157,7 @@ TetgenJob::TetgenJob(const TetgenInput& in) {
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
   posix_spawn_file_actions_adddup2(&fa, in_fd, 0);
-  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_adddup2(&fa, log_fd_, 1);
   posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_adddup2(&fa, out_fd_, 3);
   char* argv[] = {const_cast<char*>(path.c_str()), const_cast<char*>(parent.c_str()), nullptr};
@@ -174,6 +178,53 @@ TetgenJob::~TetgenJob() {
     }
   }
   if (out_fd_ >= 0) ::close(out_fd_);
+  if (log_fd_ >= 0) ::close(log_fd_);
+}
+
+std::shared_ptr<WorkerWatch> TetgenJob::watch() const {
+  return std::make_shared<WorkerWatch>(pid_, log_fd_);
+}
+
+WorkerWatch::WorkerWatch(pid_t pid, int log_fd) : pid_(pid), log_fd_(::dup(log_fd)) {}
+
+WorkerWatch::~WorkerWatch() {
+  if (log_fd_ >= 0) ::close(log_fd_);
+}
+
+// TetGen's phase lines start at the line's start and end in "...": the last of them in the
+// log's tail.
+std::string WorkerWatch::phase() const {
+  struct stat st;
+  if (log_fd_ < 0 || ::fstat(log_fd_, &st) != 0 || st.st_size == 0) return "";
+  const off_t n = std::min<off_t>(st.st_size, 4096);
+  std::string tail(static_cast<size_t>(n), '\0');
+  const ssize_t got = ::pread(log_fd_, tail.data(), tail.size(), st.st_size - n);
+  if (got <= 0) return "";
+  tail.resize(static_cast<size_t>(got));
+  std::string found;
+  for (size_t start = 0; start < tail.size();) {
+    const size_t end = std::min(tail.find('\n', start), tail.size());
+    std::string line = tail.substr(start, end - start);
+    start = end + 1;
+    while (!line.empty() && line.back() == ' ') line.pop_back();
+    if (line.size() > 3 && !std::isspace(static_cast<unsigned char>(line[0])) &&
+        line.compare(line.size() - 3, 3, "...") == 0)
+      found = line;
+  }
+  if (found.empty()) return "";
+  found.resize(found.size() - 3);
+  while (!found.empty() && found.back() == ' ') found.pop_back();
+  if (!found.empty())
+    found[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(found[0])));
+  return found;
+}
+
+double WorkerWatch::memory_mb() const {
+  std::ifstream status("/proc/" + std::to_string(pid_) + "/status");
+  std::string line;
+  while (std::getline(status, line))
+    if (line.rfind("VmRSS:", 0) == 0) return std::stod(line.substr(6)) / 1024;  // kB
+  return 0;
 }
 
 TetgenOutput TetgenJob::finish() {
@@ -208,6 +259,7 @@ TetgenOutput TetgenJob::finish() {
 }
 
 int tetgen_worker(int in, int out) {
+  std::setvbuf(stdout, nullptr, _IOLBF, BUFSIZ);  // each phase line reaches the log at once
   TetgenOutput mesh;
   double seconds = 0;
   bool ok = false;
@@ -224,7 +276,7 @@ int tetgen_worker(int in, int out) {
     r.array(sw);
     input.switches.assign(sw.begin(), sw.end());
     const auto t0 = std::chrono::steady_clock::now();
-    mesh = run_tetgen(input);
+    mesh = run_tetgen(input, true);
     seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ok = true;
   } catch (const std::bad_alloc&) {

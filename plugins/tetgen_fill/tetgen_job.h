@@ -14,6 +14,25 @@
 
 namespace prismesh {
 
+// A running worker seen from outside, for the fill's progress line: TetGen's last phase line in
+// the worker's log ("Refining mesh...") and the worker's memory. It keeps a descriptor of the
+// log of its own, so it may outlive the job.
+class WorkerWatch {
+ public:
+  WorkerWatch(pid_t pid, int log_fd);
+  ~WorkerWatch();
+  WorkerWatch(const WorkerWatch&) = delete;
+  WorkerWatch& operator=(const WorkerWatch&) = delete;
+  // TetGen's phase ("refining mesh"), or "" before its first.
+  std::string phase() const;
+  // The worker's resident memory, MiB; 0 once it has ended.
+  double memory_mb() const;
+
+ private:
+  pid_t pid_;
+  int log_fd_;
+};
+
 class TetgenJob {
  public:
   explicit TetgenJob(const TetgenInput& in);  // starts the worker on `in`
@@ -26,10 +45,11 @@ class TetgenJob {
   double tetgen_seconds() const { return tetgen_s_; }  // TetGen's own call, in the worker
   double worker_peak_mb() const { return peak_mb_; }   // its own high-water mark (VmHWM)
   pid_t worker() const { return pid_; }                // until finished
+  std::shared_ptr<WorkerWatch> watch() const;          // until finished
 
  private:
   pid_t pid_ = -1;
-  int out_fd_ = -1;
+  int out_fd_ = -1, log_fd_ = -1;  // TetGen's mesh; its stdout, the phases it prints
   double tetgen_s_ = 0, peak_mb_ = 0;
   std::unique_ptr<CoreReservation> core_;  // TetGen's core, while the worker runs
 };

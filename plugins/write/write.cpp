@@ -4,6 +4,7 @@
 // large binary mesh is as long as half the check, and both come after TetGen, where nothing else
 // can overlap them), and the pipeline renames them into place with the report's when the run is
 // done (Context::outputs).
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <exception>
@@ -52,12 +53,30 @@ class Write : public Stage {
     CheckOptions opt;
     opt.surface = &wall;
     std::exception_ptr write_error;
+    std::atomic<size_t> writing{1};  // 1 + the output being written; 0 once all are
+    std::atomic<bool> checking{true};
+    if (ctx.progress)
+      ctx.progress->watch([&, n = outputs_.size()] {
+        const size_t k = writing;
+        std::string s = checking ? "validating" : "";
+        if (k > 0 && k <= n)
+          s += (s.empty() ? "" : "; ") + std::string("writing ") + outputs_[k - 1] +
+               (n > 1 ? " (" + std::to_string(k) + " of " + std::to_string(n) + ")" : "");
+        return s;
+      });
+    struct Unwatch {  // before `writing` and `checking` go
+      Context& ctx;
+      ~Unwatch() {
+        if (ctx.progress) ctx.progress->watch(nullptr);
+      }
+    } unwatch{ctx};
     std::thread writer([&] {
       try {
-        for (const auto& o : outputs_) write_mesh(ctx.mesh, o, ctx.outputs);
+        for (const auto& o : outputs_) write_mesh(ctx.mesh, o, ctx.outputs), ++writing;
       } catch (...) {
         write_error = std::current_exception();
       }
+      writing = 0;
     });
     struct Join {  // the writer is joined however the check ends
       std::thread& t;
@@ -70,6 +89,7 @@ class Write : public Stage {
       Join join{writer};
       r = check_rest(ctx.mesh, std::move(ctx.checked), opt);
       check_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      checking = false;
     }
     ctx.checked = CheckPart{};
     ctx.check = r;
