@@ -77,9 +77,14 @@ std::string Progress::line() const {
   return "      ... " + stage_ + ": " + what + tail + time;
 }
 
+// A sink with no buffer (a log that discards) takes nothing.
+void Progress::put(const char* s, std::streamsize n) {
+  if (std::streambuf* b = sink_.rdbuf()) b->sputn(s, n);
+}
+
 void Progress::erase() {
   if (!drawn_) return;
-  sink_.rdbuf()->sputn("\r\033[K", 4);
+  put("\r\033[K", 4);
   drawn_ = false;
 }
 
@@ -102,7 +107,7 @@ void Progress::tick() {
     } else {
       text += "\n";
     }
-    sink_.rdbuf()->sputn(text.data(), static_cast<std::streamsize>(text.size()));
+    put(text.data(), static_cast<std::streamsize>(text.size()));
     sink_.flush();
   }
 }
@@ -112,7 +117,9 @@ int Progress::Relay::overflow(int c) {
   std::lock_guard<std::mutex> lock(p_.m_);
   p_.erase();
   p_.at_line_start_ = c == '\n';
-  return p_.sink_.rdbuf()->sputc(static_cast<char>(c));
+  const char ch = static_cast<char>(c);
+  p_.put(&ch, 1);
+  return c;
 }
 
 std::streamsize Progress::Relay::xsputn(const char* s, std::streamsize n) {
@@ -120,12 +127,13 @@ std::streamsize Progress::Relay::xsputn(const char* s, std::streamsize n) {
   std::lock_guard<std::mutex> lock(p_.m_);
   p_.erase();
   p_.at_line_start_ = s[n - 1] == '\n';
-  return p_.sink_.rdbuf()->sputn(s, n);
+  p_.put(s, n);
+  return n;
 }
 
 int Progress::Relay::sync() {
   std::lock_guard<std::mutex> lock(p_.m_);
-  return p_.sink_.rdbuf()->pubsync();
+  return p_.sink_.rdbuf() ? p_.sink_.rdbuf()->pubsync() : 0;
 }
 
 }  // namespace prismesh

@@ -61,8 +61,9 @@ class Progress {
     Progress& p_;
   };
   void tick();
-  void erase();              // the live line, if drawn (lock held)
-  std::string line() const;  // lock held
+  void put(const char* s, std::streamsize n);  // to the sink (lock held)
+  void erase();                                // the live line, if drawn (lock held)
+  std::string line() const;                    // lock held
 
   std::ostream& sink_;
   const std::string stage_;

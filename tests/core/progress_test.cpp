@@ -51,6 +51,12 @@ TEST(Progress, ShortStagePrintsNothing) {
     wait(0.05);
   }
   EXPECT_EQ(off.str(), "");
+  std::ostream discard(nullptr);  // a log with no buffer, as the in-process test runs use
+  {
+    Progress p(discard, "layers", ProgressMode::live, 0, 0.01);
+    p.stream() << "      gone\n";
+    wait(0.05);
+  }
 }
 
 // The live line is erased before the stage prints, never drawn into a line the stage has begun,

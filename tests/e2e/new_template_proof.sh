@@ -19,7 +19,9 @@ cmake -S "$work/src" -B "$work/build" -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS=
 cmake --build "$work/build" -j2 --target prismesh > "$work/build.log" 2>&1 \
   || { tail -20 "$work/build.log"; exit 1; }
 bin=$work/build/bin/prismesh
-"$bin" list | grep -q '^  convex_convex_ridge/proof_fan .*proof_fan.cpp:' \
+# The list into a file first: grep -q ends at its match, and a pipe would then stop the list.
+"$bin" list > "$work/list.txt"
+grep -q '^  convex_convex_ridge/proof_fan .*proof_fan.cpp:' "$work/list.txt" \
   || { echo "prismesh list does not show the new template"; exit 1; }
 "$bin" run "$work/src/pipelines/default.yaml" --input "$surface" --output "$work/box.ugrid" \
   --report "$work/report.json" --set layers.H=0.15 \
