@@ -16,7 +16,7 @@ trap 'rm -rf "$work"' EXIT
 "$bin" run "$top/pipelines/default.yaml" --input "$wing" --output "$work/wake.msh" \
   --report "$work/wake.json" --set "tetgen_fill.regions=[$wake]" 2>/dev/null
 /usr/bin/python3 - "$work" <<'PY'
-import json, sys
+import contextlib, io, json, sys
 import meshio
 import numpy as np
 work = sys.argv[1]
@@ -31,7 +31,8 @@ print("| slab x | tets plain | tets wake | median edge plain | median edge wake 
 print("|---|---|---|---|---|")
 rows = {}
 for name in ("plain", "wake"):
-    m = meshio.read(f"{work}/{name}.msh")
+    with contextlib.redirect_stdout(io.StringIO()):  # meshio's own chatter
+        m = meshio.read(f"{work}/{name}.msh")
     tets = np.concatenate([c.data for c in m.cells if c.type == "tetra"])
     T = m.points[tets]
     C = T.mean(axis=1)

@@ -127,6 +127,7 @@ void merge(QualityFigures& a, const QualityFigures& b) {
   a.max_non_orthogonality = std::max(a.max_non_orthogonality, b.max_non_orthogonality);
   a.max_skewness = std::max(a.max_skewness, b.max_skewness);
   a.max_volume_ratio = std::max(a.max_volume_ratio, b.max_volume_ratio);
+  a.min_scaled_jacobian = std::min(a.min_scaled_jacobian, b.min_scaled_jacobian);
   a.aspect_above_1000 += b.aspect_above_1000;
   a.non_orthogonal_above_70 += b.non_orthogonal_above_70;
   a.skewness_above_4 += b.skewness_above_4;
@@ -219,6 +220,32 @@ void aspect_figures(const VolumeMesh& m, const std::vector<PolyFace>& faces, con
   }
 }
 
+// The smallest scaled corner Jacobian per type and of all, and where the smallest is.
+void jacobian_figures(const VolumeMesh& m, const Cells& c, MeshQuality& q) {
+  constexpr size_t chunk = 1 << 15;
+  double worst = 2;
+  long worst_cell = -1;
+  size_t first = 0;  // the type's first cell in the mesh's order
+  for (int t = 0; t < cell_type_count; ++t) {
+    const CellType ct = static_cast<CellType>(t);
+    const size_t n = m.count(ct);
+    std::vector<std::pair<double, size_t>> part(range_count(n, chunk), {2.0, 0});
+    parallel_ranges(n, chunk, [&](size_t r, size_t b, size_t e) {
+      for (size_t i = b; i < e; ++i) {
+        const double s = min_scaled_jacobian(m.points, ct, m.cell(ct, i));
+        if (s < part[r].first) part[r] = {s, i};
+      }
+    });
+    for (const auto& [s, i] : part) {
+      q.by_type[t].min_scaled_jacobian = std::min(q.by_type[t].min_scaled_jacobian, s);
+      q.all.min_scaled_jacobian = std::min(q.all.min_scaled_jacobian, s);
+      if (s < worst) worst = s, worst_cell = static_cast<long>(first + i);
+    }
+    first += n;
+  }
+  if (worst_cell >= 0) q.worst_scaled_jacobian = where(m, worst_cell, c.centre[worst_cell]);
+}
+
 double mean_angle(double sum_cos, long n) {  // checkMesh's "average": the mean cosine's angle
   return n ? std::acos(std::clamp(sum_cos / n, -1.0, 1.0)) * 180 / M_PI : 0.0;
 }
@@ -250,6 +277,7 @@ MeshQuality mesh_quality(const VolumeMesh& m) {
   for (int t = 0; t < cell_type_count; ++t)
     q.by_type[t].mean_non_orthogonality = mean_angle(all.type_cos[t], all.type_faces[t]);
   aspect_figures(m, faces, g, c, q);
+  jacobian_figures(m, c, q);
   return q;
 }
 
@@ -265,6 +293,7 @@ Json figures_json(const QualityFigures& f) {
   j["max_skewness"] = Json(f.max_skewness);
   j["skewness_above_4"] = Json(f.skewness_above_4);
   j["max_volume_ratio"] = Json(f.max_volume_ratio);
+  j["min_scaled_jacobian"] = Json(f.min_scaled_jacobian);
   return j;
 }
 
@@ -290,6 +319,7 @@ Json quality_json(const MeshQuality& q) {
   j["worst_aspect_ratio"] = q.worst_aspect;
   j["worst_non_orthogonality"] = q.worst_non_orthogonality;
   j["worst_skewness"] = q.worst_skewness;
+  j["worst_scaled_jacobian"] = q.worst_scaled_jacobian;
   return j;
 }
 
@@ -297,10 +327,11 @@ std::string quality_line(const MeshQuality& q) {
   char buf[300];
   std::snprintf(buf, sizeof buf,
                 "max aspect ratio %.4g (%ld above 1000), non-orthogonality max %.4g mean %.4g deg "
-                "(%ld above 70), max skewness %.4g (%ld above 4), max volume ratio %.4g",
+                "(%ld above 70), max skewness %.4g (%ld above 4), max volume ratio %.4g, min "
+                "scaled Jacobian %.4g",
                 q.all.max_aspect, q.all.aspect_above_1000, q.all.max_non_orthogonality,
                 q.all.mean_non_orthogonality, q.all.non_orthogonal_above_70, q.all.max_skewness,
-                q.all.skewness_above_4, q.all.max_volume_ratio);
+                q.all.skewness_above_4, q.all.max_volume_ratio, q.all.min_scaled_jacobian);
   return buf;
 }
 

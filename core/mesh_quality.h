@@ -7,7 +7,8 @@
 // centres' distance and the face's extent that way (boundary faces against a mirror cell, 0.4);
 // aspect ratio, the larger of the widest over the narrowest Cartesian projection of the cell's
 // faces and their total area over a cube's of the same volume. Also the volume ratio across faces,
-// overall and where layer cells meet the fill.
+// overall and where layer cells meet the fill, and the validator's smallest scaled corner
+// Jacobian (volume_mesh.h).
 #pragma once
 #include <array>
 #include <string>
@@ -20,7 +21,7 @@ namespace prismesh {
 
 struct QualityFigures {
   double max_aspect = 0, max_non_orthogonality = 0, mean_non_orthogonality = 0;
-  double max_skewness = 0, max_volume_ratio = 1;
+  double max_skewness = 0, max_volume_ratio = 1, min_scaled_jacobian = 1;
   long aspect_above_1000 = 0, non_orthogonal_above_70 = 0, skewness_above_4 = 0;
 };
 
@@ -34,12 +35,12 @@ struct MeshQuality {
   std::array<long, 5> skewness_bins{};
   std::array<long, 5> aspect_bins{};
   // Where the worst of each is: "prism (layer 3, layer) at (x, y, z)".
-  std::string worst_aspect, worst_non_orthogonality, worst_skewness;
+  std::string worst_aspect, worst_non_orthogonality, worst_skewness, worst_scaled_jacobian;
 };
 
 MeshQuality mesh_quality(const VolumeMesh& m);
 Json quality_json(const MeshQuality& q);
-// One line: "max aspect A, non-orthogonality max N mean M deg, max skewness S".
+// One line: "max aspect A, non-orthogonality max N mean M deg, max skewness S, ...".
 std::string quality_line(const MeshQuality& q);
 
 }  // namespace prismesh

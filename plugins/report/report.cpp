@@ -109,7 +109,8 @@ class Report : public Stage {
       ctx.report["quality"]["seconds"] =
           Json(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       quality = quality_line(mq) + "\n  worst non-orthogonality: " + mq.worst_non_orthogonality +
-                "; worst skewness: " + mq.worst_skewness;
+                "; worst skewness: " + mq.worst_skewness +
+                "\n  worst scaled Jacobian: " + mq.worst_scaled_jacobian;
     }
     const double total =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - ctx.started).count();

@@ -46,6 +46,13 @@ TEST(MeshQuality, HandValuesOnACubeBesideASheared) {
   EXPECT_EQ(q.non_orthogonality_bins[2], 1);  // 26.6 deg: the 20-30 bin
   EXPECT_NE(q.worst_aspect.find("hex (inviscid, layer 0) at (1.5, 1, 0.5)"), std::string::npos)
       << q.worst_aspect;
+  // B's corners between its sheared edge (1, 1, 0) and the unit ones: 1 / sqrt(2); A's: 1.
+  EXPECT_NEAR(q.all.min_scaled_jacobian, 1 / std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(q.by_type[static_cast<int>(CellType::hex)].min_scaled_jacobian, 1 / std::sqrt(2.0),
+              1e-12);
+  EXPECT_EQ(q.by_type[static_cast<int>(CellType::tet)].min_scaled_jacobian, 1);  // none
+  EXPECT_NE(q.worst_scaled_jacobian.find("at (1.5, 1, 0.5)"), std::string::npos)
+      << q.worst_scaled_jacobian;
 }
 
 // A flat hex (1 x 1 x 0.01): projections 0.02, 0.02, 2, so aspect ratio 100 (the cube-area term
