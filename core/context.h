@@ -33,7 +33,10 @@ struct Context {
   SurfaceMesh surface;                   // wall, normals into the fluid
   std::vector<std::string> patch_names;  // wall patch p (face property prop::patch) -> name
   int shell_count = 0;
-  double chord = 0;  // largest bounding-box extent unless given
+  // read_surface.reference_length (or its former name, chord), else the largest bounding-box
+  // extent: every relative size is a multiple of it
+  double reference_length = 0;
+  bool reference_length_given = false;
   Vec3 bbox_lo = Vec3::Zero(), bbox_hi = Vec3::Zero();
   // classify: edge and node properties on `surface` (see surface_mesh.h)
   // normals: the blend templates in force, prop::normal_set, prop::corner_curve, and the curves

@@ -11,9 +11,9 @@ namespace prismesh {
 
 // White's turbulent flat-plate skin-friction coefficient at Reynolds number re.
 double skin_friction(double re);
-// The first height, in the units of `chord` (the reference length of re), for y+ at re.
-double yplus_height(double yplus, double re, double chord);
+// The first height, in the units of `length`, the reference length of re, for y+ at re.
+double yplus_height(double yplus, double re, double length);
 // The y+ of a first height h (the inverse of yplus_height).
-double yplus_of(double h, double re, double chord);
+double yplus_of(double h, double re, double length);
 
 }  // namespace prismesh

@@ -49,11 +49,26 @@ std::vector<std::string_view> split(std::string_view l) {
   return out;
 }
 
+// A patch name as the file gives it, whole (spaces inside kept, ends trimmed): characters that
+// the output formats quote or delimit with (quotes, slashes, control bytes) become '_'.
 std::string sanitize(std::string_view s) {
+  const size_t b = s.find_first_not_of(" \t"), e = s.find_last_not_of(" \t");
+  if (b == std::string_view::npos) return "";
   std::string out;
-  for (char c : s)
-    out += (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-') ? c : '_';
+  for (char c : s.substr(b, e - b + 1)) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    out += std::isalnum(u) || c == '_' || c == '-' || c == '.' || c == ' ' ? c
+           : c == '\t'                                                     ? ' '
+                                                                           : '_';
+  }
   return out;
+}
+
+// The rest of a line after its first word (an STL solid's or an OBJ group's name).
+std::string_view after_keyword(std::string_view line) {
+  const size_t k = line.find_first_not_of(" \t");
+  const size_t end = k == std::string_view::npos ? line.size() : line.find_first_of(" \t", k);
+  return end == std::string_view::npos ? std::string_view() : line.substr(end);
 }
 
 // The surface being read: points, triangles, and patch ids by name (a hash, so a file of
@@ -63,7 +78,8 @@ struct Reader {
   std::unordered_map<std::string, int> patch_ids;
 
   int patch(std::string_view name) {
-    std::string n = sanitize(name.empty() ? "wall" : name);
+    std::string n = sanitize(name);
+    if (n.empty()) n = "wall";
     auto [it, fresh] = patch_ids.try_emplace(n, static_cast<int>(r.patch_names.size()));
     if (fresh) r.patch_names.push_back(n);
     return it->second;
@@ -111,7 +127,7 @@ void read_stl_ascii(Reader& R, const std::string& text) {
     if (w.empty()) continue;
     const std::string key = lower(w[0]);
     if (key == "solid") {
-      patch = R.patch(w.size() > 1 ? w[1] : std::string_view());
+      patch = R.patch(after_keyword(line));
       in_solid = true;
     } else if (key == "facet") {
       if (!in_solid) throw InputError(here, "'facet' outside a 'solid'");
@@ -144,6 +160,18 @@ void read_stl_ascii(Reader& R, const std::string& text) {
   if (in_solid && !r.tris.empty()) throw InputError(L.where(), "ASCII STL ends without 'endsolid'");
 }
 
+// A binary STL's 80-byte header names its solid when it reads "solid NAME" in printable text, as
+// the exporters that write one do; anything else (an exporter's banner, colours, zeros) does
+// not, and the patch is "wall".
+std::string_view binary_header_name(const std::string& data) {
+  std::string_view h(data.data(), 80);
+  h = h.substr(0, h.find('\0'));
+  for (char c : h)
+    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) return "";
+  if (h.size() < 6 || lower(std::string(h.substr(0, 6))) != "solid ") return "";
+  return h.substr(6);
+}
+
 void read_stl_binary(Reader& R, const std::string& data) {
   RawSurface& r = R.r;
   std::uint32_t n = 0;
@@ -152,7 +180,7 @@ void read_stl_binary(Reader& R, const std::string& data) {
     throw InputError(r.path, "binary STL of " + std::to_string(n) + " triangles: more than " +
                                  std::to_string(max_points) + " vertices");
   r.unit = RawSurface::Unit::record;
-  const int patch = R.patch("wall");
+  const int patch = R.patch(binary_header_name(data));
   r.points.reserve(3ull * n);
   r.tris.reserve(n);
   r.patch.reserve(n);
@@ -237,7 +265,7 @@ void read_obj(Reader& R, const std::string& text) {
         f.push_back(obj_index(w[k], static_cast<int>(r.points.size()), here));
       R.polygon(f, patch, L.line(), here);
     } else if (w[0] == "g" || w[0] == "o") {
-      patch = R.patch(w.size() > 1 ? w[1] : std::string_view());
+      patch = R.patch(after_keyword(line));
     } else if (w[0] != "vn" && w[0] != "vt" && w[0] != "s" && w[0] != "usemtl" &&
                w[0] != "mtllib" && w[0] != "l" && w[0] != "p" && w[0] != "vp") {
       throw InputError(here, "unexpected " + quote_token(w[0]) + " in OBJ");

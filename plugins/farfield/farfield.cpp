@@ -1,5 +1,5 @@
-// prismesh — stage farfield: the wall's bounding box grown by D chords, each face tiled with a
-// uniform grid of right triangles of edge about L (paper Sec. II-F); its vertices get target
+// prismesh — stage farfield: the wall's bounding box grown by D reference lengths, each face tiled
+// with a uniform grid of right triangles of edge about L (paper Sec. II-F); its vertices get target
 // length L for the fill. It needs only the wall, and keeps the box apart from the mesh (the fill
 // merges it), so it may run before the layers change: the fill can then start TetGen ahead.
 #include <cmath>
@@ -16,23 +16,26 @@ namespace {
 class Farfield : public Stage {
  public:
   explicit Farfield(Params& p) {
-    d_ = p.number("D", 20, "distance from the wall's bounding box, in chords", Range::positive());
-    l_ = p.number_or_auto("L", "farfield edge length; auto = D chord / 8", Range::positive());
+    d_ = p.number("D", 20, "distance from the wall's bounding box, in reference lengths",
+                  Range::positive());
+    l_ = p.number_or_auto("L", "farfield edge length; auto = D reference length / 8",
+                          Range::positive());
   }
   std::vector<std::string> needs() const override { return {"surface"}; }
   std::vector<std::string> provides() const override { return {"farfield"}; }
 
   void run(Context& ctx) override {
-    const double L = l_ ? *l_ : d_ * ctx.chord / 8;
-    const Vec3 lo = ctx.bbox_lo - Vec3::Constant(d_ * ctx.chord);
-    const Vec3 hi = ctx.bbox_hi + Vec3::Constant(d_ * ctx.chord);
+    const double L = l_ ? *l_ : d_ * ctx.reference_length / 8;
+    const Vec3 lo = ctx.bbox_lo - Vec3::Constant(d_ * ctx.reference_length);
+    const Vec3 hi = ctx.bbox_hi + Vec3::Constant(d_ * ctx.reference_length);
     const Vec3 size = hi - lo;
     if (!finite(lo) || !finite(hi) || !finite(size) || !std::isfinite(L)) {
       char buf[160];
-      std::snprintf(buf, sizeof buf,
-                    "D = %.4g chords of %.4g puts the box beyond double precision: lower "
-                    "farfield.D",
-                    d_, ctx.chord);
+      std::snprintf(
+          buf, sizeof buf,
+          "D = %.4g reference lengths of %.4g puts the box beyond double precision: lower "
+          "farfield.D",
+          d_, ctx.reference_length);
       throw InputError("farfield", buf);
     }
     // The lattice's steps in floating point first: ceil(size / L) of a tiny L overflows an int.
@@ -77,7 +80,7 @@ class Farfield : public Stage {
     r["triangles"] = Json(static_cast<long>(F.triangles.size()));
     char buf[160];
     std::snprintf(buf, sizeof buf, "box %.4g x %.4g x %.4g, L = %.4g%s, %zu triangles", size.x(),
-                  size.y(), size.z(), L, l_ ? "" : " (D chord / 8)", F.triangles.size());
+                  size.y(), size.z(), L, l_ ? "" : " (D reference length / 8)", F.triangles.size());
     ctx.out() << "      " << buf << "\n";
   }
 
@@ -88,8 +91,8 @@ class Farfield : public Stage {
 
 }  // namespace
 
-PRISMESH_STAGE(
-    Farfield, "farfield",
-    "farfield box D chords from the wall, tiled with right triangles of edge L (Sec. II-F)");
+PRISMESH_STAGE(Farfield, "farfield",
+               "farfield box D reference lengths from the wall, tiled with right triangles of edge "
+               "L (Sec. II-F)");
 
 }  // namespace prismesh

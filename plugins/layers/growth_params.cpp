@@ -53,23 +53,23 @@ int layers_to_reach(double h1, double r, double H) {
 
 }  // namespace
 
-ResolvedGrowth resolve_growth(const GrowthRequest& q, double chord, double h1_floor) {
+ResolvedGrowth resolve_growth(const GrowthRequest& q, double ref, double h1_floor) {
   const int given = q.h1.has_value() + q.r.has_value() + q.H.has_value() + q.n.has_value();
   if (given == 4)
     throw InputError("layers", "give at most three of h1, r, N, H (the fourth follows)");
   std::ostringstream d;
-  double h1 = q.h1.value_or(1e-4 * chord);
+  double h1 = q.h1.value_or(1e-4 * ref);
   if (!q.h1) {
     // Raised for the first cells' aspect ratio, but no higher than leaves layers to grow.
-    const double H = q.H.value_or(0.01 * chord);
+    const double H = q.H.value_or(0.01 * ref);
     const double most = std::min(H / 4, q.n ? H / *q.n : H);
     const double raised = std::min(h1_floor, most);
     if (raised > h1) {
       h1 = raised;
-      d << "h1 = " << h1 / chord << " chord, raised from 1e-4 chord for the first cells' "
+      d << "h1 = " << h1 / ref << " reference length, raised from 1e-4 for the first cells' "
         << "aspect ratio; ";
     } else {
-      d << "h1 = 1e-4 chord; ";
+      d << "h1 = 1e-4 reference length; ";
     }
   }
   if (q.H && *q.H <= h1) throw InputError("layers", "H must be larger than h1");
@@ -96,8 +96,8 @@ ResolvedGrowth resolve_growth(const GrowthRequest& q, double chord, double h1_fl
   } else {
     r = q.r.value_or(1.2);
     if (!q.r) d << "r = 1.2; ";
-    H = q.H.value_or(0.01 * chord);
-    if (!q.H) d << "H = 0.01 chord; ";
+    H = q.H.value_or(0.01 * ref);
+    if (!q.H) d << "H = 0.01 reference length; ";
     // N from h1, r, H, then r adjusted so the total height is H exactly.
     n = layers_to_reach(h1, r, *H);
     if (n > 1) r = solve_ratio(h1, n, *H);

@@ -25,11 +25,13 @@ namespace {
 class Layers : public Stage {
  public:
   explicit Layers(Params& p) {
-    q_.h1 = p.number_or_auto("h1", "first layer height; auto = 1e-4 chord", Range::positive());
+    q_.h1 = p.number_or_auto("h1", "first layer height; auto = 1e-4 reference length",
+                             Range::positive());
     q_.r =
         p.number_or_auto("r", "growth ratio; auto = 1.2 (or solved)", Range{0, 100, true, false});
     q_.n = p.integer_or_auto("N", "number of layers; auto = from H", Range{1, 10000});
-    q_.H = p.number_or_auto("H", "total layer height; auto = 0.01 chord", Range::positive());
+    q_.H = p.number_or_auto("H", "total layer height; auto = 0.01 reference length",
+                            Range::positive());
     y_ = YplusRequest::read(p, q_.h1.has_value());
     if (y_.given() && q_.r && q_.n && q_.H)
       p.fail("yplus", "sets h1, so at most two of r, N and H may be given");
@@ -58,11 +60,13 @@ class Layers : public Stage {
 
   void run(Context& ctx) override {
     GrowthRequest q = q_;
-    if (y_.given()) q.h1 = yplus_height(*y_.yplus, y_.re(ctx.chord), ctx.chord);
+    if (y_.given())
+      q.h1 = yplus_height(*y_.yplus, y_.re(ctx.reference_length), ctx.reference_length);
     const double floor = q.h1 ? 0 : aspect_first_height(ctx.surface, ctx.curves, fan_aspect_);
-    ResolvedGrowth g = resolve_growth(q, ctx.chord, floor);
+    ResolvedGrowth g = resolve_growth(q, ctx.reference_length, floor);
     if (isotropic_) g = isotropic_growth(ctx, q, g);
-    if (y_.given()) g.derived = y_.derived(ctx.chord) + (g.derived.empty() ? "" : "; " + g.derived);
+    if (y_.given())
+      g.derived = y_.derived(ctx.reference_length) + (g.derived.empty() ? "" : "; " + g.derived);
     ctx.law = g.law;
     ctx.law.keep_h1 = keep_h1_;
     const GrowthLaw& law = ctx.law;
@@ -94,8 +98,9 @@ class Layers : public Stage {
     r["derived"] = g.derived;
     if (y_.given()) {
       r["yplus"] = Json(*y_.yplus);
-      r["reynolds"] = Json(y_.re(ctx.chord));
-      r["skin_friction"] = Json(skin_friction(y_.re(ctx.chord)));  // White's, core/yplus.h
+      r["reynolds"] = Json(y_.re(ctx.reference_length));
+      r["skin_friction"] =
+          Json(skin_friction(y_.re(ctx.reference_length)));  // White's, core/yplus.h
     }
     r["coverage"] = Json(1.0);
     Json& fj = r["fans"];
@@ -122,7 +127,7 @@ class Layers : public Stage {
     q.r = q.r.value_or(1.2);
     q.n = isotropic_layers(*q.h1, *q.r, edge);
     q.H.reset();
-    ResolvedGrowth g = resolve_growth(q, ctx.chord, 0);
+    ResolvedGrowth g = resolve_growth(q, ctx.reference_length, 0);
     std::ostringstream d;
     d.precision(4);
     const std::string h1_part = first.derived.substr(0, first.derived.find(';'));

@@ -12,7 +12,7 @@ YplusRequest YplusRequest::read(Params& p, bool h1_given) {
       p.number_or_auto("yplus", "target y+ of the first layer (sets h1 from reynolds; not with h1)",
                        Range::positive());
   q.reynolds = p.number_or_auto(
-      "reynolds", "Reynolds number per reference length (read_surface.chord), for yplus",
+      "reynolds", "Reynolds number per reference length (read_surface.reference_length), for yplus",
       Range::positive());
   q.velocity = p.number_or_auto("velocity",
                                 "free-stream speed, with density and viscosity instead of reynolds",
@@ -35,14 +35,14 @@ YplusRequest YplusRequest::read(Params& p, bool h1_given) {
   return q;
 }
 
-double YplusRequest::re(double chord) const {
-  return reynolds ? *reynolds : *density * *velocity * chord / *viscosity;
+double YplusRequest::re(double length) const {
+  return reynolds ? *reynolds : *density * *velocity * length / *viscosity;
 }
 
-std::string YplusRequest::derived(double chord) const {
+std::string YplusRequest::derived(double length) const {
   std::ostringstream s;
   s.precision(4);
-  const double r = re(chord);
+  const double r = re(length);
   s << "h1 from y+ = " << *yplus << " at Re = " << r
     << " (White's Cf = 0.026 Re^-1/7 = " << skin_friction(r) << ")";
   return s.str();

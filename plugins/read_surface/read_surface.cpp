@@ -46,15 +46,26 @@ class ReadSurface : public Stage {
  public:
   explicit ReadSurface(Params& p) {
     input_ = p.text("input", "", "surface file (.stl, .obj, .off, .ply); --input sets it");
-    chord_ = p.number_or_auto("chord", "reference length; auto = largest bounding-box extent",
-                              Range::positive());
+    // `chord` is the name pipelines used first; either, not both.
+    const std::optional<double> ref = p.number_or_auto(
+        "reference_length",
+        "the length relative sizes are multiples of (layers h1 and H, farfield D and L, the "
+        "Reynolds number); auto = the largest bounding-box extent (on a wing, its span: give the "
+        "chord)",
+        Range::positive());
+    const std::optional<double> chord =
+        p.number_or_auto("chord", "the former name of reference_length", Range::positive());
+    if (ref && chord)
+      p.fail("chord", "and reference_length both give the reference length: give one");
+    ref_ = ref ? ref : chord;
+    ref_key_ = ref ? "reference_length" : "chord";
     opt_.weld_tolerance = p.number("weld_tolerance", 1e-9,
                                    "vertices closer than this times the bbox diagonal are one",
                                    Range::between(0, 1e-3));
     opt_.self_intersection =
         p.flag("check_intersections", true, "reject self-intersecting or intersecting shells");
     where_ = p.where("input");
-    chord_where_ = p.where("chord");
+    ref_where_ = p.where(ref_key_);
   }
   std::vector<std::string> provides() const override { return {"surface"}; }
   std::vector<Source> reads() const override {
@@ -104,8 +115,9 @@ class ReadSurface : public Stage {
     for (const auto& p : s.points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
     ctx.bbox_lo = lo;
     ctx.bbox_hi = hi;
-    ctx.chord = chord_ ? *chord_ : (hi - lo).maxCoeff();
-    refuse_far_chord((hi - lo).maxCoeff());
+    ctx.reference_length = ref_ ? *ref_ : (hi - lo).maxCoeff();
+    ctx.reference_length_given = ref_.has_value();
+    refuse_far_reference((hi - lo).maxCoeff());
 
     Json& r = ctx.report["surface"];
     r["file"] = path;
@@ -116,26 +128,43 @@ class ReadSurface : public Stage {
     Json names = Json::array();
     for (const auto& n : raw.patch_names) names.push_back(n);
     r["patches"] = names;
-    r["chord"] = Json(ctx.chord);
+    r["reference_length"] = Json(ctx.reference_length);
+    r["chord"] = Json(ctx.reference_length);  // its former name, for readers of older reports
+    r["reference_length_given"] = Json(ref_.has_value());
     ctx.out() << "      " << m.n_faces() << " triangles, " << m.n_vertices() << " vertices, "
-              << s.shell_count << " shell(s), chord " << ctx.chord
-              << (chord_ ? " (given)" : " (largest bbox extent)") << "\n";
+              << s.shell_count << " shell(s)\n";
+    print_reference(ctx, hi - lo);
   }
 
  private:
-  // Every default length is a fraction or a multiple of the chord (h1 1e-4, H 0.01, farfield
-  // 20): a chord far from the wall's own size scales them past what the wall can resolve.
-  void refuse_far_chord(double extent) const {
-    if (!chord_ || (*chord_ <= 1e6 * extent && *chord_ >= 1e-6 * extent)) return;
-    std::ostringstream e;
-    e.precision(6);
-    e << "read_surface.chord = " << *chord_ << " is " << *chord_ / extent
-      << " times the wall's largest extent, " << extent << ": give one within 1e-6 to 1e6 times it";
-    throw InputError(chord_where_, e.str());
+  // The reference length on a line of its own: a default one that is a wing's span rather than
+  // its chord makes the first height and the farfield three times what the user may think.
+  void print_reference(Context& ctx, const Vec3& extent) const {
+    std::ostringstream o;
+    o.precision(6);
+    o << "      reference length " << ctx.reference_length;
+    if (ref_)
+      o << " (read_surface." << ref_key_ << ")";
+    else
+      o << " = the largest bounding-box extent (box " << extent.x() << " x " << extent.y() << " x "
+        << extent.z() << "); set read_surface.reference_length to the body's own "
+        << "(a wing's chord)";
+    ctx.out() << o.str() << "\n";
   }
 
-  std::string input_, where_, chord_where_;
-  std::optional<double> chord_;
+  // Every default length is a fraction or a multiple of the reference length (h1 1e-4, H 0.01,
+  // farfield 20): one far from the wall's own size scales them past what the wall can resolve.
+  void refuse_far_reference(double extent) const {
+    if (!ref_ || (*ref_ <= 1e6 * extent && *ref_ >= 1e-6 * extent)) return;
+    std::ostringstream e;
+    e.precision(6);
+    e << "read_surface." << ref_key_ << " = " << *ref_ << " is " << *ref_ / extent
+      << " times the wall's largest extent, " << extent << ": give one within 1e-6 to 1e6 times it";
+    throw InputError(ref_where_, e.str());
+  }
+
+  std::string input_, where_, ref_key_, ref_where_;
+  std::optional<double> ref_;  // given, else the largest bounding-box extent
   SurfaceCheckOptions opt_;
 };
 

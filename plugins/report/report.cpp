@@ -126,6 +126,9 @@ class Report : public Stage {
                   static_cast<long>(M.prisms.size()), static_cast<long>(M.hexes.size()),
                   static_cast<long>(M.pyramids.size()), layer_tets, inviscid);
     o << buf;
+    std::snprintf(buf, sizeof buf, "  reference length %.6g (%s)\n", ctx.reference_length,
+                  ctx.reference_length_given ? "given" : "the largest bounding-box extent");
+    o << buf;
     std::snprintf(buf, sizeof buf,
                   "  layers: N = %d, h1 = %.6g, r = %.6g, H = %.6g, coverage %.4f (area %.4f, "
                   "mean height %.4f, min %.4f, stopped %.4f; true gaps %.4f)\n",
@@ -187,7 +190,7 @@ class Report : public Stage {
     std::string line = buf;
     const Json* re = layers.find("reynolds");
     if (!re) return line;
-    const double per_length = yplus_of(1, re->number(), ctx.chord);
+    const double per_length = yplus_of(1, re->number(), ctx.reference_length);
     Json& y = layers["yplus_estimate"];
     y = Json::object();
     y["min"] = Json(h.min * per_length), y["max"] = Json(h.max * per_length);

@@ -9,8 +9,8 @@
 // for fewer tets, finer ones the reverse (bench/RESULTS.md, 2026-12-21). The tets below 15 deg
 // sit at the envelope either way, where -Y keeps TetGen from splitting the envelope's faces; the
 // worst can be made of envelope points alone, so the worst angle changes by chance with where
-// TetGen's refinement passes. The shells are placed by the wall's spacing, not by the chord: a
-// first shell at 2 chords sat 21 diameters out on a long thin body, and its angles fell.
+// TetGen's refinement passes. The shells are placed by the wall's spacing, not by the reference
+// length: a first shell at 2 of them sat 21 diameters out on a long thin body, and its angles fell.
 #include "plugins/tetgen_fill/sizing_shells.h"
 
 #include <algorithm>

@@ -273,3 +273,39 @@ TEST(SurfaceFile, ManyGroupsAndSolids) {
 }
 
 }  // namespace prismesh
+
+namespace prismesh {
+
+// Patch names are kept whole (issue 19): an STL solid's and an OBJ group's name is the rest of
+// its line, spaces inside kept and the ends trimmed, quotes and slashes made '_'; a binary STL's
+// header names its solid when it reads "solid NAME", and nothing else in it does.
+TEST(SurfaceFile, PatchNamesAreKeptWhole) {
+  write_stl_ascii(path("spaced.stl"), body().points, body().tris, "left wing  tip \"2\"/a ");
+  EXPECT_EQ(read_surface_file(path("spaced.stl")).patch_names,
+            std::vector<std::string>{"left wing  tip _2__a"});
+  {
+    std::ofstream o(path("spaced.obj"));
+    for (const auto& p : body().points) o << "v " << p.x() << " " << p.y() << " " << p.z() << "\n";
+    o << "g\tmain flap \n";
+    for (const auto& t : body().tris)
+      o << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
+  }
+  EXPECT_EQ(read_surface_file(path("spaced.obj")).patch_names,
+            std::vector<std::string>{"main flap"});
+  auto header = [&](const std::string& h) {
+    write_stl_binary(path("h.stl"), body().points, body().tris);
+    std::fstream f(path("h.stl"), std::ios::in | std::ios::out | std::ios::binary);
+    std::string head(80, '\0');
+    head.replace(0, h.size(), h);
+    f.write(head.data(), 80);
+    f.close();
+    return read_surface_file(path("h.stl")).patch_names;
+  };
+  EXPECT_EQ(header("solid fuselage main"), std::vector<std::string>{"fuselage main"});
+  EXPECT_EQ(header("SOLID nacelle"), std::vector<std::string>{"nacelle"});
+  EXPECT_EQ(header("Exported by SomeCAD 3.1"), std::vector<std::string>{"wall"});
+  EXPECT_EQ(header("solid \x01\x02"), std::vector<std::string>{"wall"});
+  EXPECT_EQ(header("solid "), std::vector<std::string>{"wall"});
+}
+
+}  // namespace prismesh

@@ -109,6 +109,10 @@ std::string make_case(const std::string& name, const std::string& dir, std::stri
       return "--set farfield.D=1e308";
     else if (name == "chord_far_from_wall")
       return "--set read_surface.chord=1e300";
+    else if (name == "reference_far_from_wall")
+      return "--set read_surface.reference_length=1e-300";
+    else if (name == "reference_length_twice")
+      return "--set read_surface.reference_length=1 --set read_surface.chord=2";
     else if (name == "fill_beyond_memory")
       return "--set farfield.D=400 --set tetgen_fill.grading=0.003";  // a shell of 0.65 at 173
     else if (name == "duplicate_key")
@@ -182,10 +186,16 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"height_unreachable", "give an infinite total height (r^N overflows)"},
         Case{"ratio_below_one", "layers: layers growing by r = 0.5 from h1 = 0.0001 never reach H"},
         Case{"farfield_box_overflow",
-             "farfield: D = 1e+308 chords of 1 puts the box beyond double"},
+             "farfield: D = 1e+308 reference lengths of 1 puts the box beyond double"},
         Case{"chord_far_from_wall",
              "--set read_surface.chord: read_surface.chord = 1e+300 is 1e+300 "
              "times the wall's largest extent"},
+        Case{"reference_far_from_wall",
+             "--set read_surface.reference_length: read_surface.reference_length = 1e-300 is "
+             "1e-300 times the wall's largest extent"},
+        Case{"reference_length_twice",
+             "--set read_surface.chord: read_surface.chord and reference_length both give the "
+             "reference length: give one"},
         Case{"fill_beyond_memory", "tetgen_fill: the inviscid fill would need some"},
         Case{"duplicate_key", "p.yaml:3: duplicate key 'ridge_angle' (first at line 3)"},
         Case{"duplicate_stage", "p.yaml:4: stage 'classify' appears twice (first at line 3)"}),

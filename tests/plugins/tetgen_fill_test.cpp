@@ -53,7 +53,7 @@ Context cube_in_box(const std::string& farfield = "{D: 1, L: 0.5}") {
   std::ostringstream quiet;
   ctx.log = &quiet;
   add_cube(ctx, Vec3(0, 0, 0));
-  ctx.chord = 1, ctx.bbox_lo = Vec3(0, 0, 0), ctx.bbox_hi = Vec3(1, 1, 1);
+  ctx.reference_length = 1, ctx.bbox_lo = Vec3(0, 0, 0), ctx.bbox_hi = Vec3(1, 1, 1);
   make("farfield", farfield)->run(ctx);
   ctx.log = &std::cerr;
   return ctx;
