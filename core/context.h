@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/blend_template.h"
+#include "core/geometry/intersect.h"
 #include "core/growth.h"
 #include "core/io/atomic_file.h"
 #include "core/json.h"
@@ -21,10 +22,14 @@
 
 namespace prismesh {
 
+// The farfield boundary: a box, or a sphere (farfield.shape).
 struct FarfieldBox {
   std::vector<Vec3> points;
   std::vector<std::array<int, 3>> triangles;  // into `points`, wound into the domain
   double target = 0;                          // TetGen's target length at its points
+  // The largest axis-aligned box inside it (the box itself; a sphere's inscribed cube): what
+  // must hold the layers, the sizing shells and the regions' points, with their margins.
+  Box inner = Box::empty();
 };
 
 struct Context {

@@ -151,8 +151,7 @@ class Layers : public Stage {
   // built out to it, naming the growth law (N with r = 1.2 gives H = 6e36 at N = 500).
   static void refuse_beyond_farfield(const Context& ctx, const GrowthLaw& law) {
     if (ctx.farfield.points.empty()) return;
-    Box far = Box::empty();
-    for (const Vec3& p : ctx.farfield.points) far.extend(p);
+    const Box& far = ctx.farfield.inner;
     const double room =
         std::min((ctx.bbox_lo - far.lo).minCoeff(), (far.hi - ctx.bbox_hi).minCoeff());
     if (law.total() < room) return;

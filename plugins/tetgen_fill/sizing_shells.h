@@ -31,8 +31,9 @@ struct ShellPoints {
 // Boxes round the wall's bounding box at d = 4 spacing / grading, then four times farther each
 // (spacing: the envelope's largest target), each with a lattice of points on its faces spaced
 // h = min(spacing + grading d, L) (L: the farfield's edge length and target). A shell is kept
-// only where it clears the envelope's bounding box by h and stays 2 L inside the farfield box,
-// so no point lies in the layers or near a facet TetGen keeps (-Y).
+// only where it clears the envelope's bounding box by h and stays 2 L inside the farfield's
+// inner box (FarfieldBox::inner), so no point lies in the layers or near a facet TetGen keeps
+// (-Y).
 std::vector<ShellBox> shell_boxes(const Box& wall, double spacing, const Box& envelope,
                                   const Box& farfield, double L, double grading);
 // The lattice points of planned shells (each shell's steps must fit an int).

@@ -379,7 +379,7 @@ class TetgenFill : public Stage {
     Box envelope = Box::empty(), far = Box::empty();
     for (const Vec3& p : in.points) envelope.extend(p);
     for (const Vec3& p : F.points) far.extend(p);
-    inside_the_box(envelope, far);
+    inside_the_box(envelope, F.inner);
     for (const auto& t : F.triangles) {
       std::array<int, 3> l;
       for (int k = 0; k < 3; ++k) l[k] = use(box, t[k], F.points[t[k]], first + t[k]);
@@ -392,7 +392,7 @@ class TetgenFill : public Stage {
     const double spacing = *std::max_element(in.target.begin(), in.target.begin() + n_envelope);
     const Box wall{ctx.bbox_lo, ctx.bbox_hi};
     const std::vector<ShellBox> boxes =
-        grading_ > 0 ? shell_boxes(wall, spacing, envelope, far, F.target, grading_)
+        grading_ > 0 ? shell_boxes(wall, spacing, envelope, F.inner, F.target, grading_)
                      : std::vector<ShellBox>{};
     const std::vector<SizingRegion> regions = place_regions(
         regions_, std::vector<Vec3>(in.points.begin(), in.points.begin() + n_envelope));
@@ -410,7 +410,7 @@ class TetgenFill : public Stage {
           grading_ > 0 ? grading_ : ungraded_fill_grading);
     // Free points after the box's, numbered so in the mesh too (run appends them there).
     FreePoints S = free_points(boxes, regions, clearance.get(),
-                               FreePointFrame{wall, far, spacing, F.target, grading_});
+                               FreePointFrame{wall, F.inner, spacing, F.target, grading_});
     if (S.cut) {
       const Vec3& p = S.points[0];
       layout->cut_distance = (wall.lo - p).cwiseMax(p - wall.hi).maxCoeff();
