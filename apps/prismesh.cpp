@@ -99,7 +99,7 @@ int cmd_check(int argc, char** argv) {
     for (const auto& t : s.tris) wall.push_back({s.points[t[0]], s.points[t[1]], s.points[t[2]]});
     opt.surface = &wall;
     bool tagged = false;
-    for (const auto& t : m.tags) tagged |= t.kind == BoundaryKind::farfield;
+    for (const auto& t : m.tags) tagged |= t.kind != BoundaryKind::wall;
     if (!tagged)
       throw InputError(mesh,
                        "no boundary tag is marked farfield (missing .mapbc or names), so "

@@ -30,6 +30,8 @@ struct FarfieldBox {
   // The largest axis-aligned box inside it (the box itself; a sphere's inscribed cube): what
   // must hold the layers, the sizing shells and the regions' points, with their margins.
   Box inner = Box::empty();
+  // farfield.split: each triangle's patch (BoundaryKind farfield, inlet or outlet), else empty.
+  std::vector<BoundaryKind> part;
 };
 
 struct Context {

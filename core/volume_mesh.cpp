@@ -166,4 +166,31 @@ double cell_volume(const std::vector<Vec3>& p, CellType t, const int* nodes, con
   return v;
 }
 
+int mapbc_code(BoundaryKind k) {
+  switch (k) {
+    case BoundaryKind::farfield:
+      return 5000;
+    case BoundaryKind::inlet:
+      return 7011;
+    case BoundaryKind::outlet:
+      return 7012;
+    default:
+      return 4000;
+  }
+}
+
+BoundaryKind kind_of_mapbc(long long code) {
+  return code == 5000   ? BoundaryKind::farfield
+         : code == 7011 ? BoundaryKind::inlet
+         : code == 7012 ? BoundaryKind::outlet
+                        : BoundaryKind::wall;
+}
+
+BoundaryKind kind_of_name(const std::string& name) {
+  return name == "farfield" ? BoundaryKind::farfield
+         : name == "inlet"  ? BoundaryKind::inlet
+         : name == "outlet" ? BoundaryKind::outlet
+                            : BoundaryKind::wall;
+}
+
 }  // namespace prismesh

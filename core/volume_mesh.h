@@ -37,7 +37,14 @@ struct CellInfo {
   std::int8_t node_class = -1;  // NodeClass of the source node of a blend, -1 otherwise
 };
 
-enum class BoundaryKind : int { wall = 0, farfield = 1 };
+// A boundary patch's type; the integer is the VTU boundary file's `patch_kind`.
+enum class BoundaryKind : int { wall = 0, farfield = 1, inlet = 2, outlet = 3 };
+// FUN3D's .mapbc code of a kind (4000 viscous wall, 5000 farfield, 7011 subsonic inflow, 7012
+// subsonic outflow), and the kind of a code (any other: a wall, as AFLR3 reads 4000-4999).
+int mapbc_code(BoundaryKind k);
+BoundaryKind kind_of_mapbc(long long code);
+// The kind a Gmsh physical name stands for: farfield, inlet, outlet, else a wall.
+BoundaryKind kind_of_name(const std::string& name);
 
 struct BoundaryTag {
   int id = 0;

@@ -74,13 +74,15 @@ class CgnsOut {
     return {first, last};
   }
 
-  void boco(const std::string& name, bool wall, cgsize_t first, cgsize_t last) {
+  void boco(const std::string& name, BoundaryKind kind, cgsize_t first, cgsize_t last) {
     if (last < first) return;
     const cgsize_t range[2] = {first, last};
+    const CGNS_ENUMT(BCType_t) type = kind == BoundaryKind::farfield ? CGNS_ENUMV(BCFarfield)
+                                      : kind == BoundaryKind::inlet  ? CGNS_ENUMV(BCInflow)
+                                      : kind == BoundaryKind::outlet ? CGNS_ENUMV(BCOutflow)
+                                                                     : CGNS_ENUMV(BCWall);
     int bc = 0;
-    ok(cg_boco_write(fn_, base_, zone_, name.c_str(),
-                     wall ? CGNS_ENUMV(BCWall) : CGNS_ENUMV(BCFarfield), CGNS_ENUMV(PointRange), 2,
-                     range, &bc),
+    ok(cg_boco_write(fn_, base_, zone_, name.c_str(), type, CGNS_ENUMV(PointRange), 2, range, &bc),
        path_);
     ok(cg_boco_gridlocation_write(fn_, base_, zone_, bc, CGNS_ENUMV(FaceCenter)), path_);
   }
@@ -130,7 +132,7 @@ void write_cgns(const VolumeMesh& m, const std::string& path, StagedFiles& files
                                quads.size() / 4, 4);
     const cgsize_t first = tris.empty() ? q.first : t.first;
     const cgsize_t last = quads.empty() ? t.second : q.second;
-    out.boco(cgns_name(tag.name), tag.kind == BoundaryKind::wall, first, last);
+    out.boco(cgns_name(tag.name), tag.kind, first, last);
   }
   out.close();
 }

@@ -45,8 +45,7 @@ void write_mapbc(const VolumeMesh& m, const std::string& path, StagedFiles& file
   AtomicFile& f = files.add(path);
   auto& os = f.stream();
   os << m.tags.size() << "\n";
-  for (const auto& t : m.tags)  // AFLR3/FUN3D codes: 4000 viscous wall, 5000 farfield
-    os << t.id << " " << (t.kind == BoundaryKind::wall ? 4000 : 5000) << " " << t.name << "\n";
+  for (const auto& t : m.tags) os << t.id << " " << mapbc_code(t.kind) << " " << t.name << "\n";
 }
 
 void write_ugrid(const VolumeMesh& m, const std::string& path, MeshFormat fmt, StagedFiles& files) {
@@ -143,7 +142,7 @@ void read_mapbc(VolumeMesh& m, const std::string& path) {
     if (!ids.insert(t.id).second) s.fail("duplicate mapbc tag id " + std::to_string(t.id));
     const std::string_view name = s.rest_of_line();
     t.name = std::string(name.substr(std::min(name.size(), name.find_first_not_of(" \t"))));
-    t.kind = bc == 5000 ? BoundaryKind::farfield : BoundaryKind::wall;
+    t.kind = kind_of_mapbc(bc);
     m.tags.push_back(t);
   }
 }
@@ -390,8 +389,7 @@ VolumeMesh read_msh(const std::string& path) {
     }
     expect_end(s, tok);
   }
-  for (const auto& [id, nm] : names)
-    m.tags.push_back({id, nm, nm == "farfield" ? BoundaryKind::farfield : BoundaryKind::wall});
+  for (const auto& [id, nm] : names) m.tags.push_back({id, nm, kind_of_name(nm)});
   return m;
 }
 

@@ -121,6 +121,9 @@ class Farfield : public Stage {
         Range::positive());
     flow_ = p.choice("flow", "x", {"x", "-x", "y", "-y", "z", "-z"},
                      "the free stream's direction, for upstream and downstream");
+    split_ = p.flag("split", false,
+                    "name the boundary by the flow: inlet (the box's upstream face, or the "
+                    "sphere's upstream half), outlet (downstream) and farfield (the box's sides)");
     if (shape_ == "sphere" && (up_ || down_))
       p.fail(up_ ? "upstream" : "downstream", "is a box's: a sphere is D from the wall all round");
   }
@@ -157,7 +160,9 @@ class Farfield : public Stage {
                     size.y(), size.z(), L, l_ ? "" : " (D reference length / 8)",
                     F.triangles.size());
     }
+    if (split_) split(F);
     r["shape"] = shape_;
+    r["split"] = Json(split_);
     r["D"] = Json(d_);
     r["L"] = Json(L);
     r["triangles"] = Json(static_cast<long>(F.triangles.size()));
@@ -177,7 +182,24 @@ class Farfield : public Stage {
     throw InputError("farfield", buf);
   }
 
+  // Each triangle's patch by its outward normal against the flow: a box's faces along the flow
+  // are its inlet and outlet, the others its sides; a sphere's halves.
+  void split(FarfieldBox& F) const {
+    Vec3 flow = Vec3::Zero();
+    flow[flow_.back() - 'x'] = flow_[0] == '-' ? -1 : 1;
+    const double cut = shape_ == "sphere" ? 0 : 0.5;
+    for (const auto& t : F.triangles) {
+      const Vec3 out =
+          -triangle_normal(F.points[t[0]], F.points[t[1]], F.points[t[2]]).normalized();
+      const double d = out.dot(flow);
+      F.part.push_back(d < -cut   ? BoundaryKind::inlet
+                       : d >= cut ? BoundaryKind::outlet
+                                  : BoundaryKind::farfield);
+    }
+  }
+
   std::string shape_, flow_;
+  bool split_ = false;
   double d_;
   std::optional<double> l_, up_, down_;
 };

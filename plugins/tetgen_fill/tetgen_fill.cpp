@@ -204,12 +204,26 @@ class TetgenFill : public Stage {
     const int box = static_cast<int>(M.points.size());
     M.points.insert(M.points.end(), F.points.begin(), F.points.end());
     M.points.insert(M.points.end(), shells.begin(), shells.end());
-    const int tag = static_cast<int>(ctx.patch_names.size()) + 1;
-    for (const auto& t : F.triangles) {
-      M.tris.push_back({box + t[0], box + t[1], box + t[2]});
-      M.tri_tags.push_back(tag);
+    // One patch, or farfield.split's: the sides, the inlet and the outlet, those there are.
+    const int first = static_cast<int>(ctx.patch_names.size()) + 1;
+    std::array<int, 4> tag{};  // by BoundaryKind
+    auto kind = [&](size_t t) { return F.part.empty() ? BoundaryKind::farfield : F.part[t]; };
+    for (size_t t = 0; t < F.triangles.size(); ++t) tag[static_cast<int>(kind(t))] = 1;
+    int next = first;
+    for (BoundaryKind k : {BoundaryKind::farfield, BoundaryKind::inlet, BoundaryKind::outlet}) {
+      if (!tag[static_cast<int>(k)]) continue;
+      tag[static_cast<int>(k)] = next;
+      M.tags.push_back({next++,
+                        k == BoundaryKind::farfield ? "farfield"
+                        : k == BoundaryKind::inlet  ? "inlet"
+                                                    : "outlet",
+                        k});
     }
-    M.tags.push_back({tag, "farfield", BoundaryKind::farfield});
+    for (size_t t = 0; t < F.triangles.size(); ++t) {
+      const auto& f = F.triangles[t];
+      M.tris.push_back({box + f[0], box + f[1], box + f[2]});
+      M.tri_tags.push_back(tag[static_cast<int>(kind(t))]);
+    }
   }
 
   // The cells so far are final and TetGen runs in its workers, each on a core of its own: they

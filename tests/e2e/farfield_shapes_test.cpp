@@ -50,5 +50,23 @@ TEST(FarfieldShapes, SphereAndLongBoxMeshValid) {
   EXPECT_NEAR(lo.x() - lo.y(), 10 * ref, 1e-2 * ref);
 }
 
+// farfield.split on the sphere: four patches whose FUN3D codes reach the .mapbc and whose
+// names reach Gmsh's physical names, and the mesh reads back valid from both.
+TEST(FarfieldShapes, SplitPatchesReachTheWriters) {
+  const std::string dir = testing::temp_dir("farfield_split");
+  const std::string body = testing::shared_dir() + "/geometry/catalog/08_sphere.stl";
+  ASSERT_TRUE(testing::mesh_and_check(body, dir + "/s.ugrid", true, "--set farfield.split=true"));
+  EXPECT_EQ(testing::read_file(dir + "/s.mapbc"),
+            "4\n1 4000 wall\n2 5000 farfield\n3 7011 inlet\n4 7012 outlet\n");
+  ASSERT_TRUE(testing::mesh_and_check(body, dir + "/s.msh", true, "--set farfield.split=true"));
+  const std::string msh = testing::read_file(dir + "/s.msh");
+  for (const char* name : {"2 2 \"farfield\"", "2 3 \"inlet\"", "2 4 \"outlet\""})
+    EXPECT_NE(msh.find(name), std::string::npos) << name;
+  const VolumeMesh m = read_mesh(dir + "/s.msh");
+  ASSERT_EQ(m.tags.size(), 4u);
+  EXPECT_EQ(m.tags[2].kind, BoundaryKind::inlet);
+  EXPECT_EQ(m.tags[3].kind, BoundaryKind::outlet);
+}
+
 }  // namespace
 }  // namespace prismesh

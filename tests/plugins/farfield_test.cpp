@@ -90,6 +90,33 @@ TEST(Farfield, SphereIsAClosedIcosphereOfEdgeAboutL) {
   }
 }
 
+// farfield.split: the box's face the flow enters is the inlet, the one it leaves the outlet,
+// the other four the farfield; a sphere's halves are the inlet and the outlet.
+TEST(Farfield, SplitNamesTheFacesByTheFlow) {
+  const FarfieldBox F = farfield("{D: 5, L: 2, split: true, flow: -y}");
+  ASSERT_EQ(F.part.size(), F.triangles.size());
+  std::map<BoundaryKind, int> n;
+  for (size_t t = 0; t < F.triangles.size(); ++t) {
+    const auto& f = F.triangles[t];
+    const Vec3 out = -triangle_normal(F.points[f[0]], F.points[f[1]], F.points[f[2]]).normalized();
+    const BoundaryKind want = out.y() > 0.5    ? BoundaryKind::inlet  // flow along -y enters at +y
+                              : out.y() < -0.5 ? BoundaryKind::outlet
+                                               : BoundaryKind::farfield;
+    EXPECT_EQ(F.part[t], want);
+    ++n[F.part[t]];
+  }
+  EXPECT_EQ(n[BoundaryKind::inlet], n[BoundaryKind::outlet]);
+  EXPECT_GT(n[BoundaryKind::farfield], 2 * n[BoundaryKind::inlet]);
+  const FarfieldBox S = farfield("{shape: sphere, D: 5, L: 2, split: true}");
+  for (size_t t = 0; t < S.triangles.size(); ++t) {
+    const Vec3 c =
+        (S.points[S.triangles[t][0]] + S.points[S.triangles[t][1]] + S.points[S.triangles[t][2]]) /
+        3;
+    EXPECT_EQ(S.part[t], c.x() < 1 ? BoundaryKind::inlet : BoundaryKind::outlet) << c.transpose();
+  }
+  EXPECT_TRUE(farfield("{D: 5, L: 2}").part.empty());
+}
+
 TEST(Farfield, RefusesWhatItCannotMake) {
   EXPECT_NE(refusal("{shape: sphere, upstream: 3}").find("farfield.upstream is a box's"),
             std::string::npos);
