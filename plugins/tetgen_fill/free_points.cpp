@@ -125,11 +125,12 @@ FreePoints free_points(const std::vector<ShellBox>& shells,
   for (size_t i = 0; i < S.points.size(); ++i)
     shell_keep[i] = S.target[i] <= coarser * finest(regions, S.points[i], f.grading, -1);
   bool cut = S.first > 0;
+  const Box cut_box = cut ? Box{shells[0].lo, shells[0].hi} : Box::empty();
   for (size_t i = 0; cut && i < S.first; ++i)
     if (!shell_keep[i]) cut = false, out.uncut = "a sizing region asks finer than the first shell";
   for (size_t i = 0; cut && i < c.points.size(); ++i)
-    if (c.keep[i] && surface_gap(c.points[i], Box{shells[0].lo, shells[0].hi}) <
-                         2 * std::max(c.target[i], shells[0].target))
+    if (c.keep[i] &&
+        surface_gap(c.points[i], cut_box) < 2 * std::max(c.target[i], shells[0].target))
       cut = false, out.uncut = "a sizing region reaches the first shell";
   double t_min = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < c.points.size(); ++i)
@@ -143,8 +144,7 @@ FreePoints free_points(const std::vector<ShellBox>& shells,
   };
   auto add_regions = [&](bool in_cut) {
     for (size_t i = 0; i < c.points.size(); ++i)
-      if (c.keep[i] &&
-          (!cut || strictly_inside(c.points[i], Box{shells[0].lo, shells[0].hi}) == in_cut))
+      if (c.keep[i] && (!cut || strictly_inside(c.points[i], cut_box) == in_cut))
         out.region_points += add(c.points[i], c.target[i]);
   };
   const size_t first = cut ? S.first : 0;

@@ -63,14 +63,8 @@ RegionSpec read_wake(Params& e, RegionSpec r) {
   return r;
 }
 
-// An orthonormal u, v across unit w: u from the axis least along w, so the frame is fixed.
-void frame(const Vec3& w, Vec3& u, Vec3& v) {
-  int k = 0;
-  for (int i = 1; i < 3; ++i)
-    if (std::abs(w[i]) < std::abs(w[k])) k = i;
-  u = w.cross(Vec3::Unit(k)).normalized();
-  v = w.cross(u);
-}
+// An orthonormal u, v across unit w (Eigen's, as polygon.cpp's: fixed for a given w).
+void frame(const Vec3& w, Vec3& u, Vec3& v) { u = w.unitOrthogonal(), v = w.cross(u); }
 
 // Stations along w over [-d, length + d], spaced by the target there (plus `extra`), the last
 // at the end: the steps shrink a little so that they fit.

@@ -105,16 +105,20 @@ class Reader {
   size_t size_ = 0, at_ = 0;
 };
 
+// A memory figure of a process's status file, MiB (the file gives kB); 0 when it has none (the
+// process has ended).
+double status_mb(const std::string& path, const std::string& key) {
+  std::ifstream status(path);
+  std::string line;
+  while (std::getline(status, line))
+    if (line.rfind(key, 0) == 0) return std::stod(line.substr(key.size())) / 1024;
+  return 0;
+}
+
 // This process's own high-water mark, MiB (VmHWM). Not the rusage of its end: a child started
 // by posix_spawn runs on its parent's memory until it execs, and the kernel keeps that larger
 // mark as the child's ru_maxrss.
-double own_peak_mb() {
-  std::ifstream status("/proc/self/status");
-  std::string line;
-  while (std::getline(status, line))
-    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024;  // kB
-  return 0;
-}
+double own_peak_mb() { return status_mb("/proc/self/status", "VmHWM:"); }
 
 int memory_file(const char* name) {
   const int fd = ::memfd_create(name, MFD_CLOEXEC);
@@ -220,11 +224,7 @@ std::string WorkerWatch::phase() const {
 }
 
 double WorkerWatch::memory_mb() const {
-  std::ifstream status("/proc/" + std::to_string(pid_) + "/status");
-  std::string line;
-  while (std::getline(status, line))
-    if (line.rfind("VmRSS:", 0) == 0) return std::stod(line.substr(6)) / 1024;  // kB
-  return 0;
+  return status_mb("/proc/" + std::to_string(pid_) + "/status", "VmRSS:");
 }
 
 TetgenOutput TetgenJob::finish() {
