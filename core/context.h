@@ -18,6 +18,7 @@
 #include "core/mesh_check.h"
 #include "core/progress.h"
 #include "core/surface_mesh.h"
+#include "core/symmetry_plane.h"
 #include "core/volume_mesh.h"
 
 namespace prismesh {
@@ -45,6 +46,11 @@ struct Context {
   double reference_length = 0;
   bool reference_length_given = false;
   Vec3 bbox_lo = Vec3::Zero(), bbox_hi = Vec3::Zero();
+  // A half model's plane: `surface` (and the bounding box) is then the wall mirrored whole, and
+  // the layer stages build both halves; `halved` once core/layers/halve.h cut the layer mesh to
+  // the input's half for the fill.
+  SymmetryPlane symmetry;
+  bool halved = false;
   // classify: edge and node properties on `surface` (see surface_mesh.h)
   // normals: the blend templates in force, prop::normal_set, prop::corner_curve, and the curves
   // of the group directions (layers adds fan and cavity curves, then their points)

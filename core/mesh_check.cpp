@@ -373,6 +373,36 @@ bool pair_by_neighbours(const VolumeMesh& m, const CheckPart& part, std::vector<
   return true;
 }
 
+// 6. A symmetry patch is a plane of its axis: every point of its faces has the coordinate of its
+// first (exactly: solvers project onto it, and OpenFOAM's symmetryPlane must be planar).
+void judge_symmetry(const VolumeMesh& m, CheckResult& r) {
+  for (const BoundaryTag& t : m.tags) {
+    const int a = symmetry_axis(t.kind);
+    if (a < 0) continue;
+    bool first = true;
+    double value = 0;
+    size_t off = 0;
+    Vec3 worst = Vec3::Zero();
+    auto judge = [&](const int* v, int n) {
+      for (int k = 0; k < n; ++k) {
+        const Vec3& p = m.points[v[k]];
+        if (first) value = p[a], first = false;
+        if (p[a] != value && off++ == 0) worst = p;
+      }
+    };
+    for (size_t f = 0; f < m.tris.size(); ++f)
+      if (m.tri_tags[f] == t.id) judge(m.tris[f].data(), 3);
+    for (size_t f = 0; f < m.quads.size(); ++f)
+      if (m.quad_tags[f] == t.id) judge(m.quads[f].data(), 4);
+    if (off)
+      r.fail("symmetry patch " + t.name + " is not a plane " + std::string(1, 'x' + a) + "=" +
+             std::to_string(value) + ": " + std::to_string(off) +
+             " of its face corners are off "
+             "it, e.g. " +
+             to_string(worst));
+  }
+}
+
 // The ids of the wall's boundary tags.
 std::vector<int> wall_tags(const VolumeMesh& m) {
   std::vector<int> ids;
@@ -548,6 +578,7 @@ CheckResult check_rest(const VolumeMesh& m, CheckPart part, const CheckOptions& 
       judge_wall(m, *opt.surface, opt.surface_tolerance * (hi - lo).norm(), r);
     }
   }
+  judge_symmetry(m, r);
   return r;
 }
 

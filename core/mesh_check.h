@@ -1,6 +1,7 @@
 // prismesh — the project's own validator (`prismesh check`, and `run` before every write):
 // corner Jacobians of every element, face conformity, closed boundary = listed boundary faces,
-// cell volumes = enclosed volume, and optionally wall faces = input surface triangles.
+// cell volumes = enclosed volume, optionally wall faces = input surface triangles, and every
+// symmetry patch exactly planar.
 #pragma once
 #include <cstdint>
 #include <string>

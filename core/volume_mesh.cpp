@@ -2,6 +2,7 @@
 #include "core/volume_mesh.h"
 
 #include <algorithm>
+#include <initializer_list>
 #include <limits>
 
 namespace prismesh {
@@ -174,23 +175,50 @@ int mapbc_code(BoundaryKind k) {
       return 7011;
     case BoundaryKind::outlet:
       return 7012;
+    case BoundaryKind::symmetry_x:
+      return 6661;
+    case BoundaryKind::symmetry_y:
+      return 6662;
+    case BoundaryKind::symmetry_z:
+      return 6663;
     default:
       return 4000;
   }
 }
 
 BoundaryKind kind_of_mapbc(long long code) {
-  return code == 5000   ? BoundaryKind::farfield
-         : code == 7011 ? BoundaryKind::inlet
-         : code == 7012 ? BoundaryKind::outlet
-                        : BoundaryKind::wall;
+  for (BoundaryKind k :
+       {BoundaryKind::farfield, BoundaryKind::inlet, BoundaryKind::outlet, BoundaryKind::symmetry_x,
+        BoundaryKind::symmetry_y, BoundaryKind::symmetry_z})
+    if (code == mapbc_code(k)) return k;
+  return BoundaryKind::wall;
 }
 
-BoundaryKind kind_of_name(const std::string& name) {
-  return name == "farfield" ? BoundaryKind::farfield
-         : name == "inlet"  ? BoundaryKind::inlet
-         : name == "outlet" ? BoundaryKind::outlet
-                            : BoundaryKind::wall;
+const char* name(BoundaryKind k) {
+  switch (k) {
+    case BoundaryKind::farfield:
+      return "farfield";
+    case BoundaryKind::inlet:
+      return "inlet";
+    case BoundaryKind::outlet:
+      return "outlet";
+    case BoundaryKind::symmetry_x:
+      return "symmetry_x";
+    case BoundaryKind::symmetry_y:
+      return "symmetry_y";
+    case BoundaryKind::symmetry_z:
+      return "symmetry_z";
+    default:
+      return "wall";
+  }
+}
+
+BoundaryKind kind_of_name(const std::string& n) {
+  for (BoundaryKind k :
+       {BoundaryKind::farfield, BoundaryKind::inlet, BoundaryKind::outlet, BoundaryKind::symmetry_x,
+        BoundaryKind::symmetry_y, BoundaryKind::symmetry_z})
+    if (n == name(k)) return k;
+  return BoundaryKind::wall;
 }
 
 }  // namespace prismesh

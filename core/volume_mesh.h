@@ -37,14 +37,33 @@ struct CellInfo {
   std::int8_t node_class = -1;  // NodeClass of the source node of a blend, -1 otherwise
 };
 
-// A boundary patch's type; the integer is the VTU boundary file's `patch_kind`.
-enum class BoundaryKind : int { wall = 0, farfield = 1, inlet = 2, outlet = 3 };
-// FUN3D's .mapbc code of a kind (4000 viscous wall, 5000 farfield, 7011 subsonic inflow, 7012
-// subsonic outflow), and the kind of a code (any other: a wall, as AFLR3 reads 4000-4999).
+// A boundary patch's type; the integer is the VTU boundary file's `patch_kind`. A symmetry
+// plane's kind names its axis, as FUN3D's codes do.
+enum class BoundaryKind : int {
+  wall = 0,
+  farfield = 1,
+  inlet = 2,
+  outlet = 3,
+  symmetry_x = 4,
+  symmetry_y = 5,
+  symmetry_z = 6
+};
+inline BoundaryKind symmetry_kind(int axis) { return static_cast<BoundaryKind>(4 + axis); }
+// The axis of a symmetry kind, -1 for the others.
+inline int symmetry_axis(BoundaryKind k) {
+  const int i = static_cast<int>(k);
+  return i >= 4 && i <= 6 ? i - 4 : -1;
+}
+// FUN3D's .mapbc code of a kind (4000 viscous wall, 5000 farfield, 6661/6662/6663 x/y/z
+// symmetry, 7011 subsonic inflow, 7012 subsonic outflow), and the kind of a code (any other: a
+// wall, as AFLR3 reads 4000-4999).
 int mapbc_code(BoundaryKind k);
 BoundaryKind kind_of_mapbc(long long code);
-// The kind a Gmsh physical name stands for: farfield, inlet, outlet, else a wall.
+// The kind a Gmsh physical name stands for: farfield, inlet, outlet, symmetry_x/y/z (the names
+// the writers give), else a wall.
 BoundaryKind kind_of_name(const std::string& name);
+// The name the writers give a kind's patch when it has none of its own (not for walls).
+const char* name(BoundaryKind k);
 
 struct BoundaryTag {
   int id = 0;

@@ -80,6 +80,7 @@ class CgnsOut {
     const CGNS_ENUMT(BCType_t) type = kind == BoundaryKind::farfield ? CGNS_ENUMV(BCFarfield)
                                       : kind == BoundaryKind::inlet  ? CGNS_ENUMV(BCInflow)
                                       : kind == BoundaryKind::outlet ? CGNS_ENUMV(BCOutflow)
+                                      : symmetry_axis(kind) >= 0     ? CGNS_ENUMV(BCSymmetryPlane)
                                                                      : CGNS_ENUMV(BCWall);
     int bc = 0;
     ok(cg_boco_write(fn_, base_, zone_, name.c_str(), type, CGNS_ENUMV(PointRange), 2, range, &bc),

@@ -60,8 +60,11 @@ void write_boundary(const VolumeMesh& m, const std::vector<PolyFace>& faces, siz
     std::string name = m.tags[k].name;
     for (char& c : name)
       if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.') c = '_';
-    os << "    " << name << "\n    {\n        type            " << (wall ? "wall" : "patch")
-       << ";\n";
+    // A symmetry plane is OpenFOAM's symmetryPlane, which checkMesh requires to be planar.
+    const char* type = wall                                 ? "wall"
+                       : symmetry_axis(m.tags[k].kind) >= 0 ? "symmetryPlane"
+                                                            : "patch";
+    os << "    " << name << "\n    {\n        type            " << type << ";\n";
     if (wall) os << "        inGroups        List<word> 1(wall);\n";
     os << "        nFaces          " << count[k] << ";\n        startFace       " << start
        << ";\n    }\n";

@@ -597,7 +597,9 @@ void read_ply(Reader& R, const std::string& data) {
 std::string RawSurface::where(size_t t) const {
   if (t >= source.size()) return path;
   const std::string k = std::to_string(source[t]);
-  switch (unit) {
+  const bool several = t < file.size();
+  const std::string& path = several ? files[file[t]] : this->path;
+  switch (several ? units[file[t]] : unit) {
     case Unit::record:
       return path + " (triangle record " + k + ")";
     case Unit::face:

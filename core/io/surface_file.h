@@ -22,6 +22,11 @@ struct RawSurface {
   enum class Unit { line, record, face };
   std::vector<long> source;
   Unit unit = Unit::line;
+  // A surface read from several files: each triangle's file, an index into `files` and their
+  // `units`. Empty for one file (`path`, `unit`).
+  std::vector<int> file;
+  std::vector<std::string> files;
+  std::vector<Unit> units;
   // "path:line", "path (triangle record k)" or "path (face k)" of triangle t, for messages.
   std::string where(size_t t) const;
 };

@@ -2,6 +2,7 @@
 #include "core/layers/layer_mesh.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/geometry/wall_distance.h"
 #include "core/parallel.h"
@@ -34,12 +35,32 @@ void set_stretch(const SurfaceMesh& m, GrowthCurves& C) {
   });
 }
 
+// A half model's wall is the whole body mirrored, so a node on the plane has a star symmetric
+// about it, and a curve there within a few degrees of the plane is put into it: its points are
+// then exactly on the plane (the symmetry patch must be planar). The normals' solver leaves such
+// curves up to 0.15 deg off (a half sphere); the projection keeps them visible, the visible cone
+// of a symmetric star being symmetric and convex. A curve leaving the plane (a corner's cap
+// there) is left as it is: the cut to the half refuses its cells.
+void keep_in_plane(const SurfaceMesh& m, const SymmetryPlane& P, GrowthCurves& C) {
+  if (!P.active()) return;
+  constexpr double near_plane = 0.1;  // sin of the angle off it
+  for (int j = 0; j < C.size(); ++j) {
+    Vec3& d = C.direction[j];
+    if (point(m, m.vertex_handle(C.base[j]))[P.axis] != P.value || d[P.axis] == 0 ||
+        std::abs(d[P.axis]) > near_plane)
+      continue;
+    d[P.axis] = 0;
+    d.normalize();
+  }
+}
+
 }  // namespace
 
 void place_points(Context& ctx) {
   SurfaceMesh& m = ctx.surface;
   GrowthCurves& C = ctx.curves;
   const GrowthLaw& law = ctx.law;
+  keep_in_plane(m, ctx.symmetry, C);
   for (int j = 0; j < C.size(); ++j) C.points[j] = std::min(law.n, C.limit[j]);
   set_stretch(m, C);
   const long nv = C.assign_vertex_ids(static_cast<long>(m.n_vertices()));

@@ -53,7 +53,9 @@ double revolved_triangles(const std::vector<ProfilePiece>& pieces, const Spacing
   return count;
 }
 
-Triangulation revolve(const std::vector<ProfilePiece>& pieces, const Spacing& h, bool closed) {
+Triangulation revolve(const std::vector<ProfilePiece>& pieces, const Spacing& h, bool closed,
+                      bool half) {
+  if (half && closed) throw GeometryError("a half revolution of a closed profile");
   std::vector<Eigen::Vector2d> prof;
   for (const auto& piece : pieces) {
     auto s = sample_piece(piece, h);
@@ -75,6 +77,16 @@ Triangulation revolve(const std::vector<ProfilePiece>& pieces, const Spacing& h,
       if (closed || (i != 0 && i + 1 != prof.size()))
         throw GeometryError("profile touches the axis away from its ends");
       T.points.emplace_back(x, 0, 0);
+    } else if (half) {
+      // Half a ring: n segments from theta = -pi/2 to pi/2, its ends exactly at y = 0.
+      r.n = std::max(2, static_cast<int>(std::lround(kPi * rho / h(x, rho))));
+      for (int k = 0; k <= r.n; ++k) {
+        const double th = kPi * (static_cast<double>(k) / r.n - 0.5);
+        T.points.emplace_back(x, k == 0 || k == r.n ? 0.0 : rho * std::cos(th),
+                              k == 0     ? -rho
+                              : k == r.n ? rho
+                                         : rho * std::sin(th));
+      }
     } else {
       r.n = std::max(3, static_cast<int>(std::lround(2 * kPi * rho / h(x, rho))));
       r.phase = (i % 2) * 0.5;
@@ -86,8 +98,32 @@ Triangulation revolve(const std::vector<ProfilePiece>& pieces, const Spacing& h,
     rings.push_back(r);
   }
   auto angle = [&](const Ring& r, int k) { return 2 * kPi * (k + r.phase) / r.n; };
+  // Half rings: their n + 1 points merged by angle fraction, no wrap round.
+  auto stitch_half = [&](const Ring& A, const Ring& B) {
+    if (A.n == 1 || B.n == 1) {
+      const Ring& R = A.n == 1 ? B : A;
+      const int pole = A.n == 1 ? A.first : B.first;
+      for (int j = 0; j < R.n; ++j)
+        T.tris.push_back(A.n == 1 ? std::array<int, 3>{pole, R.first + j + 1, R.first + j}
+                                  : std::array<int, 3>{R.first + j, R.first + j + 1, pole});
+      return;
+    }
+    int i = 0, j = 0;
+    while (i < A.n || j < B.n) {
+      const bool advance_a = j == B.n || (i < A.n && static_cast<double>(i + 1) / A.n <=
+                                                         static_cast<double>(j + 1) / B.n);
+      if (advance_a) {
+        T.tris.push_back({A.first + i, A.first + i + 1, B.first + j});
+        ++i;
+      } else {
+        T.tris.push_back({A.first + i, B.first + j + 1, B.first + j});
+        ++j;
+      }
+    }
+  };
   // Ring A to ring B by merging their angle sequences; a pole is a ring of one point.
   auto stitch = [&](const Ring& A, const Ring& B) {
+    if (half) return stitch_half(A, B);
     if (A.n == 1) {
       for (int j = 0; j < B.n; ++j)
         T.tris.push_back({A.first, B.first + (j + 1) % B.n, B.first + j});

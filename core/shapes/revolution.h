@@ -26,7 +26,9 @@ using Spacing = std::function<double(double x, double rho)>;
 double revolved_triangles(const std::vector<ProfilePiece>& pieces, const Spacing& h);
 
 // Revolves the profile. `closed` joins the last sample to the first (torus); otherwise both
-// ends must lie on the axis (rho = 0) and become poles. Wound outward.
-Triangulation revolve(const std::vector<ProfilePiece>& pieces, const Spacing& h, bool closed);
+// ends must lie on the axis (rho = 0) and become poles. Wound outward. `half`: only the half
+// y >= 0 (not closed), open on the plane y = 0, each ring's two ends exactly on it (a half model).
+Triangulation revolve(const std::vector<ProfilePiece>& pieces, const Spacing& h, bool closed,
+                      bool half = false);
 
 }  // namespace prismesh

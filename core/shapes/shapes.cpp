@@ -6,6 +6,7 @@
 
 #include "core/errors.h"
 #include "core/shapes/box_hole.h"
+#include "core/shapes/wing.h"
 
 namespace prismesh {
 namespace {
@@ -37,7 +38,12 @@ std::string shape_help() {
          "  two_spheres radius=0.5 gap=0.03 spacing=0.05   (two shells, gap between them on x)\n"
          "  tube radius=0.5 hole=0.1 length=1 spacing=0.05   (sharp-edged tube, hole radius)\n"
          "  box_hole size=1 hole=0.2 spacing=0.05   (cube with a square hole along z, hole "
-         "width)\n";
+         "width)\n"
+         "  wing chord=1 span=1.5 thickness=0.12 chord_points=40 spacing=0.05   (NACA 00xx,\n"
+         "             sharp trailing edge, span along y from the root at y=0, flat tips)\n"
+         "  half=1 with sphere, ellipsoid, capsule, cylinder or hemisphere_cylinder: the half\n"
+         "             y >= 0, open on the plane y = 0; with wing: open at the root (a half "
+         "model)\n";
 }
 
 namespace {
@@ -54,6 +60,12 @@ const std::map<std::string, std::map<std::string, double>>& shape_keys() {
        {{"radius", 0.5}, {"length", 10.0}, {"spacing", 0.05}, {"nose", 0.05}, {"growth", 0.0}}},
       {"two_spheres", {{"radius", 0.5}, {"gap", 0.03}, {"spacing", 0.05}}},
       {"tube", {{"radius", 0.5}, {"hole", 0.1}, {"length", 1.0}, {"spacing", 0.05}}},
+      {"wing",
+       {{"chord", 1.0},
+        {"span", 1.5},
+        {"thickness", 0.12},
+        {"chord_points", 40},
+        {"spacing", 0.05}}},
       {"box_hole", {{"size", 1.0}, {"hole", 0.2}, {"spacing", 0.05}}}};
   return keys;
 }
@@ -93,39 +105,53 @@ void refuse_too_many(const std::string& name, double triangles) {
 }
 
 Triangulation revolved(const std::string& name, const std::vector<ProfilePiece>& pieces,
-                       const Spacing& h, bool closed) {
-  refuse_too_many(name, revolved_triangles(pieces, h));
-  return revolve(pieces, h, closed);
+                       const Spacing& h, bool closed, bool half) {
+  refuse_too_many(name, revolved_triangles(pieces, h) / (half ? 2 : 1));
+  return revolve(pieces, h, closed, half);
 }
 
 }  // namespace
 
-Triangulation make_shape(const std::string& name, const std::map<std::string, double>& given) {
+Triangulation make_shape(const std::string& name, const std::map<std::string, double>& given_all) {
+  // half=1: the half y >= 0 of a body of revolution, open on y = 0 (a half model).
+  std::map<std::string, double> given = given_all;
+  bool half = false;
+  if (auto it = given.find("half"); it != given.end()) {
+    if (it->second != 0 && it->second != 1) throw InputError("half", "must be 0 or 1");
+    half = it->second == 1;
+    given.erase(it);
+    if (half && name != "sphere" && name != "ellipsoid" && name != "capsule" &&
+        name != "cylinder" && name != "hemisphere_cylinder" && name != "wing")
+      throw InputError("half",
+                       "is for sphere, ellipsoid, capsule, cylinder, hemisphere_cylinder and "
+                       "wing");
+  }
   const std::map<std::string, double> p = shape_params(name, given);
   const double h = p.at("spacing");
   Spacing uniform = [h](double, double) { return h; };
   if (name == "sphere") {
     const double R = p.at("radius");
-    return revolved(name, {arc(0, 0, R, R, kPi, 0)}, uniform, false);
+    return revolved(name, {arc(0, 0, R, R, kPi, 0)}, uniform, false, half);
   }
   if (name == "ellipsoid") {
     const double a = p.at("a"), b = p.at("b");
-    return revolved(name, {arc(0, 0, a, b, kPi, 0)}, uniform, false);
+    return revolved(name, {arc(0, 0, a, b, kPi, 0)}, uniform, false, half);
   }
   if (name == "torus") {
     const double R = p.at("R"), r = p.at("r");
     if (r >= R) throw InputError("r", "must be smaller than R");
-    return revolved(name, {arc(0, R, r, r, -kPi / 2, 1.5 * kPi)}, uniform, true);
+    return revolved(name, {arc(0, R, r, r, -kPi / 2, 1.5 * kPi)}, uniform, true, false);
   }
   if (name == "capsule") {
     const double R = p.at("radius"), L = p.at("length");
     return revolved(name,
                     {arc(0, 0, R, R, kPi, kPi / 2), line(0, R, L, R), arc(L, 0, R, R, kPi / 2, 0)},
-                    uniform, false);
+                    uniform, false, half);
   }
   if (name == "cylinder") {
     const double R = p.at("radius"), L = p.at("length");
-    return revolved(name, {line(0, 0, 0, R), line(0, R, L, R), line(L, R, L, 0)}, uniform, false);
+    return revolved(name, {line(0, 0, 0, R), line(0, R, L, R), line(L, R, L, 0)}, uniform, false,
+                    half);
   }
   if (name == "hemisphere_cylinder") {
     const double R = p.at("radius"), L = p.at("length");
@@ -135,7 +161,7 @@ Triangulation make_shape(const std::string& name, const std::map<std::string, do
     Spacing packed = [=](double x, double) { return std::min(h, nose + growth * x); };
     return revolved(name,
                     {arc(R, 0, R, R, kPi, kPi / 2), line(R, R, R + L, R), line(R + L, R, R + L, 0)},
-                    packed, false);
+                    packed, false, half);
   }
   if (name == "two_spheres") {
     const double R = p.at("radius"), gap = p.at("gap");
@@ -151,7 +177,16 @@ Triangulation make_shape(const std::string& name, const std::map<std::string, do
     const double R = p.at("radius"), r = p.at("hole"), L = p.at("length");
     if (r >= R) throw InputError("hole", "must be smaller than radius");
     return revolved(name, {line(0, r, 0, R), line(0, R, L, R), line(L, R, L, r), line(L, r, 0, r)},
-                    uniform, true);
+                    uniform, true, false);
+  }
+  if (name == "wing") {
+    const double n = p.at("chord_points");
+    if (n < 4 || n > 1e5 || n != std::floor(n))
+      throw InputError("chord_points", "must be a whole number from 4 to 1e5");
+    if (p.at("thickness") > 0.5)
+      throw InputError("thickness", "must be at most 0.5 (of the chord)");
+    refuse_too_many(name, 4 * n * std::ceil(p.at("span") / h));
+    return naca_wing(p.at("chord"), p.at("span"), p.at("thickness"), static_cast<int>(n), h, half);
   }
   const double size = p.at("size"), hole = p.at("hole");
   refuse_too_many(name, 4 * (6 * size * size + 4 * hole * size) / (h * h));

@@ -2,7 +2,8 @@
 // points. A box (paper Sec. II-F): the wall's bounding box grown by D reference lengths, further
 // upstream or downstream where asked, each face tiled with a uniform grid of right triangles of
 // edge about L. Or a sphere D reference lengths beyond the box's half diagonal, tiled as a
-// subdivided icosahedron (near-equilateral triangles of edge about L). It needs only the wall,
+// subdivided icosahedron (near-equilateral triangles of edge about L; a half model's half sphere
+// as half an octahedron, whose rim lies on the plane). It needs only the wall,
 // and keeps the boundary apart from the mesh (the fill merges it), so it may run before the
 // layers change: the fill can then start TetGen ahead.
 #include <algorithm>
@@ -63,34 +64,66 @@ void tile_box(FarfieldBox& F, const Vec3& lo, const Vec3& hi, double L) {
   F.inner = Box{lo, hi};
 }
 
-// The icosahedron's faces each cut into n^2 triangles and projected onto the sphere, wound
-// into the domain (toward the centre). A point shared by faces is made once: its position on
-// the flat face is summed over the corners in the order of their ids, so both faces of an edge
-// compute the same doubles.
-void tile_sphere(FarfieldBox& F, const Vec3& c, double R, double L) {
-  refuse_cells(4.0 / 3 * M_PI * R * R * R / (L * L * L), L, "sphere");
+// A polyhedron inscribed in the unit sphere, each face cut into n^2 triangles and projected onto
+// the sphere, wound into the domain (toward the centre). A point shared by faces is made once:
+// its position on the flat face is summed over the corners in the order of their ids, so both
+// faces of an edge compute the same doubles. `stretch`: 1 / the faces' inradius, the most that
+// projection stretches a face (at its centre), so steps of edge / n there stay within L.
+struct Polyhedron {
+  std::vector<Vec3> corners;
+  std::vector<std::array<int, 3>> faces;  // outward
+  double edge, stretch;
+};
+
+// The icosahedron: near-equilateral triangles. Its faces cross every coordinate plane.
+Polyhedron icosahedron() {
   const double g = (1 + std::sqrt(5.0)) / 2;
-  const Vec3 ico[12] = {{-1, g, 0},  {1, g, 0},  {-1, -g, 0}, {1, -g, 0}, {0, -1, g},  {0, 1, g},
-                        {0, -1, -g}, {0, 1, -g}, {g, 0, -1},  {g, 0, 1},  {-g, 0, -1}, {-g, 0, 1}};
-  const int faces[20][3] = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
-                            {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
-                            {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
-                            {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
-  // The unit-circumradius icosahedron's edge; projecting a face onto the sphere stretches it
-  // most at its centre, by 1 / its inradius, so steps of edge / n there stay within L.
-  const double edge = 2 / std::sqrt(g * g + 1), stretch = 1 / 0.79465447229;
-  const int n = std::max(1, static_cast<int>(std::ceil(stretch * edge * R / L - 1e-9)));
+  Polyhedron P;
+  P.corners = {{-1, g, 0},  {1, g, 0},  {-1, -g, 0}, {1, -g, 0}, {0, -1, g},  {0, 1, g},
+               {0, -1, -g}, {0, 1, -g}, {g, 0, -1},  {g, 0, 1},  {-g, 0, -1}, {-g, 0, 1}};
+  P.faces = {{0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+             {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+             {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+  P.edge = 2 / std::sqrt(g * g + 1);
+  P.stretch = 1 / 0.79465447229;
+  return P;
+}
+
+// The octahedron's faces on one side of a coordinate plane: a half sphere whose rim lies on the
+// plane (its edges there are the octahedron's, in the plane, so their points stay exactly on it).
+Polyhedron half_octahedron(const SymmetryPlane& S) {
+  Polyhedron P;
+  for (int a = 0; a < 3; ++a)
+    for (double s : {1.0, -1.0}) P.corners.push_back(Vec3::Unit(a) * s);
+  for (int i : {0, 1})
+    for (int j : {2, 3})
+      for (int k : {4, 5}) {
+        std::array<int, 3> f = {i, j, k};
+        const Vec3 n = (P.corners[j] - P.corners[i]).cross(P.corners[k] - P.corners[i]);
+        if (n.dot(P.corners[i] + P.corners[j] + P.corners[k]) < 0) std::swap(f[1], f[2]);
+        double side = 0;
+        for (int v : f) side += P.corners[v][S.axis];
+        if (side * S.side > 0) P.faces.push_back(f);
+      }
+  P.edge = std::sqrt(2.0);
+  P.stretch = std::sqrt(3.0);
+  return P;
+}
+
+void tile_sphere(FarfieldBox& F, const Vec3& c, double R, double L, const Polyhedron& P) {
+  refuse_cells(4.0 / 3 * M_PI * R * R * R / (L * L * L), L, "sphere");
+  const int n = std::max(1, static_cast<int>(std::ceil(P.stretch * P.edge * R / L - 1e-9)));
   std::map<std::array<double, 3>, int> ids;
-  auto vertex = [&](const int f[3], int i, int j) {
+  auto vertex = [&](const std::array<int, 3>& f, int i, int j) {
     std::array<std::pair<int, int>, 3> w = {{{f[0], n - i - j}, {f[1], i}, {f[2], j}}};
     std::sort(w.begin(), w.end());
     Vec3 p = Vec3::Zero();
-    for (const auto& [v, k] : w) p += ico[v] * (static_cast<double>(k) / n);
+    for (const auto& [v, k] : w) p += P.corners[v] * (static_cast<double>(k) / n);
     const auto [it, fresh] = ids.try_emplace({p.x(), p.y(), p.z()}, F.points.size());
     if (fresh) F.points.push_back(c + R * p.normalized());
     return it->second;
   };
-  for (const auto& f : faces)
+  for (const auto& f : P.faces)
     for (int i = 0; i < n; ++i)
       for (int j = 0; i + j < n; ++j) {
         const int a = vertex(f, i, j), b = vertex(f, i + 1, j), d = vertex(f, i, j + 1);
@@ -100,6 +133,29 @@ void tile_sphere(FarfieldBox& F, const Vec3& c, double R, double L) {
   // Flat triangles of edge L sag about L^2 / (6 R) inside the sphere; L^2 / R is a safe bound.
   const double half = (R - L * L / R) / std::sqrt(3.0);
   F.inner = Box{c - Vec3::Constant(half), c + Vec3::Constant(half)};
+}
+
+// A half model's box: its face on the symmetry plane is not the farfield's but the plane's
+// (the fill's facet there, plane_facet.h), so its triangles and the points only they used go. The
+// inner box stays the whole one, mirrored: what must fit in it is the whole body's.
+void open_on_plane(FarfieldBox& F, const SymmetryPlane& P) {
+  std::vector<std::array<int, 3>> kept;
+  std::vector<int> id(F.points.size(), -1);
+  for (const auto& t : F.triangles) {
+    bool flat = true;
+    for (int v : t) flat &= F.points[v][P.axis] == P.value;
+    if (!flat) kept.push_back(t);
+  }
+  std::vector<Vec3> points;
+  for (auto& t : kept)
+    for (int& v : t) {
+      if (id[v] < 0) id[v] = static_cast<int>(points.size()), points.push_back(F.points[v]);
+      v = id[v];
+    }
+  F.points = std::move(points);
+  F.triangles = std::move(kept);
+  (P.side > 0 ? F.inner.lo : F.inner.hi)[P.axis] =
+      2 * P.value - (P.side > 0 ? F.inner.hi : F.inner.lo)[P.axis];
 }
 
 class Farfield : public Stage {
@@ -142,7 +198,10 @@ class Farfield : public Stage {
       const Vec3 c = 0.5 * (ctx.bbox_lo + ctx.bbox_hi);
       const double R = 0.5 * (ctx.bbox_hi - ctx.bbox_lo).norm() + d_ * ref;
       refuse_beyond_precision({c + Vec3::Constant(R), c - Vec3::Constant(R)}, L, ref);
-      tile_sphere(F, c, R, L);
+      // A half model's: the half sphere, its centre on the plane (the mirrored wall's box is
+      // symmetric about it).
+      tile_sphere(F, c, R, L,
+                  ctx.symmetry.active() ? half_octahedron(ctx.symmetry) : icosahedron());
       r["radius"] = Json(R);
       std::snprintf(buf, sizeof buf, "sphere of radius %.4g, L = %.4g%s, %zu triangles", R, L,
                     l_ ? "" : " (D reference length / 8)", F.triangles.size());
@@ -154,7 +213,10 @@ class Farfield : public Stage {
       lo[a] = ctx.bbox_lo[a] - (reverse ? down : up);
       hi[a] = ctx.bbox_hi[a] + (reverse ? up : down);
       refuse_beyond_precision({lo, hi, hi - lo}, L, ref);
+      const SymmetryPlane& P = ctx.symmetry;
+      if (P.active()) (P.side > 0 ? lo : hi)[P.axis] = P.value;
       tile_box(F, lo, hi, L);
+      if (P.active()) open_on_plane(F, P);
       const Vec3 size = hi - lo;
       std::snprintf(buf, sizeof buf, "box %.4g x %.4g x %.4g, L = %.4g%s, %zu triangles", size.x(),
                     size.y(), size.z(), L, l_ ? "" : " (D reference length / 8)",
@@ -209,6 +271,6 @@ class Farfield : public Stage {
 PRISMESH_STAGE(Farfield, "farfield",
                "the outer boundary: a box D reference lengths from the wall (further upstream or "
                "downstream if asked), tiled with right triangles of edge L (Sec. II-F), or a "
-               "sphere tiled as a subdivided icosahedron");
+               "sphere tiled as a subdivided icosahedron (a half model's: half an octahedron)");
 
 }  // namespace prismesh

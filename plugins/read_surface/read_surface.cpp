@@ -2,6 +2,7 @@
 // OpenMesh wall surface with patch and shell face properties (ALGORITHM.md Sec. 0).
 #include <sys/stat.h>
 
+#include <cmath>
 #include <exception>
 #include <sstream>
 #include <system_error>
@@ -9,6 +10,8 @@
 
 #include "core/errors.h"
 #include "core/stage.h"
+#include "plugins/read_surface/half_model.h"
+#include "plugins/read_surface/input_patches.h"
 #include "plugins/read_surface/surface_checks.h"
 
 namespace prismesh {
@@ -38,14 +41,20 @@ void build_surface(const RawSurface& raw, const CheckedSurface& s, SurfaceMesh& 
 class ReadSurface : public Stage {
   // A relative path that is not found from the working directory is looked up in the source
   // tree, so the bundled default geometry works from any directory.
-  std::string resolved() const {
-    const std::string bundled = std::string(PRISMESH_SOURCE_DIR) + "/" + input_;
-    return input_[0] != '/' && !exists(input_) && exists(bundled) ? bundled : input_;
+  std::vector<std::string> resolved() const {
+    std::vector<std::string> out;
+    for (const std::string& in : inputs_) {
+      const std::string bundled = std::string(PRISMESH_SOURCE_DIR) + "/" + in;
+      out.push_back(!in.empty() && in[0] != '/' && !exists(in) && exists(bundled) ? bundled : in);
+    }
+    return out;
   }
 
  public:
   explicit ReadSurface(Params& p) {
-    input_ = p.text("input", "", "surface file (.stl, .obj, .off, .ply); --input sets it");
+    inputs_ = p.texts("input", {},
+                      "surface file (.stl, .obj, .off, .ply), or a list of them meshed as one "
+                      "wall, their patches kept apart; --input sets one");
     // `chord` is the name pipelines used first; either, not both.
     const std::optional<double> ref = p.number_or_auto(
         "reference_length",
@@ -64,21 +73,75 @@ class ReadSurface : public Stage {
                                    Range::between(0, 1e-3));
     opt_.self_intersection =
         p.flag("check_intersections", true, "reject self-intersecting or intersecting shells");
+    const std::string sym = p.text(
+        "symmetry", "auto",
+        "a half model's symmetry plane, x=V, y=V or z=V: the open surface's boundary lies on "
+        "it, and the mesh is the half on the wall's side, the plane a symmetry patch; auto = "
+        "the axis plane an open surface's boundary lies on (said when found); none = an open "
+        "surface is refused");
+    if (sym != "auto" && sym != "none") {
+      plane_ = parse_symmetry_plane(sym);
+      if (!plane_) p.fail("symmetry", "'" + sym + "' is not x=V, y=V, z=V, auto or none");
+    }
+    opt_.open_ok = sym != "none";
+    for (auto& [name, b] : p.blocks(
+             "patches", "type",
+             "each input patch's type, by its name (an STL solid, an OBJ group, a file's): wall "
+             "(layers grown on it; the default), or symmetry (a triangulated symmetry plane "
+             "closing a half model: its faces are dropped and the rest meshed as the half on "
+             "that plane); an input farfield, inlet or outlet is refused (the farfield stage "
+             "makes the outer boundary; farfield.split names its inlet and outlet)")) {
+      const std::string type =
+          b.choice("type", "wall", {"wall", "symmetry", "farfield", "inlet", "outlet"},
+                   "the patch's boundary type");
+      if (type != "wall" && type != "symmetry")
+        b.fail("type", "'" + type +
+                           "' for an input patch is not supported: the farfield stage makes the "
+                           "outer boundary (farfield.split names its inlet and outlet)");
+      if (type == "symmetry" && sym == "none")
+        b.fail("type", "symmetry, but read_surface.symmetry is none");
+      b.done();
+      patch_types_.push_back({name, type, b.where("type")});
+    }
     where_ = p.where("input");
     ref_where_ = p.where(ref_key_);
+    sym_where_ = p.where("symmetry");
   }
   std::vector<std::string> provides() const override { return {"surface"}; }
   std::vector<Source> reads() const override {
-    if (input_.empty()) return {};
-    return {{resolved(), "input surface"}};
+    std::vector<Source> out;
+    for (const std::string& path : resolved())
+      if (!path.empty()) out.push_back({path, "input surface"});
+    return out;
   }
 
   void run(Context& ctx) override {
-    if (input_.empty())
+    if (inputs_.empty() || inputs_[0].empty())
       throw InputError(where_, "no input surface: give --input SURFACE or read_surface.input");
-    const std::string path = resolved();
-    RawSurface raw = read_surface_file(path);
-    const CheckedSurface s = check_topology(raw, opt_);
+    const std::vector<std::string> paths = resolved();
+    const std::string& path = paths[0];
+    RawSurface raw = read_surface_files(paths);
+    const std::optional<SymmetryPlane> plane = typed_plane(raw);
+    SurfaceCheckOptions first = opt_;
+    first.open_ok |= plane.has_value();
+    CheckedSurface s = check_topology(raw, first);
+    const size_t input_triangles = s.tris.size();
+    ctx.symmetry = SymmetryPlane{};
+    if (!s.open_edges.empty()) {
+      // A half model: from here on the wall is the whole body, mirrored (half_model.h).
+      Box box = Box::empty();
+      for (const Vec3& p : s.points) box.extend(p);
+      const double tol = plane_tolerance * (box.hi - box.lo).norm();
+      ctx.symmetry = boundary_plane(raw, s, plane, tol);
+      raw = mirrored_whole(raw, s, ctx.symmetry, tol);
+      SurfaceCheckOptions closed = opt_;
+      closed.open_ok = false;
+      s = check_topology(raw, closed);
+    } else if (plane) {
+      throw InputError(sym_where_, "symmetry " + plane->name() +
+                                       " is given but the surface is closed (a half model is "
+                                       "open on its plane)");
+    }
     // The self-intersection and nesting tests beside the halfedge build: both only read s, and
     // take about as long. Their failure is reported first, as when they ran before the build.
     std::exception_ptr placement, build;
@@ -121,8 +184,13 @@ class ReadSurface : public Stage {
 
     Json& r = ctx.report["surface"];
     r["file"] = path;
+    if (paths.size() > 1) {
+      Json files = Json::array();
+      for (const auto& f : paths) files.push_back(f);
+      r["files"] = files;
+    }
     r["vertices"] = Json(static_cast<long>(m.n_vertices()));
-    r["triangles"] = Json(static_cast<long>(m.n_faces()));
+    r["triangles"] = Json(static_cast<long>(input_triangles));
     r["shells"] = Json(s.shell_count);
     r["flipped_shells"] = Json(static_cast<int>(s.flipped_shells.size()));
     Json names = Json::array();
@@ -131,12 +199,37 @@ class ReadSurface : public Stage {
     r["reference_length"] = Json(ctx.reference_length);
     r["chord"] = Json(ctx.reference_length);  // its former name, for readers of older reports
     r["reference_length_given"] = Json(ref_.has_value());
-    ctx.out() << "      " << m.n_faces() << " triangles, " << m.n_vertices() << " vertices, "
+    ctx.out() << "      " << input_triangles << " triangles, " << m.n_vertices() << " vertices, "
               << s.shell_count << " shell(s)\n";
+    if (ctx.symmetry.active()) {
+      ctx.out() << "      a half model on the symmetry plane " << ctx.symmetry.name()
+                << (plane ? "" : " (found: every boundary edge lies on it)")
+                << "; the layers are built on it mirrored whole (" << m.n_faces()
+                << " triangles), the mesh is the half\n";
+      Json& y = r["symmetry"];
+      y["plane"] = ctx.symmetry.name();
+      y["found"] = Json(!plane.has_value());
+      y["mirrored_triangles"] = Json(static_cast<long>(m.n_faces()));
+    }
     print_reference(ctx, hi - lo);
   }
 
  private:
+  // The symmetry plane given, or that of the patches typed symmetry (their faces dropped).
+  std::optional<SymmetryPlane> typed_plane(RawSurface& raw) const {
+    if (patch_types_.empty()) return plane_;
+    Box box = Box::empty();
+    for (const Vec3& p : raw.points) box.extend(p);
+    const double tol = plane_tolerance * (box.hi - box.lo).norm();
+    const std::optional<SymmetryPlane> P = drop_symmetry_patches(raw, patch_types_, tol);
+    if (!P) return plane_;
+    if (plane_ && (plane_->axis != P->axis || std::abs(plane_->value - P->value) > tol))
+      throw InputError(sym_where_, "symmetry " + plane_->name() +
+                                       " is not the plane of the patches typed symmetry, " +
+                                       P->name());
+    return P;
+  }
+
   // The reference length on a line of its own: a default one that is a wing's span rather than
   // its chord makes the first height and the farfield three times what the user may think.
   void print_reference(Context& ctx, const Vec3& extent) const {
@@ -163,7 +256,13 @@ class ReadSurface : public Stage {
     throw InputError(ref_where_, e.str());
   }
 
-  std::string input_, where_, ref_key_, ref_where_;
+  // How far from the symmetry plane a point may be and count as on it, relative to the bounding
+  // box's diagonal: CAD exports in single precision put a plane's points 1e-7 off it.
+  static constexpr double plane_tolerance = 1e-6;
+  std::vector<std::string> inputs_;
+  std::vector<PatchType> patch_types_;
+  std::string where_, ref_key_, ref_where_, sym_where_;
+  std::optional<SymmetryPlane> plane_;
   std::optional<double> ref_;  // given, else the largest bounding-box extent
   SurfaceCheckOptions opt_;
 };

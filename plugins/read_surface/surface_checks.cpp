@@ -175,8 +175,8 @@ std::vector<EdgeUse> sorted_edge_uses(const std::vector<std::array<int, 3>>& tri
 
 // Each edge used by exactly two triangles, in opposite directions; joins the triangles across
 // each edge in `uf` (the shells).
-void check_edges(const RawSurface& raw, const CheckedSurface& S, const std::vector<EdgeUse>& uses,
-                 UnionFind& uf) {
+void check_edges(const RawSurface& raw, CheckedSurface& S, const std::vector<EdgeUse>& uses,
+                 UnionFind& uf, bool open_ok) {
   long open = 0;
   size_t first_open = 0;
   for (size_t i = 0; i < uses.size();) {
@@ -186,6 +186,11 @@ void check_edges(const RawSurface& raw, const CheckedSurface& S, const std::vect
     auto at = [&] { return to_string(S.points[e.a]) + "-" + to_string(S.points[e.b]); };
     if (j - i == 1) {
       if (open++ == 0) first_open = i;
+      if (open_ok) {
+        S.open_edges.push_back(e.forward ? std::array<int, 2>{e.a, e.b}
+                                         : std::array<int, 2>{e.b, e.a});
+        S.open_edge_tri.push_back(e.tri);
+      }
     } else if (j - i > 2) {
       throw InputError(raw.where(e.tri), "non-manifold edge " + at() + " shared by " +
                                              std::to_string(j - i) + " triangles");
@@ -198,7 +203,7 @@ void check_edges(const RawSurface& raw, const CheckedSurface& S, const std::vect
     }
     i = j;
   }
-  if (open > 0) {
+  if (open > 0 && !open_ok) {
     const EdgeUse& e = uses[first_open];
     throw InputError(raw.where(e.tri), "surface is open: " + std::to_string(open) +
                                            " boundary edges, e.g. " + to_string(S.points[e.a]) +
@@ -267,7 +272,11 @@ CheckedSurface check_topology(const RawSurface& raw, const SurfaceCheckOptions& 
   CheckedSurface S;
   std::vector<std::array<int, 3>> tris = welded_triangles(raw, opt.weld_tolerance * diag, diag, S);
   UnionFind uf(static_cast<int>(tris.size()));
-  check_edges(raw, S, sorted_edge_uses(tris, static_cast<int>(S.points.size())), uf);
+  check_edges(raw, S, sorted_edge_uses(tris, static_cast<int>(S.points.size())), uf, opt.open_ok);
+  if (!S.open_edges.empty()) {
+    S.tris = std::move(tris);
+    return S;
+  }
   check_vertex_links(raw.path, S, tris);
   orient_shells(S, tris, uf, 0.5 * (box.lo + box.hi));
   S.tris = std::move(tris);

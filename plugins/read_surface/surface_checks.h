@@ -17,11 +17,16 @@ struct CheckedSurface {
   std::vector<int> shell;                // per triangle
   int shell_count = 0;
   std::vector<int> flipped_shells;
+  // With SurfaceCheckOptions::open_ok, the boundary edges (point pairs, the triangle's direction)
+  // of an open surface, whose vertex links, shells and orientation are then not checked.
+  std::vector<std::array<int, 2>> open_edges;
+  std::vector<int> open_edge_tri;  // the triangle of each
 };
 
 struct SurfaceCheckOptions {
   double weld_tolerance = 1e-9;  // relative to the bounding-box diagonal
   bool self_intersection = true;
+  bool open_ok = false;  // an open surface is returned with its open_edges, not refused
 };
 
 // All the checks: check_topology, then check_placement.

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "core/layers/halve.h"
 #include "plugins/report/true_gaps.h"
 
 namespace prismesh {
@@ -20,6 +21,7 @@ std::vector<Coverage> layer_coverage(Context& ctx) {
   const std::vector<char> gap =
       faces_in_true_gaps(m, 2 * total + (law.n > 0 ? total - law.height(law.n - 1) : 0));
   for (auto f : m.faces()) {
+    if (mirror_face(ctx, f)) continue;  // a half model's mirror image (core/layers/halve.h)
     bool at_full = true, stopped = false;
     double ratio = 0, least = 1;
     for (auto h : m.fh_range(f)) {

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "core/io/atomic_file.h"
+#include "core/layers/halve.h"
 #include "core/mesh_check.h"
 #include "core/mesh_quality.h"
 #include "core/stage.h"
@@ -90,7 +91,7 @@ class Report : public Stage {
     c["pyramids"] = Json(static_cast<long>(M.pyramids.size()));
     c["layer_tets"] = Json(layer_tets);
     c["inviscid_tets"] = Json(inviscid);
-    c["wall_triangles"] = Json(static_cast<long>(ctx.surface.n_faces()));
+    c["wall_triangles"] = Json(static_cast<long>(wall_triangles(ctx).size()));
     report_cells(ctx);
     ctx.phase("wall coverage and true gaps");
     const Coverage wall = report_coverage(ctx);

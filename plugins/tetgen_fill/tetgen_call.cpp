@@ -63,6 +63,28 @@ class QuietStdout {
   int saved_ = -1;
 };
 
+// The symmetry plane's facet: a polygon of two vertices per segment, of one per point.
+void add_plane_facet(const TetgenInput& in, tetgenio::facet& F) {
+  const size_t n = in.plane_segments.size() + in.plane_points.size();
+  F.numberofpolygons = static_cast<int>(n);
+  F.polygonlist = new tetgenio::polygon[n];
+  size_t k = 0;
+  for (const auto& s : in.plane_segments) {
+    tetgenio::polygon& p = F.polygonlist[k++];
+    p.numberofvertices = 2;
+    p.vertexlist = new int[2]{s[0], s[1]};
+  }
+  for (int v : in.plane_points) {
+    tetgenio::polygon& p = F.polygonlist[k++];
+    p.numberofvertices = 1;
+    p.vertexlist = new int[1]{v};
+  }
+  F.numberofholes = static_cast<int>(in.plane_holes.size());
+  F.holelist = new REAL[3 * in.plane_holes.size()];
+  for (size_t h = 0; h < in.plane_holes.size(); ++h)
+    for (int d = 0; d < 3; ++d) F.holelist[3 * h + d] = in.plane_holes[h][d];
+}
+
 }  // namespace
 
 TetgenOutput run_tetgen(const TetgenInput& in, bool phases) {
@@ -75,8 +97,9 @@ TetgenOutput run_tetgen(const TetgenInput& in, bool phases) {
   tin.numberofpointmtrs = 1;
   tin.pointmtrlist = new REAL[in.points.size()];
   for (size_t i = 0; i < in.points.size(); ++i) tin.pointmtrlist[i] = in.target[i];
-  tin.numberoffacets = static_cast<int>(in.triangles.size());
-  tin.facetlist = new tetgenio::facet[in.triangles.size()];
+  const bool plane = !in.plane_segments.empty();
+  tin.numberoffacets = static_cast<int>(in.triangles.size() + plane);
+  tin.facetlist = new tetgenio::facet[tin.numberoffacets];
   for (size_t f = 0; f < in.triangles.size(); ++f) {
     tetgenio::facet& F = tin.facetlist[f];
     F.numberofpolygons = 1;
@@ -87,6 +110,7 @@ TetgenOutput run_tetgen(const TetgenInput& in, bool phases) {
     F.polygonlist[0].vertexlist = new int[3];
     for (int k = 0; k < 3; ++k) F.polygonlist[0].vertexlist[k] = in.triangles[f][k];
   }
+  if (plane) add_plane_facet(in, tin.facetlist[in.triangles.size()]);
   tin.numberofholes = static_cast<int>(in.holes.size());
   tin.holelist = new REAL[3 * in.holes.size()];
   for (size_t h = 0; h < in.holes.size(); ++h)
@@ -153,8 +177,17 @@ void save_tetgen_input(const TetgenInput& in, const std::string& base) {
     mtr->stream() << in.target[i] << "\n";
   }
   auto& P = poly->stream();
-  P << "0 3 0 0\n" << in.triangles.size() << " 0\n";
+  const bool plane = !in.plane_segments.empty();
+  P << "0 3 0 0\n" << in.triangles.size() + plane << " 0\n";
   for (const auto& t : in.triangles) P << "1\n3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
+  if (plane) {
+    P << in.plane_segments.size() + in.plane_points.size() << " " << in.plane_holes.size() << "\n";
+    for (const auto& s : in.plane_segments) P << "2 " << s[0] << " " << s[1] << "\n";
+    for (int v : in.plane_points) P << "1 " << v << "\n";
+    for (size_t h = 0; h < in.plane_holes.size(); ++h)
+      P << h << " " << in.plane_holes[h].x() << " " << in.plane_holes[h].y() << " "
+        << in.plane_holes[h].z() << "\n";
+  }
   P << in.holes.size() << "\n";
   for (size_t h = 0; h < in.holes.size(); ++h)
     P << h << " " << in.holes[h].x() << " " << in.holes[h].y() << " " << in.holes[h].z() << "\n";

@@ -15,6 +15,11 @@ struct TetgenInput {
   std::vector<std::array<int, 3>> triangles;
   std::vector<Vec3> holes;
   std::string switches;  // e.g. "pYq1.2/18m"; n, Q and z are added
+  // A half model's symmetry plane, one facet more (plane_facet.h): its segments and its single
+  // points (TetGen's polygons of two and of one vertex), and points in its holes. Empty without.
+  std::vector<std::array<int, 2>> plane_segments;
+  std::vector<int> plane_points;
+  std::vector<Vec3> plane_holes;
 };
 
 struct TetgenOutput {

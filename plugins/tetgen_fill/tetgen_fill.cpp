@@ -16,12 +16,14 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "core/layers/halve.h"
 #include "core/mesh_check.h"
 #include "core/parallel.h"
 #include "core/stage.h"
 #include "plugins/tetgen_fill/envelope_clearance.h"
 #include "plugins/tetgen_fill/fill_estimate.h"
 #include "plugins/tetgen_fill/free_points.h"
+#include "plugins/tetgen_fill/plane_facet.h"
 #include "plugins/tetgen_fill/sizing_regions.h"
 #include "plugins/tetgen_fill/sizing_shells.h"
 #include "plugins/tetgen_fill/split_fill.h"
@@ -89,6 +91,7 @@ class TetgenFill : public Stage {
   // TetGen starts here when the envelope and the farfield are ready before the stages between
   // (collisions): those mostly leave the envelope as it is, and TetGen is most of the run.
   void ahead(Context& ctx) override {
+    if (ctx.symmetry.active()) return;  // the half is cut from the final layers (halve.h)
     FillLayout layout;
     ahead_parts_ = parts(input(ctx, nullptr, nullptr, &layout), layout);
     for (const FillPart& P : ahead_parts_) jobs_.push_back(std::make_unique<TetgenJob>(P.in));
@@ -99,6 +102,7 @@ class TetgenFill : public Stage {
     std::vector<Vec3> shells;
     FillLayout layout;
     double estimate = 0;
+    halve_layers(ctx);
     ctx.phase("TetGen's input: the envelope, the sizing shells and regions");
     const TetgenInput in = input(ctx, &global, &shells, &layout, &estimate);
     std::vector<FillPart> P = parts(in, layout);
@@ -135,7 +139,10 @@ class TetgenFill : public Stage {
     r["check_beside_s"] = Json(std::chrono::duration<double>(t1 - t0).count());  // beside TetGen
     r["waited_s"] = Json(  // for TetGen, after that check
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
+    const size_t first_tet = ctx.mesh.tets.size();
     const Taken taken = take_tets(ctx, P, done.outs, global);
+    if (ctx.symmetry.active())
+      add_plane_faces(ctx.mesh, first_tet, ctx.symmetry, symmetry_tag(ctx.mesh));
     const double worst = taken.tets ? std::acos(taken.worst_cos) * 180 / M_PI : 180;
     r["inviscid_tets"] = Json(static_cast<long>(taken.tets));
     r["estimated_tets"] = Json(estimate);  // before TetGen (fill_estimate.h)
@@ -205,7 +212,8 @@ class TetgenFill : public Stage {
     M.points.insert(M.points.end(), F.points.begin(), F.points.end());
     M.points.insert(M.points.end(), shells.begin(), shells.end());
     // One patch, or farfield.split's: the sides, the inlet and the outlet, those there are.
-    const int first = static_cast<int>(ctx.patch_names.size()) + 1;
+    int first = 1;
+    for (const BoundaryTag& t : M.tags) first = std::max(first, t.id + 1);
     std::array<int, 4> tag{};  // by BoundaryKind
     auto kind = [&](size_t t) { return F.part.empty() ? BoundaryKind::farfield : F.part[t]; };
     for (size_t t = 0; t < F.triangles.size(); ++t) tag[static_cast<int>(kind(t))] = 1;
@@ -213,11 +221,7 @@ class TetgenFill : public Stage {
     for (BoundaryKind k : {BoundaryKind::farfield, BoundaryKind::inlet, BoundaryKind::outlet}) {
       if (!tag[static_cast<int>(k)]) continue;
       tag[static_cast<int>(k)] = next;
-      M.tags.push_back({next++,
-                        k == BoundaryKind::farfield ? "farfield"
-                        : k == BoundaryKind::inlet  ? "inlet"
-                                                    : "outlet",
-                        k});
+      M.tags.push_back({next++, name(k), k});
     }
     for (size_t t = 0; t < F.triangles.size(); ++t) {
       const auto& f = F.triangles[t];
@@ -233,7 +237,7 @@ class TetgenFill : public Stage {
   static void check_beside(Context& ctx, const std::vector<int>& global) {
     std::vector<char> open(ctx.mesh.points.size(), 0);
     for (int v : global) open[v] = 1;
-    const std::vector<std::array<Vec3, 3>> wall = face_triangles(ctx.surface);
+    const std::vector<std::array<Vec3, 3>> wall = wall_triangles(ctx);
     CheckOptions opt;
     opt.surface = &wall;
     ctx.checked = check_first(ctx.mesh, std::move(open), opt);
@@ -425,6 +429,7 @@ class TetgenFill : public Stage {
     // Free points after the box's, numbered so in the mesh too (run appends them there).
     FreePoints S = free_points(boxes, regions, clearance.get(),
                                FreePointFrame{wall, F.inner, spacing, F.target, grading_});
+    if (ctx.symmetry.active()) to_the_half(ctx.symmetry, S);
     if (S.cut) {
       const Vec3& p = S.points[0];
       layout->cut_distance = (wall.lo - p).cwiseMax(p - wall.hi).maxCoeff();
@@ -440,6 +445,20 @@ class TetgenFill : public Stage {
     layout->region_points = S.region_points;
     in.points.insert(in.points.end(), S.points.begin(), S.points.end());
     in.target.insert(in.target.end(), S.target.begin(), S.target.end());
+    if (ctx.symmetry.active()) {
+      const PlaneFacet plane = plane_facet(ctx.symmetry, in, layout->envelope_triangles, F.target,
+                                           grading_ > 0 ? grading_ : ungraded_fill_grading);
+      in.plane_segments = plane.segments;
+      for (size_t k = 0; k < plane.points.size(); ++k) {
+        in.plane_points.push_back(static_cast<int>(in.points.size() + k));
+        if (global)
+          global->push_back(first + static_cast<int>(F.points.size() + S.points.size() + k));
+      }
+      in.points.insert(in.points.end(), plane.points.begin(), plane.points.end());
+      in.target.insert(in.target.end(), plane.target.begin(), plane.target.end());
+      S.points.insert(S.points.end(), plane.points.begin(), plane.points.end());
+      in.plane_holes = footprint_points(ctx.mesh, symmetry_tag(ctx.mesh));
+    }
     if (shells) *shells = std::move(S.points);
     in.holes = ctx.holes;
     char sw[64];
@@ -450,6 +469,17 @@ class TetgenFill : public Stage {
       in.switches += sw;
     }
     return in;
+  }
+  // A half model's free points: those on its side and half their target clear of the plane (the
+  // plane's facet has its own), in one call (the first shell is cut by the plane).
+  static void to_the_half(const SymmetryPlane& P, FreePoints& S) {
+    size_t n = 0;
+    for (size_t k = 0; k < S.points.size(); ++k)
+      if (P.height(S.points[k]) >= 0.5 * S.target[k])
+        S.points[n] = S.points[k], S.target[n++] = S.target[k];
+    S.points.resize(n), S.target.resize(n);
+    S.cut = 0, S.inner = 0, S.cut_faces.clear();
+    S.uncut = "a half model: the symmetry plane cuts the first shell";
   }
   // Layers taller than the box's distance from the wall reach through the farfield; TetGen would
   // call that a self-intersecting boundary, so name its cause.

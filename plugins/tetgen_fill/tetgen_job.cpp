@@ -150,6 +150,9 @@ TetgenJob::TetgenJob(const TetgenInput& in) {
     w.array(in.triangles);
     w.array(in.holes);
     w.array(std::vector<char>(in.switches.begin(), in.switches.end()));
+    w.array(in.plane_segments);
+    w.array(in.plane_points);
+    w.array(in.plane_holes);
     out_fd_ = memory_file("prismesh-tetgen-output");
     log_fd_ = memory_file("prismesh-tetgen-log");
   } catch (...) {
@@ -275,6 +278,9 @@ int tetgen_worker(int in, int out) {
     std::vector<char> sw;
     r.array(sw);
     input.switches.assign(sw.begin(), sw.end());
+    r.array(input.plane_segments);
+    r.array(input.plane_points);
+    r.array(input.plane_holes);
     const auto t0 = std::chrono::steady_clock::now();
     mesh = run_tetgen(input, true);
     seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -13,6 +13,7 @@
 
 #include "core/errors.h"
 #include "core/io/mesh_file.h"
+#include "core/layers/halve.h"
 #include "core/mesh_check.h"
 #include "core/stage.h"
 
@@ -49,7 +50,8 @@ class Write : public Stage {
   }
 
   void run(Context& ctx) override {
-    const std::vector<std::array<Vec3, 3>> wall = face_triangles(ctx.surface);
+    halve_layers(ctx);  // a half model's, where no fill did (core/layers/halve.h)
+    const std::vector<std::array<Vec3, 3>> wall = wall_triangles(ctx);
     CheckOptions opt;
     opt.surface = &wall;
     std::exception_ptr write_error;

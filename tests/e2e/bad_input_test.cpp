@@ -48,6 +48,23 @@ std::string make_case(const std::string& name, const std::string& dir, std::stri
   } else if (name == "open_surface") {
     s.tris.pop_back();
     stl(s);
+  } else if (name.rfind("half_", 0) == 0) {  // a half sphere, open on y = 0
+    Triangulation h = make_shape("sphere", {{"spacing", 0.12}, {"half", 1}});
+    if (name == "half_crossing_plane")  // a point off the boundary pushed across the plane
+      for (auto& p : h.points)
+        if (p.y() > 0) {
+          p.y() = -0.01;
+          break;
+        }
+    stl(h);
+    if (name == "half_off_plane") return "--set read_surface.symmetry=y=0.1";
+    if (name == "half_refused") return "--set read_surface.symmetry=none";
+  } else if (name == "symmetry_on_closed") {
+    stl(s);
+    return "--set read_surface.symmetry=y=0";
+  } else if (name == "symmetry_bad_value") {
+    stl(s);
+    return "--set read_surface.symmetry=w=3";
   } else if (name == "non_manifold_edge") {
     s.points.push_back(Vec3(1, 1, 1));
     s.tris.push_back({s.tris[0][0], s.tris[0][1], static_cast<int>(s.points.size()) - 1});
@@ -164,6 +181,11 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"garbage_bytes", "truncated or corrupt binary STL"},
         Case{"truncated_binary_stl", "truncated or corrupt binary STL: header says"},
         Case{"open_surface", "surface is open: 3 boundary edges"},
+        Case{"half_off_plane", "is not on the symmetry plane y=0.1"},
+        Case{"half_refused", "surface is open: "},
+        Case{"half_crossing_plane", "triangle crosses the symmetry plane y=0"},
+        Case{"symmetry_on_closed", "symmetry y=0 is given but the surface is closed"},
+        Case{"symmetry_bad_value", "'w=3' is not x=V, y=V, z=V, auto or none"},
         Case{"non_manifold_edge", "non-manifold edge"},
         Case{"inconsistent_orientation", "inconsistent orientation"},
         Case{"zero_area_triangle", "zero-area (degenerate) triangle"},

@@ -2,7 +2,7 @@
 # prismesh e2e — the polyMesh writer: a default-pipeline mesh written straight into an OpenFOAM
 # case's constant/polyMesh (no gmshToFoam), then checkMesh must say "Mesh OK." (its verdict read
 # from the log: checkMesh exits 0 even on failure), and the boundary file must give the wall
-# patch type wall and the farfield type patch.
+# patch type wall, the farfield type patch and a half model's symmetry plane symmetryPlane.
 # usage: openfoam_polymesh_check.sh PRISMESH SOURCE_DIR SHARED_DIR SURFACE[.gz]|shape:ARGS
 set -euo pipefail
 bin=$1 source=$2 shared=$3 surface=$4
@@ -19,6 +19,10 @@ boundary=$work/case/constant/polyMesh/boundary
 grep -q 'type            wall;' "$boundary" || { echo "no wall patch"; cat "$boundary"; exit 1; }
 grep -A2 '^    farfield$' "$boundary" | grep -q 'type            patch;' \
   || { echo "the farfield is not a patch"; cat "$boundary"; exit 1; }
+if grep -q '"symmetry"' "$work/r.json"; then
+  grep -A2 '^    symmetry_[xyz]$' "$boundary" | grep -q 'type            symmetryPlane;' \
+    || { echo "the symmetry plane is not a symmetryPlane"; cat "$boundary"; exit 1; }
+fi
 bash "$shared/tools/openfoam/check_mesh_verdict.sh" "$work/case"
 grep -q '^Mesh OK\.$' "$work/case/log.checkMesh"
 # The cells checkMesh counts are the run's.

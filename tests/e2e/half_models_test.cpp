@@ -1,0 +1,279 @@
+// prismesh tests — half models against a symmetry plane (issue 19, item 1): an open wall whose
+// boundary lies on y = 0 meshes to a valid half (prismesh check, meshcheck) whose symmetry patch
+// is exactly planar, with about half the whole body's cells; mirrored back, the half is a valid
+// mesh of the whole body whose layers are those of meshing the whole.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "core/io/mesh_file.h"
+#include "core/io/surface_file.h"
+#include "core/mesh_check.h"
+#include "tests/e2e/cli.h"
+
+namespace prismesh {
+namespace {
+
+std::string shape(const std::string& dir, const std::string& name, const std::string& args) {
+  const std::string stl = dir + "/" + name + ".stl";
+  EXPECT_EQ(testing::run_command(testing::prismesh_bin() + " shape " + args + " --output " + stl)
+                .exit_code,
+            0);
+  return stl;
+}
+
+int tag_of(const VolumeMesh& m, BoundaryKind k) {
+  for (const auto& t : m.tags)
+    if (t.kind == k) return t.id;
+  return -1;
+}
+
+// Every corner of the symmetry patch's faces, and how many of them are not exactly on y = 0.
+struct Plane {
+  size_t corners = 0, off = 0, quads = 0;
+};
+Plane plane_of(const VolumeMesh& m) {
+  const int tag = tag_of(m, BoundaryKind::symmetry_y);
+  Plane p;
+  auto take = [&](const int* v, int n) {
+    for (int k = 0; k < n; ++k) ++p.corners, p.off += m.points[v[k]].y() != 0.0;
+  };
+  for (size_t f = 0; f < m.tris.size(); ++f)
+    if (m.tri_tags[f] == tag) take(m.tris[f].data(), 3);
+  for (size_t f = 0; f < m.quads.size(); ++f)
+    if (m.quad_tags[f] == tag) take(m.quads[f].data(), 4), ++p.quads;
+  return p;
+}
+
+// The half mesh and its mirror image about y = 0, joined at the plane's points; the symmetry
+// patch becomes interior.
+VolumeMesh mirrored_whole(const VolumeMesh& h) {
+  VolumeMesh w = h;
+  const int sym = tag_of(h, BoundaryKind::symmetry_y);
+  std::vector<int> image(h.points.size());
+  for (size_t i = 0; i < h.points.size(); ++i) {
+    if (h.points[i].y() == 0.0) {
+      image[i] = static_cast<int>(i);
+      continue;
+    }
+    image[i] = static_cast<int>(w.points.size());
+    Vec3 p = h.points[i];
+    p.y() = -p.y();
+    w.points.push_back(p);
+  }
+  // A mirror image reverses orientation: each cell's nodes are reordered to stay positive.
+  const std::map<CellType, std::vector<int>> order = {{CellType::tet, {0, 2, 1, 3}},
+                                                      {CellType::pyramid, {0, 3, 2, 1, 4}},
+                                                      {CellType::prism, {0, 2, 1, 3, 5, 4}},
+                                                      {CellType::hex, {0, 3, 2, 1, 4, 7, 6, 5}}};
+  for (const auto& [t, o] : order)
+    for (size_t c = 0; c < h.count(t); ++c) {
+      const int* v = h.cell(t, c);
+      std::array<int, 8> n{};
+      for (size_t k = 0; k < o.size(); ++k) n[k] = image[v[o[k]]];
+      const auto& info = h.info[static_cast<int>(t)];
+      w.add(t, n.data(), c < info.size() ? info[c] : CellInfo{});
+    }
+  w.tris.clear(), w.tri_tags.clear(), w.quads.clear(), w.quad_tags.clear();
+  for (size_t f = 0; f < h.tris.size(); ++f) {
+    if (h.tri_tags[f] == sym) continue;
+    const auto& t = h.tris[f];
+    w.tris.push_back(t), w.tri_tags.push_back(h.tri_tags[f]);
+    w.tris.push_back({image[t[0]], image[t[2]], image[t[1]]}), w.tri_tags.push_back(h.tri_tags[f]);
+  }
+  for (size_t f = 0; f < h.quads.size(); ++f) EXPECT_EQ(h.quad_tags[f], sym);
+  return w;
+}
+
+// The layer prisms' points, sorted, for comparing two meshes' layers.
+std::vector<std::array<double, 3>> prism_points(const VolumeMesh& m) {
+  std::vector<char> used(m.points.size(), 0);
+  for (const auto& c : m.prisms)
+    for (int v : c) used[v] = 1;
+  std::vector<std::array<double, 3>> p;
+  for (size_t i = 0; i < used.size(); ++i)
+    if (used[i]) p.push_back({m.points[i].x(), m.points[i].y(), m.points[i].z()});
+  std::sort(p.begin(), p.end());
+  return p;
+}
+
+// The largest distance from a point of `a` to its nearest in `b` (a grid of cells of 1e-3).
+double farthest_match(const std::vector<std::array<double, 3>>& a,
+                      const std::vector<std::array<double, 3>>& b) {
+  constexpr double cell = 1e-3;
+  auto key = [](const std::array<double, 3>& x, int dx, int dy, int dz) {
+    return std::array<long, 3>{std::lround(std::floor(x[0] / cell)) + dx,
+                               std::lround(std::floor(x[1] / cell)) + dy,
+                               std::lround(std::floor(x[2] / cell)) + dz};
+  };
+  std::map<std::array<long, 3>, std::vector<size_t>> grid;
+  for (size_t i = 0; i < b.size(); ++i) grid[key(b[i], 0, 0, 0)].push_back(i);
+  double worst = 0;
+  for (const auto& x : a) {
+    double best = 1e300;
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          auto it = grid.find(key(x, dx, dy, dz));
+          if (it == grid.end()) continue;
+          for (size_t j : it->second) {
+            double d2 = 0;
+            for (int d = 0; d < 3; ++d) d2 += (x[d] - b[j][d]) * (x[d] - b[j][d]);
+            best = std::min(best, std::sqrt(d2));
+          }
+        }
+    worst = std::max(worst, best);
+  }
+  return worst;
+}
+
+TEST(HalfModels, HalfSphereIsHalfTheWholeWithAPlanarSymmetryPatch) {
+  const std::string dir = testing::temp_dir("half_sphere");
+  const std::string half = shape(dir, "half", "sphere half=1 radius=0.5 spacing=0.05");
+  const std::string whole = shape(dir, "whole", "sphere radius=0.5 spacing=0.05");
+  const YAML::Node h = testing::mesh_and_check(half, dir + "/h.lb8.ugrid", true);
+  const YAML::Node w = testing::mesh_and_check(whole, dir + "/w.lb8.ugrid", true);
+  ASSERT_TRUE(h && w);
+  EXPECT_EQ(h["surface"]["symmetry"]["plane"].as<std::string>(), "y=0");
+  EXPECT_TRUE(h["surface"]["symmetry"]["found"].as<bool>());
+  const double ratio = h["counts"]["elements"].as<double>() / w["counts"]["elements"].as<double>();
+  EXPECT_GT(ratio, 0.45);
+  EXPECT_LT(ratio, 0.55);
+  EXPECT_DOUBLE_EQ(h["layers"]["area_coverage"].as<double>(), 1.0);
+  EXPECT_EQ(testing::read_file(dir + "/h.mapbc"),
+            "3\n1 4000 wall\n2 6662 symmetry_y\n3 5000 farfield\n");
+  const VolumeMesh m = read_mesh(dir + "/h.lb8.ugrid");
+  const Plane p = plane_of(m);
+  EXPECT_GT(p.quads, 0u);  // the layers' side faces on the plane
+  EXPECT_GT(p.corners, 1000u);
+  EXPECT_EQ(p.off, 0u);
+  // Nothing of the mesh beyond the plane.
+  for (const Vec3& x : m.points) ASSERT_GE(x.y(), 0.0);
+}
+
+TEST(HalfModels, MirroredHalfIsTheWholeBodysMesh) {
+  const std::string dir = testing::temp_dir("half_mirror");
+  const std::string half = shape(dir, "half", "capsule half=1 radius=0.5 length=1 spacing=0.08");
+  // The whole body as the half and its mirror image: the same nodes as the half run's own.
+  const RawSurface s = read_surface_file(half);
+  std::vector<Vec3> pts = s.points;
+  std::vector<std::array<int, 3>> tris = s.tris;
+  const int n = static_cast<int>(pts.size());
+  for (int i = 0; i < n; ++i) pts.push_back(Vec3(pts[i].x(), -pts[i].y(), pts[i].z()));
+  for (const auto& t : s.tris) tris.push_back({t[0] + n, t[2] + n, t[1] + n});
+  const std::string whole = dir + "/whole.stl";
+  write_stl_binary(whole, pts, tris);
+  ASSERT_TRUE(testing::mesh_and_check(half, dir + "/h.lb8.ugrid", true));
+  const YAML::Node w = testing::mesh_and_check(whole, dir + "/w.lb8.ugrid", true);
+  ASSERT_TRUE(w);
+  const VolumeMesh joined = mirrored_whole(read_mesh(dir + "/h.lb8.ugrid"));
+  const CheckResult r = check_mesh(joined);
+  EXPECT_TRUE(r.ok) << (r.failures.empty() ? "" : r.failures[0]);
+  // Its layers are the whole run's: the same prism points, but for the curves of the nodes on
+  // the plane, which the whole run's normals' solver leaves up to 0.15 deg off it (by node
+  // order, not symmetric) and the half's put into it: at most a few thousandths of the layers'
+  // height apart.
+  const auto a = prism_points(joined), b = prism_points(read_mesh(dir + "/w.lb8.ugrid"));
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_LT(farthest_match(a, b), 0.01 * w["layers"]["H"].as<double>());
+  EXPECT_EQ(joined.prisms.size(), read_mesh(dir + "/w.lb8.ugrid").prisms.size());
+}
+
+// A half sphere's farfield round a half model: its rim on the plane, every point at its radius.
+TEST(HalfModels, HalfSphereFarfield) {
+  const std::string dir = testing::temp_dir("half_sphere_farfield");
+  const std::string half = shape(dir, "half", "sphere half=1 radius=0.5 spacing=0.08");
+  const YAML::Node h =
+      testing::mesh_and_check(half, dir + "/h.lb8.ugrid", true, "--set farfield.shape=sphere");
+  ASSERT_TRUE(h);
+  const double R = h["farfield"]["radius"].as<double>();
+  const VolumeMesh m = read_mesh(dir + "/h.lb8.ugrid");
+  const int far = tag_of(m, BoundaryKind::farfield);
+  size_t rim = 0, n = 0;
+  for (size_t f = 0; f < m.tris.size(); ++f) {
+    if (m.tri_tags[f] != far) continue;
+    for (int v : m.tris[f]) {
+      const Vec3& x = m.points[v];
+      ASSERT_GE(x.y(), 0.0);
+      EXPECT_NEAR(x.norm(), R, 1e-9 * R);  // the centre is the body's, at the origin
+      rim += x.y() == 0.0, ++n;
+    }
+  }
+  EXPECT_GT(rim, 0u);
+  EXPECT_GT(n, 1000u);
+  EXPECT_EQ(plane_of(m).off, 0u);
+}
+
+// A half box: the convex ridges across the plane (its four edges along y) and the corners of
+// its far face; the boundary loop's corners are ridge nodes of the whole box.
+TEST(HalfModels, HalfBoxWithRidgesAcrossThePlane) {
+  const std::string dir = testing::temp_dir("half_box");
+  std::vector<Vec3> pts;
+  std::vector<std::array<int, 3>> tris;
+  std::map<std::array<long, 3>, int> ids;
+  const int k = 10;  // squares per unit edge
+  auto id = [&](const Vec3& x) {
+    const std::array<long, 3> key = {std::lround(x.x() * 2 * k), std::lround(x.y() * 2 * k),
+                                     std::lround(x.z() * 2 * k)};
+    auto [it, fresh] = ids.try_emplace(key, static_cast<int>(pts.size()));
+    if (fresh) pts.push_back(x);
+    return it->second;
+  };
+  // Face of the box [-0.5, 0.5] x [0, 0.5] x [-0.5, 0.5] at origin o spanned by u and v, wound
+  // so u x v points out.
+  auto face = [&](const Vec3& o, const Vec3& u, const Vec3& v, int nu, int nv) {
+    for (int i = 0; i < nu; ++i)
+      for (int j = 0; j < nv; ++j) {
+        const Vec3 a = o + u * i / nu + v * j / nv, b = o + u * (i + 1) / nu + v * j / nv;
+        const Vec3 c = o + u * (i + 1) / nu + v * (j + 1) / nv,
+                   d = o + u * i / nu + v * (j + 1) / nv;
+        tris.push_back({id(a), id(b), id(c)});
+        tris.push_back({id(a), id(c), id(d)});
+      }
+  };
+  const Vec3 X(1, 0, 0), Y(0, 0.5, 0), Z(0, 0, 1);
+  face(Vec3(-0.5, 0.5, -0.5), Z, X, k, k);    // top, y = 0.5
+  face(Vec3(-0.5, 0, -0.5), Z, Y, k, k / 2);  // x = -0.5
+  face(Vec3(0.5, 0, -0.5), Y, Z, k / 2, k);   // x = 0.5
+  face(Vec3(-0.5, 0, -0.5), Y, X, k / 2, k);  // z = -0.5
+  face(Vec3(-0.5, 0, 0.5), X, Y, k, k / 2);   // z = 0.5
+  const std::string stl = dir + "/half_box.stl";
+  write_stl_binary(stl, pts, tris);
+  const YAML::Node h =
+      testing::mesh_and_check(stl, dir + "/h.lb8.ugrid", true, "--set read_surface.symmetry=y=0");
+  ASSERT_TRUE(h);
+  EXPECT_FALSE(h["surface"]["symmetry"]["found"].as<bool>());
+  EXPECT_DOUBLE_EQ(h["layers"]["area_coverage"].as<double>(), 1.0);
+  const VolumeMesh m = read_mesh(dir + "/h.lb8.ugrid");
+  EXPECT_GT(m.hexes.size(), 0u);  // the ridges' blends
+  const Plane p = plane_of(m);
+  EXPECT_GT(p.quads, 0u);
+  EXPECT_EQ(p.off, 0u);
+}
+
+// A half NACA 0012 wing: its sharp trailing edge (a convex ridge, fanned) meets the plane at the
+// root, where the fan's curves lie in the plane; a tip cap with its ridges and corners.
+TEST(HalfModels, HalfWingTrailingEdgeMeetsThePlane) {
+  const std::string dir = testing::temp_dir("half_wing");
+  const std::string half = shape(dir, "half", "wing half=1 chord=1 span=1 spacing=0.1");
+  const YAML::Node h = testing::mesh_and_check(half, dir + "/h.lb8.ugrid", true,
+                                               "--set read_surface.reference_length=1");
+  ASSERT_TRUE(h);
+  EXPECT_DOUBLE_EQ(h["layers"]["area_coverage"].as<double>(), 1.0);
+  const VolumeMesh m = read_mesh(dir + "/h.lb8.ugrid");
+  const Plane p = plane_of(m);
+  EXPECT_EQ(p.off, 0u);
+  // The trailing edge's blend hexes reach the plane: some of the patch's quads are theirs.
+  size_t te = 0;
+  for (const auto& c : m.hexes) {
+    int on = 0;
+    for (int v : c) on += m.points[v].y() == 0.0;
+    te += on == 4 && m.points[c[0]].x() > 0.9;
+  }
+  EXPECT_GT(te, 0u);
+}
+
+}  // namespace
+}  // namespace prismesh
