@@ -6,6 +6,7 @@
 
 #include "core/errors.h"
 #include "core/shapes/box_hole.h"
+#include "core/shapes/voxels.h"
 #include "core/shapes/wing.h"
 
 namespace prismesh {
@@ -41,9 +42,12 @@ std::string shape_help() {
          "width)\n"
          "  wing chord=1 span=1.5 thickness=0.12 chord_points=40 spacing=0.05   (NACA 00xx,\n"
          "             sharp trailing edge, span along y from the root at y=0, flat tips)\n"
+         "  box a=1 b=1 c=1 spacing=0.1   (sides a, b, c about the origin: sharp ridges, corners)\n"
+         "  wing_body spacing=0.05   (a box fuselage along x with a box wing on top: concave\n"
+         "             junction ridges across y=0)\n"
          "  half=1 with sphere, ellipsoid, capsule, cylinder or hemisphere_cylinder: the half\n"
-         "             y >= 0, open on the plane y = 0; with wing: open at the root (a half "
-         "model)\n";
+         "             y >= 0, open on the plane y = 0; with wing: open at the root; with box and\n"
+         "             wing_body: the half y >= 0 (a half model)\n";
 }
 
 namespace {
@@ -60,6 +64,8 @@ const std::map<std::string, std::map<std::string, double>>& shape_keys() {
        {{"radius", 0.5}, {"length", 10.0}, {"spacing", 0.05}, {"nose", 0.05}, {"growth", 0.0}}},
       {"two_spheres", {{"radius", 0.5}, {"gap", 0.03}, {"spacing", 0.05}}},
       {"tube", {{"radius", 0.5}, {"hole", 0.1}, {"length", 1.0}, {"spacing", 0.05}}},
+      {"box", {{"a", 1.0}, {"b", 1.0}, {"c", 1.0}, {"spacing", 0.1}}},
+      {"wing_body", {{"spacing", 0.05}}},
       {"wing",
        {{"chord", 1.0},
         {"span", 1.5},
@@ -121,10 +127,11 @@ Triangulation make_shape(const std::string& name, const std::map<std::string, do
     half = it->second == 1;
     given.erase(it);
     if (half && name != "sphere" && name != "ellipsoid" && name != "capsule" &&
-        name != "cylinder" && name != "hemisphere_cylinder" && name != "wing")
+        name != "cylinder" && name != "hemisphere_cylinder" && name != "wing" && name != "box" &&
+        name != "wing_body")
       throw InputError("half",
-                       "is for sphere, ellipsoid, capsule, cylinder, hemisphere_cylinder and "
-                       "wing");
+                       "is for sphere, ellipsoid, capsule, cylinder, hemisphere_cylinder, wing, "
+                       "box and wing_body");
   }
   const std::map<std::string, double> p = shape_params(name, given);
   const double h = p.at("spacing");
@@ -178,6 +185,26 @@ Triangulation make_shape(const std::string& name, const std::map<std::string, do
     if (r >= R) throw InputError("hole", "must be smaller than radius");
     return revolved(name, {line(0, r, 0, R), line(0, R, L, R), line(L, R, L, r), line(L, r, 0, r)},
                     uniform, true, false);
+  }
+  if (name == "box" || name == "wing_body") {
+    std::vector<GridBox> boxes;
+    if (name == "box") {
+      const Vec3 half_size(p.at("a") / 2, p.at("b") / 2, p.at("c") / 2);
+      boxes.push_back({-half_size, half_size});
+    } else {  // a box fuselage, a box wing on its top: the junction's concave ridges cross y = 0
+      boxes.push_back({Vec3(-1, -0.25, -0.25), Vec3(1, 0.25, 0.25)});
+      boxes.push_back({Vec3(-0.25, -1, 0.1), Vec3(0.25, 1, 0.3)});
+    }
+    for (const GridBox& b : boxes)
+      for (int a = 0; a < 3; ++a)
+        for (double x : {b.lo[a], b.hi[a]})
+          if (std::abs(x / h - std::round(x / h)) > 1e-9)
+            throw InputError(
+                "spacing", "must divide the body's faces' coordinates (" + std::to_string(x) + ")");
+    double cells = 0;
+    for (const GridBox& b : boxes) cells += 2 * ((b.hi - b.lo) / h).prod();
+    refuse_too_many(name, cells);
+    return voxel_body(boxes, h, half);
   }
   if (name == "wing") {
     const double n = p.at("chord_points");

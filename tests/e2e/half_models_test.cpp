@@ -210,37 +210,7 @@ TEST(HalfModels, HalfSphereFarfield) {
 // its far face; the boundary loop's corners are ridge nodes of the whole box.
 TEST(HalfModels, HalfBoxWithRidgesAcrossThePlane) {
   const std::string dir = testing::temp_dir("half_box");
-  std::vector<Vec3> pts;
-  std::vector<std::array<int, 3>> tris;
-  std::map<std::array<long, 3>, int> ids;
-  const int k = 10;  // squares per unit edge
-  auto id = [&](const Vec3& x) {
-    const std::array<long, 3> key = {std::lround(x.x() * 2 * k), std::lround(x.y() * 2 * k),
-                                     std::lround(x.z() * 2 * k)};
-    auto [it, fresh] = ids.try_emplace(key, static_cast<int>(pts.size()));
-    if (fresh) pts.push_back(x);
-    return it->second;
-  };
-  // Face of the box [-0.5, 0.5] x [0, 0.5] x [-0.5, 0.5] at origin o spanned by u and v, wound
-  // so u x v points out.
-  auto face = [&](const Vec3& o, const Vec3& u, const Vec3& v, int nu, int nv) {
-    for (int i = 0; i < nu; ++i)
-      for (int j = 0; j < nv; ++j) {
-        const Vec3 a = o + u * i / nu + v * j / nv, b = o + u * (i + 1) / nu + v * j / nv;
-        const Vec3 c = o + u * (i + 1) / nu + v * (j + 1) / nv,
-                   d = o + u * i / nu + v * (j + 1) / nv;
-        tris.push_back({id(a), id(b), id(c)});
-        tris.push_back({id(a), id(c), id(d)});
-      }
-  };
-  const Vec3 X(1, 0, 0), Y(0, 0.5, 0), Z(0, 0, 1);
-  face(Vec3(-0.5, 0.5, -0.5), Z, X, k, k);    // top, y = 0.5
-  face(Vec3(-0.5, 0, -0.5), Z, Y, k, k / 2);  // x = -0.5
-  face(Vec3(0.5, 0, -0.5), Y, Z, k / 2, k);   // x = 0.5
-  face(Vec3(-0.5, 0, -0.5), Y, X, k / 2, k);  // z = -0.5
-  face(Vec3(-0.5, 0, 0.5), X, Y, k, k / 2);   // z = 0.5
-  const std::string stl = dir + "/half_box.stl";
-  write_stl_binary(stl, pts, tris);
+  const std::string stl = shape(dir, "half_box", "box half=1 spacing=0.1");
   const YAML::Node h =
       testing::mesh_and_check(stl, dir + "/h.lb8.ugrid", true, "--set read_surface.symmetry=y=0");
   ASSERT_TRUE(h);
@@ -273,6 +243,22 @@ TEST(HalfModels, HalfWingTrailingEdgeMeetsThePlane) {
     te += on == 4 && m.points[c[0]].x() > 0.9;
   }
   EXPECT_GT(te, 0u);
+}
+
+// A half wing-body of boxes: the wing's junction with the fuselage, concave ridges, crosses the
+// plane; concave and mixed corners where the junction meets the fuselage's sides.
+TEST(HalfModels, HalfWingBodyJunctionMeetsThePlane) {
+  const std::string dir = testing::temp_dir("half_wing_body");
+  const std::string stl = shape(dir, "half", "wing_body half=1 spacing=0.05");
+  const YAML::Node h = testing::mesh_and_check(stl, dir + "/h.lb8.ugrid", true);
+  ASSERT_TRUE(h);
+  EXPECT_GT(h["layers"]["area_coverage"].as<double>(), 0.95);
+  const VolumeMesh m = read_mesh(dir + "/h.lb8.ugrid");
+  const Plane p = plane_of(m);
+  EXPECT_GT(p.quads, 0u);
+  EXPECT_EQ(p.off, 0u);
+  const YAML::Node classes = h["classification"]["node_classes"];
+  EXPECT_GT(classes["concave_concave_ridge"].as<int>(), 0);
 }
 
 }  // namespace
