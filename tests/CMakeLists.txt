@@ -91,6 +91,12 @@ if(NOT PRISMESH_SANITIZE AND EXISTS "${PRISMESH_SHARED_DIR}/geometry/catalog")
                 ${PROJECT_SOURCE_DIR} ${surface})
     endif()
   endforeach()
+  # A half model's symmetry plane as a BCSymmetryPlane.
+  if(CGNSCHECK)
+    add_test(NAME cgns_half_sphere_checked
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/cgns_check.sh $<TARGET_FILE:prismesh>
+              ${PROJECT_SOURCE_DIR} "shape:sphere half=1 radius=0.5 spacing=0.05")
+  endif()
 endif()
 
 # CONTRIBUTING.md's recipe proved: a new template in one new file builds (in a copy of the
