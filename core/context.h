@@ -33,6 +33,18 @@ struct FarfieldBox {
   Box inner = Box::empty();
   // farfield.split: each triangle's patch (BoundaryKind farfield, inlet or outlet), else empty.
   std::vector<BoundaryKind> part;
+  // An input's outer boundary (read_surface.patches): each triangle's patch name, else empty
+  // (the patches are named by their kind).
+  std::vector<std::string> names;
+};
+
+// The outer boundary an input gives (read_surface.patches typed farfield, inlet or outlet),
+// checked closed round the wall, for the farfield stage to take in place of its own.
+struct InputOuter {
+  std::vector<Vec3> points;
+  std::vector<std::array<int, 3>> triangles;  // wound out of the region it encloses
+  std::vector<BoundaryKind> kind;             // per triangle
+  std::vector<std::string> name;              // per triangle: its patch's
 };
 
 struct Context {
@@ -51,6 +63,7 @@ struct Context {
   // the input's half for the fill.
   SymmetryPlane symmetry;
   bool halved = false;
+  InputOuter outer;  // empty unless the input gives its own farfield
   // classify: edge and node properties on `surface` (see surface_mesh.h)
   // normals: the blend templates in force, prop::normal_set, prop::corner_curve, and the curves
   // of the group directions (layers adds fan and cavity curves, then their points)

@@ -40,4 +40,8 @@ struct Box {
 // oblique segment.
 bool segment_meets_box(const Vec3& p, const Vec3& q, const Box& b);
 
+// The point of triangle abc nearest to x (by its Voronoi regions: Ericson, Real-Time Collision
+// Detection, 5.1.5).
+Vec3 closest_on_triangle(const Vec3& x, const Vec3& a, const Vec3& b, const Vec3& c);
+
 }  // namespace prismesh

@@ -10,11 +10,13 @@
 #include <cmath>
 #include <cstdio>
 #include <initializer_list>
+#include <limits>
 #include <map>
 #include <utility>
 
 #include "core/errors.h"
 #include "core/geometry/box_lattice.h"
+#include "core/geometry/intersect.h"
 #include "core/stage.h"
 
 namespace prismesh {
@@ -158,6 +160,29 @@ void open_on_plane(FarfieldBox& F, const SymmetryPlane& P) {
       2 * P.value - (P.side > 0 ? F.inner.hi : F.inner.lo)[P.axis];
 }
 
+// The input's own outer boundary (read_surface.patches), wound into the domain; its target the
+// mean edge length unless L is given. Its inner box: the largest cube about the wall box's
+// centre inside the ball that reaches its nearest triangle.
+void take_input_outer(FarfieldBox& F, const InputOuter& O, const Vec3& centre,
+                      const std::optional<double>& L) {
+  F.points = O.points;
+  F.triangles = O.triangles;
+  for (auto& t : F.triangles) std::swap(t[1], t[2]);
+  double sum = 0, nearest = std::numeric_limits<double>::infinity();
+  for (const auto& t : O.triangles) {
+    const Vec3 &a = O.points[t[0]], &b = O.points[t[1]], &c = O.points[t[2]];
+    sum += ((b - a).norm() + (c - b).norm() + (a - c).norm()) / 3;
+    nearest = std::min(nearest, (closest_on_triangle(centre, a, b, c) - centre).norm());
+  }
+  F.target = L ? *L : sum / O.triangles.size();
+  const double half = nearest / std::sqrt(3.0);
+  F.inner = Box{centre - Vec3::Constant(half), centre + Vec3::Constant(half)};
+  bool parts = false;
+  for (BoundaryKind k : O.kind) parts |= k != BoundaryKind::farfield;
+  if (parts) F.part = O.kind;
+  F.names = O.name;
+}
+
 class Farfield : public Stage {
  public:
   explicit Farfield(Params& p) {
@@ -194,6 +219,21 @@ class Farfield : public Stage {
     F.target = L;
     Json& r = ctx.report["farfield"];
     char buf[200];
+    if (!ctx.outer.triangles.empty()) {
+      if (split_)
+        throw InputError("farfield",
+                         "split names the farfield's own box; the input's outer "
+                         "boundary is named by read_surface.patches");
+      take_input_outer(F, ctx.outer, 0.5 * (ctx.bbox_lo + ctx.bbox_hi), l_);
+      r["shape"] = "input";
+      r["L"] = Json(F.target);
+      r["triangles"] = Json(static_cast<long>(F.triangles.size()));
+      std::snprintf(buf, sizeof buf,
+                    "the input's outer boundary (read_surface.patches), %zu triangles, L = %.4g%s",
+                    F.triangles.size(), F.target, l_ ? "" : " (its mean edge; D and shape unused)");
+      ctx.out() << "      " << buf << "\n";
+      return;
+    }
     if (shape_ == "sphere") {
       const Vec3 c = 0.5 * (ctx.bbox_lo + ctx.bbox_hi);
       const double R = 0.5 * (ctx.bbox_hi - ctx.bbox_lo).norm() + d_ * ref;

@@ -89,15 +89,11 @@ class ReadSurface : public Stage {
              "each input patch's type, by its name (an STL solid, an OBJ group, a file's): wall "
              "(layers grown on it; the default), or symmetry (a triangulated symmetry plane "
              "closing a half model: its faces are dropped and the rest meshed as the half on "
-             "that plane); an input farfield, inlet or outlet is refused (the farfield stage "
-             "makes the outer boundary; farfield.split names its inlet and outlet)")) {
+             "that plane), or farfield, inlet, outlet: together one closed surface round the "
+             "wall, the outer boundary in place of the farfield stage's own")) {
       const std::string type =
           b.choice("type", "wall", {"wall", "symmetry", "farfield", "inlet", "outlet"},
                    "the patch's boundary type");
-      if (type != "wall" && type != "symmetry")
-        b.fail("type", "'" + type +
-                           "' for an input patch is not supported: the farfield stage makes the "
-                           "outer boundary (farfield.split names its inlet and outlet)");
       if (type == "symmetry" && sym == "none")
         b.fail("type", "symmetry, but read_surface.symmetry is none");
       b.done();
@@ -122,6 +118,12 @@ class ReadSurface : public Stage {
     const std::string& path = paths[0];
     RawSurface raw = read_surface_files(paths);
     const std::optional<SymmetryPlane> plane = typed_plane(raw);
+    std::vector<BoundaryKind> outer_kinds;
+    const RawSurface outer = take_outer_patches(raw, patch_types_, outer_kinds);
+    if (!outer.tris.empty() && plane)
+      throw InputError(outer.where(0),
+                       "an input farfield round a half model is not supported: "
+                       "the farfield stage makes the half box or sphere");
     SurfaceCheckOptions first = opt_;
     first.open_ok |= plane.has_value();
     CheckedSurface s = check_topology(raw, first);
@@ -168,12 +170,18 @@ class ReadSurface : public Stage {
     }
     if (placement) std::rethrow_exception(placement);
     if (build) std::rethrow_exception(build);
+    if (!outer.tris.empty() && ctx.symmetry.active())
+      throw InputError(outer.where(0),
+                       "an input farfield round a half model is not supported: "
+                       "the farfield stage makes the half box or sphere");
     for (int sh : s.flipped_shells)
       ctx.out() << "      shell " << sh + 1 << " had negative enclosed volume: flipped\n";
     const SurfaceMesh& m = ctx.surface;
     ctx.input_path = path;
     ctx.patch_names = raw.patch_names;
     ctx.shell_count = s.shell_count;
+    ctx.outer =
+        outer.tris.empty() ? InputOuter{} : outer_boundary(outer, outer_kinds, raw, s, opt_);
     Vec3 lo = s.points[0], hi = s.points[0];
     for (const auto& p : s.points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
     ctx.bbox_lo = lo;

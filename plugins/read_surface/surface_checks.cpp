@@ -75,20 +75,6 @@ struct Rows {
   }
 };
 
-// Winding number of closed triangle set about point x (1 inside, 0 outside), by solid angles.
-double winding(const std::vector<Vec3>& P, const std::vector<std::array<int, 3>>& T,
-               const std::vector<int>& tris, const Vec3& x) {
-  double w = 0;
-  for (int t : tris) {
-    Vec3 a = P[T[t][0]] - x, b = P[T[t][1]] - x, c = P[T[t][2]] - x;
-    double la = a.norm(), lb = b.norm(), lc = c.norm();
-    double num = a.dot(b.cross(c));
-    double den = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
-    w += 2 * std::atan2(num, den);
-  }
-  return w / (4 * M_PI);
-}
-
 // The triangles of each shell.
 std::vector<std::vector<int>> by_shell(const CheckedSurface& S) {
   std::vector<std::vector<int>> out(S.shell_count);
@@ -264,6 +250,20 @@ void orient_shells(CheckedSurface& S, std::vector<std::array<int, 3>>& tris, Uni
 }
 
 }  // namespace
+
+// By solid angles.
+double winding(const std::vector<Vec3>& P, const std::vector<std::array<int, 3>>& T,
+               const std::vector<int>& tris, const Vec3& x) {
+  double w = 0;
+  for (int t : tris) {
+    Vec3 a = P[T[t][0]] - x, b = P[T[t][1]] - x, c = P[T[t][2]] - x;
+    double la = a.norm(), lb = b.norm(), lc = c.norm();
+    double num = a.dot(b.cross(c));
+    double den = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
+    w += 2 * std::atan2(num, den);
+  }
+  return w / (4 * M_PI);
+}
 
 CheckedSurface check_topology(const RawSurface& raw, const SurfaceCheckOptions& opt) {
   const Box box = checked_box(raw);

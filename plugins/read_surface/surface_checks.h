@@ -29,6 +29,10 @@ struct SurfaceCheckOptions {
   bool open_ok = false;  // an open surface is returned with its open_edges, not refused
 };
 
+// Winding number of the closed triangles `tris` of T about x (1 inside, 0 outside).
+double winding(const std::vector<Vec3>& P, const std::vector<std::array<int, 3>>& T,
+               const std::vector<int>& tris, const Vec3& x);
+
 // All the checks: check_topology, then check_placement.
 CheckedSurface check_surface(const RawSurface& raw, const SurfaceCheckOptions& opt);
 // Welding, degenerate triangles, edges, vertices, shells and their orientation.

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <memory>
 #include <sstream>
 
@@ -211,22 +212,34 @@ class TetgenFill : public Stage {
     const int box = static_cast<int>(M.points.size());
     M.points.insert(M.points.end(), F.points.begin(), F.points.end());
     M.points.insert(M.points.end(), shells.begin(), shells.end());
-    // One patch, or farfield.split's: the sides, the inlet and the outlet, those there are.
+    // One patch, or farfield.split's: the sides, the inlet and the outlet, those there are; an
+    // input's outer boundary keeps its patches, in the order they first appear.
     int first = 1;
     for (const BoundaryTag& t : M.tags) first = std::max(first, t.id + 1);
-    std::array<int, 4> tag{};  // by BoundaryKind
     auto kind = [&](size_t t) { return F.part.empty() ? BoundaryKind::farfield : F.part[t]; };
-    for (size_t t = 0; t < F.triangles.size(); ++t) tag[static_cast<int>(kind(t))] = 1;
-    int next = first;
-    for (BoundaryKind k : {BoundaryKind::farfield, BoundaryKind::inlet, BoundaryKind::outlet}) {
-      if (!tag[static_cast<int>(k)]) continue;
-      tag[static_cast<int>(k)] = next;
-      M.tags.push_back({next++, name(k), k});
+    std::vector<int> tri_tag(F.triangles.size());
+    if (!F.names.empty()) {
+      std::map<std::string, int> ids;
+      for (size_t t = 0; t < F.triangles.size(); ++t) {
+        const auto [it, fresh] = ids.try_emplace(F.names[t], first + static_cast<int>(ids.size()));
+        if (fresh) M.tags.push_back({it->second, F.names[t], kind(t)});
+        tri_tag[t] = it->second;
+      }
+    } else {
+      std::array<int, 4> tag{};  // by BoundaryKind
+      for (size_t t = 0; t < F.triangles.size(); ++t) tag[static_cast<int>(kind(t))] = 1;
+      int next = first;
+      for (BoundaryKind k : {BoundaryKind::farfield, BoundaryKind::inlet, BoundaryKind::outlet}) {
+        if (!tag[static_cast<int>(k)]) continue;
+        tag[static_cast<int>(k)] = next;
+        M.tags.push_back({next++, name(k), k});
+      }
+      for (size_t t = 0; t < F.triangles.size(); ++t) tri_tag[t] = tag[static_cast<int>(kind(t))];
     }
     for (size_t t = 0; t < F.triangles.size(); ++t) {
       const auto& f = F.triangles[t];
       M.tris.push_back({box + f[0], box + f[1], box + f[2]});
-      M.tri_tags.push_back(tag[static_cast<int>(kind(t))]);
+      M.tri_tags.push_back(tri_tag[t]);
     }
   }
 

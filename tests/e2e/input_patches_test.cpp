@@ -1,10 +1,13 @@
 // prismesh tests — the wall from several files and the types of its patches (issue 19, item 2):
 // two files mesh as one wall with their patches kept apart; a half body closed by a triangulated
-// symmetry plane, that patch typed symmetry, meshes as the open half does.
+// symmetry plane, that patch typed symmetry, meshes as the open half does; patches typed
+// farfield and inlet are the outer boundary.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <map>
 
 #include "core/io/surface_file.h"
 #include "core/shapes/shapes.h"
@@ -125,8 +128,88 @@ TEST(InputPatches, ASymmetryPatchClosingAHalfBodyMeshesAsTheOpenHalf) {
   const testing::Run far = run(pipeline(dir, "{input: " + closed + ", patches: {plane: farfield}}"),
                                dir + "/f.lb8.ugrid");
   EXPECT_EQ(far.exit_code, 1);
-  EXPECT_NE(far.err.find("'farfield' for an input patch is not supported"), std::string::npos)
+  EXPECT_NE(far.err.find("an input farfield round a half model is not supported"),
+            std::string::npos)
       << far.err;
+}
+
+// The box [-4, 4]^3's faces as 8 x 8 squares each, two triangles a square, wound out; the
+// x = -4 face apart (`front`).
+void box_faces(std::vector<Vec3>& pts, std::vector<std::array<int, 3>>& rest,
+               std::vector<std::array<int, 3>>& front, const Vec3& shift) {
+  std::map<std::array<long, 3>, int> ids;
+  auto id = [&](const Vec3& x) {
+    const std::array<long, 3> k = {std::lround(x.x() * 4), std::lround(x.y() * 4),
+                                   std::lround(x.z() * 4)};
+    auto [it, fresh] = ids.try_emplace(k, static_cast<int>(pts.size()));
+    if (fresh) pts.push_back(x + shift);
+    return it->second;
+  };
+  const int n = 8;
+  for (int a = 0; a < 3; ++a)
+    for (int s : {-1, 1}) {
+      const int u = (a + 1) % 3, w = (a + 2) % 3;
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+          int q[4];
+          const int di[4] = {0, 1, 1, 0}, dj[4] = {0, 0, 1, 1};
+          for (int m = 0; m < 4; ++m) {
+            Vec3 x = Vec3::Zero();
+            x[a] = 4.0 * s, x[u] = -4 + 8.0 * (i + di[m]) / n, x[w] = -4 + 8.0 * (j + dj[m]) / n;
+            q[m] = id(x);
+          }
+          auto& to = a == 0 && s < 0 ? front : rest;
+          if (s > 0) {
+            to.push_back({q[0], q[1], q[2]});
+            to.push_back({q[0], q[2], q[3]});
+          } else {
+            to.push_back({q[0], q[2], q[1]});
+            to.push_back({q[0], q[3], q[2]});
+          }
+        }
+    }
+}
+
+// The input's own outer boundary: a box round a sphere, its x = -4 face an inlet. The farfield
+// stage takes it in place of its own, the patches keep their names and types.
+TEST(InputPatches, AnInputOuterBoundaryIsTheFarfield) {
+  const std::string dir = testing::temp_dir("input_outer");
+  const Triangulation s = make_shape("sphere", {{"spacing", 0.1}});
+  write_stl_ascii(dir + "/body.stl", s.points, s.tris, "body");
+  for (const Vec3 shift : {Vec3(0, 0, 0), Vec3(20, 0, 0)}) {
+    std::vector<Vec3> pts;
+    std::vector<std::array<int, 3>> rest, front;
+    box_faces(pts, rest, front, shift);
+    write_stl_ascii(dir + "/rest.stl", pts, rest, "outer");
+    write_stl_ascii(dir + "/front.stl", pts, front, "front");
+    const std::string all = dir + "/domain.stl";
+    std::ofstream(all) << testing::read_file(dir + "/body.stl")
+                       << testing::read_file(dir + "/rest.stl")
+                       << testing::read_file(dir + "/front.stl");
+    const std::string out = dir + "/d.lb8.ugrid";
+    const testing::Run r =
+        run(pipeline(dir, "{input: " + all + ", patches: {outer: farfield, front: inlet}}"), out);
+    if (shift.x() != 0) {  // a box beside the body, not round it
+      EXPECT_EQ(r.exit_code, 1);
+      EXPECT_NE(r.err.find("do not enclose the wall"), std::string::npos) << r.err;
+      continue;
+    }
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(testing::read_file(dir + "/d.mapbc"), "3\n1 4000 body\n2 5000 outer\n3 7011 front\n");
+    EXPECT_EQ(testing::run_command(testing::prismesh_bin() + " check " + out + " --surface " + dir +
+                                   "/body.stl")
+                  .exit_code,
+              0);
+    if (!testing::meshcheck_bin().empty())
+      EXPECT_EQ(
+          testing::run_command(testing::meshcheck_bin() + " --surface " + dir + "/body.stl " + out)
+              .exit_code,
+          0);
+    const YAML::Node rep = YAML::LoadFile(out + ".json");
+    EXPECT_EQ(rep["farfield"]["shape"].as<std::string>(), "input");
+    // The domain is the box less the sphere.
+    EXPECT_NEAR(rep["check"]["cell_volume"].as<double>(), 512 - 4.0 / 3 * M_PI * 0.125, 0.01);
+  }
 }
 
 }  // namespace
