@@ -261,5 +261,31 @@ TEST(HalfModels, HalfWingBodyJunctionMeetsThePlane) {
   EXPECT_GT(classes["concave_concave_ridge"].as<int>(), 0);
 }
 
+// Real CAD: the corpus's wing-body is a half model mirrored about y = 0; its half (the triangles
+// on y >= 0) meshes valid, at about half the whole's cells, with the same layer coverage.
+TEST(HalfModels, RealCadHalfWingBody) {
+  const std::string dir = testing::temp_dir("half_realcad");
+  const std::string whole = testing::shared_dir() + "/geometry/realcad/18_wing_body.stl";
+  const RawSurface s = read_surface_file(whole);
+  std::vector<std::array<int, 3>> half;
+  for (const auto& t : s.tris) {
+    bool below = false, above = false;
+    for (int v : t) below |= s.points[v].y()<0, above |= s.points[v].y()> 0;
+    if (above && !below) half.push_back(t);
+  }
+  ASSERT_EQ(2 * half.size(), s.tris.size());
+  const std::string stl = dir + "/half.stl";
+  write_stl_binary(stl, s.points, half);
+  const YAML::Node h = testing::mesh_and_check(stl, dir + "/h.lb8.ugrid", true);
+  const YAML::Node w = testing::mesh_and_check(whole, dir + "/w.lb8.ugrid", true);
+  ASSERT_TRUE(h && w);
+  const double ratio = h["counts"]["elements"].as<double>() / w["counts"]["elements"].as<double>();
+  EXPECT_GT(ratio, 0.45);
+  EXPECT_LT(ratio, 0.56);
+  EXPECT_NEAR(h["layers"]["area_coverage"].as<double>(), w["layers"]["area_coverage"].as<double>(),
+              0.005);
+  EXPECT_EQ(plane_of(read_mesh(dir + "/h.lb8.ugrid")).off, 0u);
+}
+
 }  // namespace
 }  // namespace prismesh
