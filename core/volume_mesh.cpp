@@ -2,7 +2,6 @@
 #include "core/volume_mesh.h"
 
 #include <algorithm>
-#include <initializer_list>
 #include <limits>
 
 namespace prismesh {
@@ -167,57 +166,39 @@ double cell_volume(const std::vector<Vec3>& p, CellType t, const int* nodes, con
   return v;
 }
 
-int mapbc_code(BoundaryKind k) {
-  switch (k) {
-    case BoundaryKind::farfield:
-      return 5000;
-    case BoundaryKind::inlet:
-      return 7011;
-    case BoundaryKind::outlet:
-      return 7012;
-    case BoundaryKind::symmetry_x:
-      return 6661;
-    case BoundaryKind::symmetry_y:
-      return 6662;
-    case BoundaryKind::symmetry_z:
-      return 6663;
-    default:
-      return 4000;
-  }
-}
+namespace {
+
+// Each kind's FUN3D code and name, in the enum's order.
+struct KindInfo {
+  BoundaryKind kind;
+  int code;
+  const char* name;
+};
+constexpr KindInfo kinds[] = {{BoundaryKind::wall, 4000, "wall"},
+                              {BoundaryKind::farfield, 5000, "farfield"},
+                              {BoundaryKind::inlet, 7011, "inlet"},
+                              {BoundaryKind::outlet, 7012, "outlet"},
+                              {BoundaryKind::symmetry_x, 6661, "symmetry_x"},
+                              {BoundaryKind::symmetry_y, 6662, "symmetry_y"},
+                              {BoundaryKind::symmetry_z, 6663, "symmetry_z"}};
+
+const KindInfo& kind_info(BoundaryKind k) { return kinds[static_cast<int>(k)]; }
+
+}  // namespace
+
+int mapbc_code(BoundaryKind k) { return kind_info(k).code; }
+
+const char* name(BoundaryKind k) { return kind_info(k).name; }
 
 BoundaryKind kind_of_mapbc(long long code) {
-  for (BoundaryKind k :
-       {BoundaryKind::farfield, BoundaryKind::inlet, BoundaryKind::outlet, BoundaryKind::symmetry_x,
-        BoundaryKind::symmetry_y, BoundaryKind::symmetry_z})
-    if (code == mapbc_code(k)) return k;
+  for (const KindInfo& k : kinds)
+    if (code == k.code) return k.kind;
   return BoundaryKind::wall;
 }
 
-const char* name(BoundaryKind k) {
-  switch (k) {
-    case BoundaryKind::farfield:
-      return "farfield";
-    case BoundaryKind::inlet:
-      return "inlet";
-    case BoundaryKind::outlet:
-      return "outlet";
-    case BoundaryKind::symmetry_x:
-      return "symmetry_x";
-    case BoundaryKind::symmetry_y:
-      return "symmetry_y";
-    case BoundaryKind::symmetry_z:
-      return "symmetry_z";
-    default:
-      return "wall";
-  }
-}
-
 BoundaryKind kind_of_name(const std::string& n) {
-  for (BoundaryKind k :
-       {BoundaryKind::farfield, BoundaryKind::inlet, BoundaryKind::outlet, BoundaryKind::symmetry_x,
-        BoundaryKind::symmetry_y, BoundaryKind::symmetry_z})
-    if (n == name(k)) return k;
+  for (const KindInfo& k : kinds)
+    if (n == k.name) return k.kind;
   return BoundaryKind::wall;
 }
 

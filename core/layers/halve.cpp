@@ -203,8 +203,8 @@ void halve_layers(Context& ctx) {
     if (side > 0) envelope.push_back(t);
   }
   // Hole points inside a shell the plane cuts need not be kept (the fill's facet on the plane
-  // leaves that shell's inside open to the outside, which TetGen removes); a mirror shell's is
-  // its image's.
+  // leaves that shell's inside open to the outside, which TetGen removes); a mirror shell's goes
+  // with it (a shell off the plane has its own, from its first face, an input one).
   std::vector<Vec3> holes;
   for (const Vec3& h : ctx.holes) {
     const double d = P.height(h);

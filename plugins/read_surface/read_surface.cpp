@@ -117,13 +117,12 @@ class ReadSurface : public Stage {
     const std::vector<std::string> paths = resolved();
     const std::string& path = paths[0];
     RawSurface raw = read_surface_files(paths);
-    const std::optional<SymmetryPlane> plane = typed_plane(raw);
+    Box box = Box::empty();
+    for (const Vec3& p : raw.points) box.extend(p);
+    const double tol = plane_tolerance * (box.hi - box.lo).norm();
+    const std::optional<SymmetryPlane> plane = typed_plane(raw, tol);
     std::vector<BoundaryKind> outer_kinds;
     const RawSurface outer = take_outer_patches(raw, patch_types_, outer_kinds);
-    if (!outer.tris.empty() && plane)
-      throw InputError(outer.where(0),
-                       "an input farfield round a half model is not supported: "
-                       "the farfield stage makes the half box or sphere");
     SurfaceCheckOptions first = opt_;
     first.open_ok |= plane.has_value();
     CheckedSurface s = check_topology(raw, first);
@@ -131,9 +130,6 @@ class ReadSurface : public Stage {
     ctx.symmetry = SymmetryPlane{};
     if (!s.open_edges.empty()) {
       // A half model: from here on the wall is the whole body, mirrored (half_model.h).
-      Box box = Box::empty();
-      for (const Vec3& p : s.points) box.extend(p);
-      const double tol = plane_tolerance * (box.hi - box.lo).norm();
       ctx.symmetry = boundary_plane(raw, s, plane, tol);
       raw = mirrored_whole(raw, s, ctx.symmetry, tol);
       SurfaceCheckOptions closed = opt_;
@@ -224,11 +220,8 @@ class ReadSurface : public Stage {
 
  private:
   // The symmetry plane given, or that of the patches typed symmetry (their faces dropped).
-  std::optional<SymmetryPlane> typed_plane(RawSurface& raw) const {
+  std::optional<SymmetryPlane> typed_plane(RawSurface& raw, double tol) const {
     if (patch_types_.empty()) return plane_;
-    Box box = Box::empty();
-    for (const Vec3& p : raw.points) box.extend(p);
-    const double tol = plane_tolerance * (box.hi - box.lo).norm();
     const std::optional<SymmetryPlane> P = drop_symmetry_patches(raw, patch_types_, tol);
     if (!P) return plane_;
     if (plane_ && (plane_->axis != P->axis || std::abs(plane_->value - P->value) > tol))

@@ -90,8 +90,7 @@ class PlaneSampler {
   double L_, g_;
 };
 
-}  // namespace
-
+// Open edges (used by one triangle) of triangles [begin, end) of `t`, as point pairs, in order.
 std::vector<std::array<int, 2>> open_edges(const std::vector<std::array<int, 3>>& t, size_t begin,
                                            size_t end) {
   std::map<std::array<int, 2>, int> uses;
@@ -105,6 +104,8 @@ std::vector<std::array<int, 2>> open_edges(const std::vector<std::array<int, 3>>
     if (n == 1) open.push_back(e);
   return open;
 }
+
+}  // namespace
 
 PlaneFacet plane_facet(const SymmetryPlane& P, const TetgenInput& in, size_t envelope_triangles,
                        double L, double grading) {

@@ -25,8 +25,4 @@ struct PlaneFacet {
 PlaneFacet plane_facet(const SymmetryPlane& P, const TetgenInput& in, size_t envelope_triangles,
                        double L, double grading);
 
-// Open edges (used by one triangle) of triangles [begin, end) of `t`, as point pairs, in order.
-std::vector<std::array<int, 2>> open_edges(const std::vector<std::array<int, 3>>& t, size_t begin,
-                                           size_t end);
-
 }  // namespace prismesh

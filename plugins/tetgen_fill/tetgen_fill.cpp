@@ -212,30 +212,23 @@ class TetgenFill : public Stage {
     const int box = static_cast<int>(M.points.size());
     M.points.insert(M.points.end(), F.points.begin(), F.points.end());
     M.points.insert(M.points.end(), shells.begin(), shells.end());
-    // One patch, or farfield.split's: the sides, the inlet and the outlet, those there are; an
-    // input's outer boundary keeps its patches, in the order they first appear.
-    int first = 1;
-    for (const BoundaryTag& t : M.tags) first = std::max(first, t.id + 1);
+    // A patch per name (an input's outer boundary's patch, else its kind's name: one patch, or
+    // farfield.split's sides, inlet and outlet), numbered by kind, then by first appearance.
+    int next = 1;
+    for (const BoundaryTag& t : M.tags) next = std::max(next, t.id + 1);
     auto kind = [&](size_t t) { return F.part.empty() ? BoundaryKind::farfield : F.part[t]; };
+    auto patch = [&](size_t t) {
+      return F.names.empty() ? std::string(name(kind(t))) : F.names[t];
+    };
     std::vector<int> tri_tag(F.triangles.size());
-    if (!F.names.empty()) {
-      std::map<std::string, int> ids;
+    std::map<std::string, int> ids;
+    for (BoundaryKind k : {BoundaryKind::farfield, BoundaryKind::inlet, BoundaryKind::outlet})
       for (size_t t = 0; t < F.triangles.size(); ++t) {
-        const auto [it, fresh] = ids.try_emplace(F.names[t], first + static_cast<int>(ids.size()));
-        if (fresh) M.tags.push_back({it->second, F.names[t], kind(t)});
+        if (kind(t) != k) continue;
+        const auto [it, fresh] = ids.try_emplace(patch(t), next);
+        if (fresh) M.tags.push_back({next++, patch(t), k});
         tri_tag[t] = it->second;
       }
-    } else {
-      std::array<int, 4> tag{};  // by BoundaryKind
-      for (size_t t = 0; t < F.triangles.size(); ++t) tag[static_cast<int>(kind(t))] = 1;
-      int next = first;
-      for (BoundaryKind k : {BoundaryKind::farfield, BoundaryKind::inlet, BoundaryKind::outlet}) {
-        if (!tag[static_cast<int>(k)]) continue;
-        tag[static_cast<int>(k)] = next;
-        M.tags.push_back({next++, name(k), k});
-      }
-      for (size_t t = 0; t < F.triangles.size(); ++t) tri_tag[t] = tag[static_cast<int>(kind(t))];
-    }
     for (size_t t = 0; t < F.triangles.size(); ++t) {
       const auto& f = F.triangles[t];
       M.tris.push_back({box + f[0], box + f[1], box + f[2]});

@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <map>
 
 #include "core/io/surface_file.h"
 #include "core/shapes/shapes.h"
@@ -133,41 +132,16 @@ TEST(InputPatches, ASymmetryPatchClosingAHalfBodyMeshesAsTheOpenHalf) {
       << far.err;
 }
 
-// The box [-4, 4]^3's faces as 8 x 8 squares each, two triangles a square, wound out; the
-// x = -4 face apart (`front`).
+// The box [-4, 4]^3 (moved by `shift`), its faces' triangles on x = -4 (`front`) apart.
 void box_faces(std::vector<Vec3>& pts, std::vector<std::array<int, 3>>& rest,
                std::vector<std::array<int, 3>>& front, const Vec3& shift) {
-  std::map<std::array<long, 3>, int> ids;
-  auto id = [&](const Vec3& x) {
-    const std::array<long, 3> k = {std::lround(x.x() * 4), std::lround(x.y() * 4),
-                                   std::lround(x.z() * 4)};
-    auto [it, fresh] = ids.try_emplace(k, static_cast<int>(pts.size()));
-    if (fresh) pts.push_back(x + shift);
-    return it->second;
-  };
-  const int n = 8;
-  for (int a = 0; a < 3; ++a)
-    for (int s : {-1, 1}) {
-      const int u = (a + 1) % 3, w = (a + 2) % 3;
-      for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j) {
-          int q[4];
-          const int di[4] = {0, 1, 1, 0}, dj[4] = {0, 0, 1, 1};
-          for (int m = 0; m < 4; ++m) {
-            Vec3 x = Vec3::Zero();
-            x[a] = 4.0 * s, x[u] = -4 + 8.0 * (i + di[m]) / n, x[w] = -4 + 8.0 * (j + dj[m]) / n;
-            q[m] = id(x);
-          }
-          auto& to = a == 0 && s < 0 ? front : rest;
-          if (s > 0) {
-            to.push_back({q[0], q[1], q[2]});
-            to.push_back({q[0], q[2], q[3]});
-          } else {
-            to.push_back({q[0], q[2], q[1]});
-            to.push_back({q[0], q[3], q[2]});
-          }
-        }
-    }
+  const Triangulation b = make_shape("box", {{"a", 8}, {"b", 8}, {"c", 8}, {"spacing", 1}});
+  for (const Vec3& p : b.points) pts.push_back(p + shift);
+  for (const auto& t : b.tris) {
+    bool on = true;
+    for (int v : t) on &= b.points[v].x() == -4;
+    (on ? front : rest).push_back(t);
+  }
 }
 
 // The input's own outer boundary: a box round a sphere, its x = -4 face an inlet. The farfield
