@@ -117,7 +117,8 @@ if(EXISTS "${PRISMESH_SHARED_DIR}/tools/openfoam/env.sh" AND NOT PRISMESH_SANITI
              "half_capsule|shape:capsule half=1 radius=0.5 length=2 spacing=0.05"
              "half_wing|shape:wing half=1 chord=1 span=1.5 spacing=0.05"
              "half_box|shape:box half=1 spacing=0.1"
-             "half_wing_body|shape:wing_body half=1 spacing=0.05")
+             "half_wing_body|shape:wing_body half=1 spacing=0.05"
+             "half_octahedron|shape:octahedron half=1 spacing=0.05")
   foreach(name 01_unit_box 02_box_wedge 03_cube_missing_octant 04_two_box 05_box_through_hole
                06_two_cubes_saddle 07_two_spheres 08_sphere 09_hemisphere_cylinder
                10a_payload_sharp_rim 10b_double_cone 11_naca0012_wing 12a_thin_plate_rounded

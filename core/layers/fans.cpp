@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <set>
 
 #include "core/errors.h"
 #include "core/geometry/cell_aspect.h"
@@ -20,6 +21,10 @@ EndCurves end_curves(const SurfaceMesh& m, CornerCurves& corner, OpenMesh::EdgeH
 namespace {
 
 using Ends = std::vector<EndCurves>;
+
+bool on_plane(const SurfaceMesh& m, const SymmetryPlane& P, VH v) {
+  return point(m, v)[P.axis] == P.value;
+}
 
 VH end_node(const SurfaceMesh& m, EH e, int end) {
   return end == 0 ? m.from_vertex_handle(m.halfedge_handle(e, 0))
@@ -76,9 +81,21 @@ std::map<int, int> chain_segments(Context& ctx, const Ends& ends, const std::vec
                         ridge_segments_within(edge_length / h1, turn, max_aspect)});
     }
   }
+  // A ridge lying in a half model's symmetry plane (both ends on it: read_surface refuses any
+  // other wall edge that touches it) is cut by the plane along its middle fan curve, which
+  // place_points keeps in the plane: an even fan has one, so no blend cell crosses the plane.
+  std::set<int> in_plane;
+  if (ctx.symmetry.active())
+    for (auto e : m.edges()) {
+      const auto h = m.halfedge_handle(e, 0);
+      if (blended[e.idx()] && on_plane(m, ctx.symmetry, m.from_vertex_handle(h)) &&
+          on_plane(m, ctx.symmetry, m.to_vertex_handle(h)))
+        in_plane.insert(uf.find(e.idx()));
+    }
   for (auto& [root, seg] : segments) {
     const int cap = most[root];
     if (seg > cap) seg = cap, ++s.capped_chains;
+    if (in_plane.count(root) && seg % 2) seg += seg + 1 <= cap || seg == 1 ? 1 : -1;
   }
   s.chains = static_cast<int>(segments.size());
   for (const auto& [root, seg] : segments) s.chains_by_segments[seg]++;

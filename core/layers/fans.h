@@ -29,7 +29,8 @@ EndCurves end_curves(const SurfaceMesh& m, CornerCurves& corner, OpenMesh::EdgeH
 // max_fan_segments), capped so the first-layer blend cells (edge length L along the ridge, h1
 // high, a segment angle phi wide) keep OpenFOAM's aspect ratio, about
 // (2 L / h1) (1 + sin(phi / 2)) / sin(phi), at most max_aspect (checkMesh fails a mesh above
-// 1000): finer fans on a long edge make slivers solvers reject.
+// 1000): finer fans on a long edge make slivers solvers reject. A chain with a ridge lying in a
+// half model's symmetry plane gets an even size, so its middle curve lies in the plane.
 FanSummary build_fans(Context& ctx, double total_height, double first_height, double max_aspect);
 
 }  // namespace prismesh

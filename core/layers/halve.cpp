@@ -43,8 +43,9 @@ int side_of(const std::vector<signed char>& s, const int* v, int n) {
   e << "a " << name(i.kind) << " " << name(t) << " in layer " << i.layer;
   if (i.node_class >= 0) e << " (" << name(static_cast<NodeClass>(i.node_class)) << ")";
   e << " near " << to_string(c) << " crosses the symmetry plane " << ctx.symmetry.name()
-    << ": blends across the plane (a convex ridge lying in it, a corner on it) are not supported "
-       "in a half model; mesh the whole body";
+    << ": this blend is not cut by the plane along its cells' faces (fans of ridges lying in "
+       "it and sphere caps of corners on it are; other templates at nodes on it may not be); "
+       "mesh the whole body";
   throw GeometryError(e.str());
 }
 

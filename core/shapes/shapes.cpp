@@ -6,6 +6,7 @@
 
 #include "core/errors.h"
 #include "core/shapes/box_hole.h"
+#include "core/shapes/octahedron.h"
 #include "core/shapes/voxels.h"
 #include "core/shapes/wing.h"
 
@@ -45,9 +46,11 @@ std::string shape_help() {
          "  box a=1 b=1 c=1 spacing=0.1   (sides a, b, c about the origin: sharp ridges, corners)\n"
          "  wing_body spacing=0.05   (a box fuselage along x with a box wing on top: concave\n"
          "             junction ridges across y=0)\n"
+         "  octahedron size=1 spacing=0.1   (corners at +-size on the axes: four convex ridges\n"
+         "             at each)\n"
          "  half=1 with sphere, ellipsoid, capsule, cylinder or hemisphere_cylinder: the half\n"
-         "             y >= 0, open on the plane y = 0; with wing: open at the root; with box and\n"
-         "             wing_body: the half y >= 0 (a half model)\n";
+         "             y >= 0, open on the plane y = 0; with wing: open at the root; with box,\n"
+         "             wing_body and octahedron: the half y >= 0 (a half model)\n";
 }
 
 namespace {
@@ -66,6 +69,7 @@ const std::map<std::string, std::map<std::string, double>>& shape_keys() {
       {"tube", {{"radius", 0.5}, {"hole", 0.1}, {"length", 1.0}, {"spacing", 0.05}}},
       {"box", {{"a", 1.0}, {"b", 1.0}, {"c", 1.0}, {"spacing", 0.1}}},
       {"wing_body", {{"spacing", 0.05}}},
+      {"octahedron", {{"size", 1.0}, {"spacing", 0.1}}},
       {"wing",
        {{"chord", 1.0},
         {"span", 1.5},
@@ -128,10 +132,10 @@ Triangulation make_shape(const std::string& name, const std::map<std::string, do
     given.erase(it);
     if (half && name != "sphere" && name != "ellipsoid" && name != "capsule" &&
         name != "cylinder" && name != "hemisphere_cylinder" && name != "wing" && name != "box" &&
-        name != "wing_body")
+        name != "wing_body" && name != "octahedron")
       throw InputError("half",
                        "is for sphere, ellipsoid, capsule, cylinder, hemisphere_cylinder, wing, "
-                       "box and wing_body");
+                       "box, wing_body and octahedron");
   }
   const std::map<std::string, double> p = shape_params(name, given);
   const double h = p.at("spacing");
@@ -185,6 +189,12 @@ Triangulation make_shape(const std::string& name, const std::map<std::string, do
     if (r >= R) throw InputError("hole", "must be smaller than radius");
     return revolved(name, {line(0, r, 0, R), line(0, R, L, R), line(L, R, L, r), line(L, r, 0, r)},
                     uniform, true, false);
+  }
+  if (name == "octahedron") {
+    const double a = p.at("size");
+    const double n = std::ceil(a * std::sqrt(2.0) / h);
+    refuse_too_many(name, (half ? 4 : 8) * n * n);
+    return octahedron(a, h, half);
   }
   if (name == "box" || name == "wing_body") {
     std::vector<GridBox> boxes;

@@ -112,10 +112,10 @@ PlaneFacet plane_facet(const SymmetryPlane& P, const TetgenInput& in, size_t env
   const int u = (P.axis + 1) % 3, w = (P.axis + 2) % 3;
   auto flat = [&](const Vec3& x) { return P2(x[u], x[w]); };
   PlaneFacet F;
-  F.segments = open_edges(in.triangles, 0, envelope_triangles);
+  const std::vector<std::array<int, 2>> traced = open_edges(in.triangles, 0, envelope_triangles);
   std::vector<std::array<P2, 2>> trace;
   std::vector<double> target;
-  for (const auto& e : F.segments) {
+  for (const auto& e : traced) {
     trace.push_back({flat(in.points[e[0]]), flat(in.points[e[1]])});
     target.push_back(0.5 * (in.target[e[0]] + in.target[e[1]]));
   }
@@ -127,7 +127,11 @@ PlaneFacet plane_facet(const SymmetryPlane& P, const TetgenInput& in, size_t env
     rim.push_back({flat(in.points[e[0]]), flat(in.points[e[1]])});
     for (const P2& x : rim.back()) lo = lo.cwiseMin(x), hi = hi.cwiseMax(x);
   }
-  F.segments.insert(F.segments.end(), outline.begin(), outline.end());
+  // The outline first: TetGen takes the facet's plane from its first polygons, and the trace's
+  // straight runs (a ridge lying in the plane) made that degenerate (an assertion in slocate on
+  // the half octahedron at layers.H = 0.12).
+  F.segments = outline;
+  F.segments.insert(F.segments.end(), traced.begin(), traced.end());
   std::vector<P2> points;
   PlaneSampler(std::move(trace), std::move(target), std::move(rim), L, grading)
       .sample(lo, hi, points, F.target);

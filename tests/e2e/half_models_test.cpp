@@ -223,6 +223,41 @@ TEST(HalfModels, HalfBoxWithRidgesAcrossThePlane) {
   EXPECT_EQ(p.off, 0u);
 }
 
+// A half octahedron: four convex ridges lie in the plane (a keel) and four corners of four
+// ridges sit on it. The plane cuts their fans and caps along curves it holds: fans of ridges in
+// the plane are even (their middle curve in it), and so are the caps' ring sides there.
+TEST(HalfModels, HalfOctahedronRidgesAndCornersInThePlane) {
+  const std::string dir = testing::temp_dir("half_octahedron");
+  const std::string half = shape(dir, "half", "octahedron half=1 spacing=0.04");
+  const std::string whole = shape(dir, "whole", "octahedron spacing=0.04");
+  // Thick layers: fans of several segments, and caps with rings, at the corners.
+  const std::string set = "--set layers.H=0.12 --set layers.fan_aspect=100000";
+  const YAML::Node h = testing::mesh_and_check(half, dir + "/h.lb8.ugrid", true, set);
+  const YAML::Node w = testing::mesh_and_check(whole, dir + "/w.lb8.ugrid", true, set);
+  ASSERT_TRUE(h);
+  ASSERT_TRUE(w);
+  EXPECT_DOUBLE_EQ(h["layers"]["area_coverage"].as<double>(), 1.0);
+  const VolumeMesh m = read_mesh(dir + "/h.lb8.ugrid");
+  const Plane p = plane_of(m);
+  EXPECT_EQ(p.off, 0u);
+  // The in-plane ridges' blend hexes stand on the plane with a face.
+  size_t ridge = 0;
+  for (const auto& c : m.hexes) {
+    int on = 0;
+    for (int v : c) on += m.points[v].y() == 0.0;
+    ridge += on == 4;
+  }
+  EXPECT_GT(ridge, 0u);
+  // Half the whole's layer cells: a little more, as its fans at the plane are even.
+  auto layer_cells = [](const YAML::Node& r) {
+    return r["counts"]["elements"].as<double>() - r["counts"]["inviscid_tets"].as<double>();
+  };
+  const double ratio = layer_cells(h) / layer_cells(w);
+  EXPECT_GT(ratio, 0.5);
+  EXPECT_LT(ratio, 0.52);
+  EXPECT_DOUBLE_EQ(w["layers"]["area_coverage"].as<double>(), 1.0);
+}
+
 // A half NACA 0012 wing: its sharp trailing edge (a convex ridge, fanned) meets the plane at the
 // root, where the fan's curves lie in the plane; a tip cap with its ridges and corners.
 TEST(HalfModels, HalfWingTrailingEdgeMeetsThePlane) {

@@ -62,12 +62,18 @@ class SphereCap : public CentroidCap {
         ring[0].curve.push_back(poly[k]);
         ring[0].u.push_back(s + double(k - starts[s]) / (starts[s + 1] - starts[s]));
       }
+    // On a half model's symmetry plane the plane bisects the sides it crosses (the fans of
+    // ridges lying in it, even there: core/layers/fans.h): an even count per side puts a ring
+    // point on it, which place_points keeps in the plane, so no cap cell crosses it.
+    const SymmetryPlane& P = ctx.symmetry;
+    const bool on_plane = P.active() && point(ctx.surface, v)[P.axis] == P.value;
     for (int j = 1; j <= rings; ++j) {
       const double t = 1.0 - static_cast<double>(j) / (rings + 1);
       Ring r;
       for (int s = 0; s < sides; ++s) {
         const Vec3 &a = d[starts[s]], &b = d[starts[s + 1] % m];
-        const int n = std::max(1, static_cast<int>(std::lround(arc(a, b) * t / edge)));
+        int n = std::max(1, static_cast<int>(std::lround(arc(a, b) * t / edge)));
+        if (on_plane && n % 2) ++n;
         for (int i = 0; i < n; ++i) {
           r.u.push_back(s + double(i) / n);
           r.curve.push_back(C.add(v.idx(), slerp(c, slerp(a, b, double(i) / n), t), 0));
