@@ -85,6 +85,19 @@ void add_plane_facet(const TetgenInput& in, tetgenio::facet& F) {
     for (int d = 0; d < 3; ++d) F.holelist[3 * h + d] = in.plane_holes[h][d];
 }
 
+// No boundary face of TetGen's mesh holds a point it added (-Y left no Steiner point on the
+// envelope, the farfield or the plane).
+bool boundary_kept(const tetgenio& out, int input_points) {
+  if (!out.neighborlist || out.numberofcorners != 4) return false;
+  for (int t = 0; t < out.numberoftetrahedra; ++t)
+    for (int k = 0; k < 4; ++k) {
+      if (out.neighborlist[4 * t + k] >= 0) continue;
+      for (int j = 0; j < 4; ++j)
+        if (j != k && out.tetrahedronlist[4 * t + j] >= input_points) return false;
+    }
+  return true;
+}
+
 }  // namespace
 
 TetgenOutput run_tetgen(const TetgenInput& in, bool phases) {
@@ -119,18 +132,28 @@ TetgenOutput run_tetgen(const TetgenInput& in, bool phases) {
   std::string sw = in.switches + (phases ? "nz" : "nQz");
   std::vector<char> buf(sw.begin(), sw.end());
   buf.push_back(0);
-  tetgenbehavior b;
-  if (!b.parse_commandline(buf.data())) throw GeometryError("TetGen: bad switches '" + sw + "'");
-  {
-    // TetGen prints its diagnostics to stdout even with -Q; keep them off the user's terminal
-    // (the error is reported as one line below).
-    std::optional<QuietStdout> quiet;
-    if (!phases) quiet.emplace();
-    try {
-      tetrahedralize(&b, &tin, &tout);
-    } catch (int code) {
-      throw GeometryError("TetGen failed: " + reason(code));
+  // While recovering a missing boundary edge TetGen flips round it in stars it grows without
+  // bound by default; on a sliver envelope (an aerofoil's span-long triangles) a few edges took
+  // most of a fill that way. With stars bounded it inserts Steiner points instead, which -Y then
+  // suppresses; should one stay on the boundary, TetGen runs again unbounded.
+  for (const int star : {flip_star_limit, -1}) {
+    tetgenbehavior b;
+    if (!b.parse_commandline(buf.data())) throw GeometryError("TetGen: bad switches '" + sw + "'");
+    b.flipstarsize = star;
+    if (star < 0) tout.deinitialize(), tout.initialize();
+    {
+      // TetGen prints its diagnostics to stdout even with -Q; keep them off the user's terminal
+      // (the error is reported as one line below).
+      std::optional<QuietStdout> quiet;
+      if (!phases) quiet.emplace();
+      try {
+        tetrahedralize(&b, &tin, &tout);
+      } catch (int code) {
+        if (star < 0) throw GeometryError("TetGen failed: " + reason(code));
+        continue;
+      }
     }
+    if (star < 0 || boundary_kept(tout, tin.numberofpoints)) break;
   }
   if (tout.numberofpoints < tin.numberofpoints || tout.numberofcorners != 4)
     throw GeometryError("TetGen returned an unexpected mesh");

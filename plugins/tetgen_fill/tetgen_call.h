@@ -30,6 +30,9 @@ struct TetgenOutput {
   std::vector<std::array<int, 4>> neighbours;
 };
 
+// The largest flip star TetGen may build recovering a boundary edge in the first attempt.
+constexpr int flip_star_limit = 32;
+
 // `phases`: TetGen prints its phases ("Refining mesh...") on stdout, for the worker's log;
 // else it is quiet and stdout is held off for the call.
 TetgenOutput run_tetgen(const TetgenInput& in, bool phases = false);
