@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <set>
 #include <vector>
 
 #include "core/errors.h"
@@ -61,6 +62,49 @@ TEST(TetgenCall, IntersectingInputIsACleanError) {
   add_box(good, Vec3(0, 0, 0), Vec3(1, 1, 1), 0.3);
   good.switches = "pYq1.3/15m";
   EXPECT_GE(run_tetgen(good).tets.size(), 6u);
+}
+
+// A thin aerofoil-like section extruded along y with no point between its ends: span-long
+// sliver triangles, whose edges TetGen recovers with flip stars bounded first (run_tetgen).
+// Whichever attempt gives the mesh, its boundary is the input's: every face without a
+// neighbour is an input triangle, and none holds a point TetGen added.
+TEST(TetgenCall, SpanLongSliversKeepTheirBoundary) {
+  TetgenInput in;
+  add_box(in, Vec3(-2, -2, -2), Vec3(3, 3, 2), 0.5);
+  const int n = 120, base = static_cast<int>(in.points.size());
+  for (int end = 0; end < 2; ++end)
+    for (int k = 0; k < n; ++k) {
+      const double a = 2 * M_PI * k / n;
+      in.points.emplace_back(0.5 * std::cos(a), end, 0.01 * std::sin(a));
+    }
+  in.points.emplace_back(0, 0, 0);
+  in.points.emplace_back(0, 1, 0);
+  in.target.resize(in.points.size(), 0.05);
+  const int c0 = base + 2 * n, c1 = c0 + 1;
+  for (int k = 0; k < n; ++k) {
+    const int a = base + k, b = base + (k + 1) % n;
+    in.triangles.push_back({a, b, b + n});
+    in.triangles.push_back({a, b + n, a + n});
+    in.triangles.push_back({c0, b, a});
+    in.triangles.push_back({c1, a + n, b + n});
+  }
+  in.holes.push_back(Vec3(0, 0.5, 0));
+  in.switches = "pY";
+  const TetgenOutput out = run_tetgen(in);
+  std::set<std::array<int, 3>> input, boundary;
+  for (auto t : in.triangles) std::sort(t.begin(), t.end()), input.insert(t);
+  const int points = static_cast<int>(in.points.size());
+  for (size_t t = 0; t < out.tets.size(); ++t)
+    for (int k = 0; k < 4; ++k) {
+      if (out.neighbours[t][k] >= 0) continue;
+      std::array<int, 3> f;
+      for (int j = 0, i = 0; j < 4; ++j)
+        if (j != k) f[i++] = out.tets[t][j];
+      for (int v : f) EXPECT_LT(v, points);
+      std::sort(f.begin(), f.end());
+      boundary.insert(f);
+    }
+  EXPECT_EQ(boundary, input);
 }
 
 // TetGen merges input points closer than -T times its box's diagonal: a unit box deep inside one
