@@ -127,10 +127,12 @@ PlaneFacet plane_facet(const SymmetryPlane& P, const TetgenInput& in, size_t env
     rim.push_back({flat(in.points[e[0]]), flat(in.points[e[1]])});
     for (const P2& x : rim.back()) lo = lo.cwiseMin(x), hi = hi.cwiseMax(x);
   }
-  // The outline first: TetGen takes the facet's plane from its first polygons, and the trace's
-  // straight runs (a ridge lying in the plane) made that degenerate (an assertion in slocate on
-  // the half octahedron at layers.H = 0.12).
+  // The outline first. TetGen's handling of this facet depends on its polygons' order: the half
+  // octahedron at layers.H = 0.12 failed with the trace first (an assertion in slocate), a half
+  // star-profile prism fails with the outline first (recoversubfaces) and fills with the trace
+  // first; finish_fill tries the other order when one fails (bench/RESULTS.md).
   F.segments = outline;
+  F.outline = outline.size();
   F.segments.insert(F.segments.end(), traced.begin(), traced.end());
   std::vector<P2> points;
   PlaneSampler(std::move(trace), std::move(target), std::move(rim), L, grading)

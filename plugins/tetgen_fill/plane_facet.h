@@ -14,8 +14,9 @@
 namespace prismesh {
 
 struct PlaneFacet {
-  std::vector<std::array<int, 2>> segments;  // input points of `in`
-  std::vector<Vec3> points;                  // new points, for the caller to append
+  std::vector<std::array<int, 2>> segments;  // input points of `in`: the outline, then the trace
+  size_t outline = 0;
+  std::vector<Vec3> points;  // new points, for the caller to append
   std::vector<double> target;
 };
 

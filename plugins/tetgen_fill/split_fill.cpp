@@ -1,6 +1,7 @@
 // prismesh — the inviscid region cut in two at the first sizing shell (split_fill.h).
 #include "plugins/tetgen_fill/split_fill.h"
 
+#include <algorithm>
 #include <numeric>
 
 #include "core/errors.h"
@@ -64,7 +65,22 @@ FinishedFill finish_fill(std::vector<std::unique_ptr<TetgenJob>>& jobs,
   try {
     finish_all();
   } catch (const GeometryError& e) {
-    if (parts.size() == 1) throw;
+    if (parts.size() == 1) {
+      if (whole.plane_outline == 0) throw;
+      f = FinishedFill{};
+      f.plane_reordered = e.what();
+      jobs.clear();
+      TetgenInput again = whole;
+      std::rotate(again.plane_segments.begin(),
+                  again.plane_segments.begin() + static_cast<long>(whole.plane_outline),
+                  again.plane_segments.end());
+      again.plane_outline = 0;
+      parts = whole_part(again);
+      jobs.push_back(std::make_unique<TetgenJob>(parts[0].in));
+      restarted();
+      finish_all();
+      return f;
+    }
     f = FinishedFill{};
     f.split_failed = e.what();
     jobs.clear();  // stops the other part's worker

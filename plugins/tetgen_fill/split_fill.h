@@ -48,11 +48,13 @@ std::vector<FillPart> whole_part(const TetgenInput& whole);
 // Debian's TetGen 1.5.0 fails on some parts whose whole it fills (an assertion in its segment
 // recovery, addsteiner4recoversegment): the split only saves time, so where one of several
 // parts fails the others are stopped and `whole` is filled in one call; `parts` becomes that
-// one part and `split_failed` says why. A failure of a single part, or of the whole, is thrown.
+// one part and `split_failed` says why. Where the one call of a half model fails, it is made
+// again with the plane facet's polygons in the other order, the trace first (plane_facet.h), and
+// `plane_reordered` says why. Any other failure is thrown.
 struct FinishedFill {
   std::vector<TetgenOutput> outs;
   std::vector<double> seconds, peak_mb;  // each call's TetGen time and worker high-water mark
-  std::string split_failed;
+  std::string split_failed, plane_reordered;
 };
 // `restarted` is called when the whole is started in place of the parts.
 FinishedFill finish_fill(

@@ -18,6 +18,7 @@ struct TetgenInput {
   // A half model's symmetry plane, one facet more (plane_facet.h): its segments and its single
   // points (TetGen's polygons of two and of one vertex), and points in its holes. Empty without.
   std::vector<std::array<int, 2>> plane_segments;
+  size_t plane_outline = 0;  // the farfield outline's segments, which come first
   std::vector<int> plane_points;
   std::vector<Vec3> plane_holes;
 };

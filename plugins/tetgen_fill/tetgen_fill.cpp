@@ -133,6 +133,9 @@ class TetgenFill : public Stage {
     if (!done.split_failed.empty())
       ctx.out() << "      the two parts failed (" << done.split_failed
                 << "); TetGen again on the whole\n";
+    if (!done.plane_reordered.empty())
+      ctx.out() << "      the fill failed (" << done.plane_reordered
+                << "); TetGen again with the symmetry plane's trace first\n";
     Json& r = ctx.report["fill"];
     r["switches"] = in.switches;
     r["started_ahead"] = Json(ahead && reused == P.size());
@@ -154,6 +157,7 @@ class TetgenFill : public Stage {
     r["uncut"] = layout.uncut;  // why the fill was not cut at the first shell, or empty
     if (P.size() > 1) r["cut_distance"] = Json(layout.cut_distance);
     r["split_failed"] = done.split_failed;  // why the parts were filled again as one, or empty
+    r["plane_reordered"] = done.plane_reordered;  // why the plane facet was given again, or empty
     r["min_dihedral_deg"] = Json(worst);
     r["tets_below_dihedral_bound"] = Json(taken.below);
     char buf[160];
@@ -455,6 +459,7 @@ class TetgenFill : public Stage {
       const PlaneFacet plane = plane_facet(ctx.symmetry, in, layout->envelope_triangles, F.target,
                                            grading_ > 0 ? grading_ : ungraded_fill_grading);
       in.plane_segments = plane.segments;
+      in.plane_outline = plane.outline;
       for (size_t k = 0; k < plane.points.size(); ++k) {
         in.plane_points.push_back(static_cast<int>(in.points.size() + k));
         if (global)

@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <map>
+#include <vector>
 
 #include "core/io/mesh_file.h"
 #include "core/io/surface_file.h"
@@ -256,6 +258,99 @@ TEST(HalfModels, HalfOctahedronRidgesAndCornersInThePlane) {
   EXPECT_GT(ratio, 0.5);
   EXPECT_LT(ratio, 0.52);
   EXPECT_DOUBLE_EQ(w["layers"]["area_coverage"].as<double>(), 1.0);
+}
+
+// The half y >= 0 of a prism along x (length 2) whose section is the convex-or-not polygon
+// `profile` of (y, z) points from the plane's top point to its bottom one: sides split at
+// spacing h, flat ends in rings round the section's centroid, as an OBJ file. The order of the
+// points and of each triangle's corners is that of the script that found the case below: it is
+// part of TetGen's input, and TetGen's failure there depends on it.
+std::string profile_prism(const std::string& path, const std::vector<std::array<double, 2>>& pr,
+                          double h) {
+  const double L = 2;
+  std::vector<Vec3> V;
+  std::map<std::array<long long, 3>, int> id;
+  std::vector<std::array<int, 3>> T;
+  auto v = [&](const Vec3& p) {
+    const std::array<long long, 3> k = {std::llround(p.x() * 1e12), std::llround(p.y() * 1e12),
+                                        std::llround(p.z() * 1e12)};
+    auto [it, fresh] = id.emplace(k, static_cast<int>(V.size()));
+    if (fresh) V.push_back(p);
+    return it->second;
+  };
+  std::vector<std::array<double, 2>> loop;
+  size_t sides = 0;
+  for (size_t s = 0; s < pr.size(); ++s) {
+    const auto &a = pr[s], &b = pr[(s + 1) % pr.size()];
+    const int n =
+        std::max(1, static_cast<int>(std::lround(std::hypot(b[0] - a[0], b[1] - a[1]) / h)));
+    for (int j = 0; j < n; ++j)
+      loop.push_back({a[0] + (b[0] - a[0]) * j / n, a[1] + (b[1] - a[1]) * j / n});
+    if (s + 1 < pr.size()) sides += n;
+  }
+  const int nx = std::max(1, static_cast<int>(std::lround(L / h)));
+  for (size_t i = 0; i < sides; ++i) {
+    const auto &p = loop[i], &q = loop[(i + 1) % loop.size()];
+    for (int k = 0; k < nx; ++k) {
+      const double x0 = L * k / nx, x1 = L * (k + 1) / nx;
+      const int a = v({x0, p[0], p[1]}), b = v({x1, p[0], p[1]}), c = v({x1, q[0], q[1]}),
+                d = v({x0, q[0], q[1]});
+      T.push_back({a, b, c});
+      T.push_back({a, c, d});
+    }
+  }
+  double cy = 0, cz = 0;
+  for (const auto& p : pr) cy += p[0], cz += p[1];
+  cy /= pr.size(), cz /= pr.size();
+  const int m = std::max(1, static_cast<int>(std::lround(0.5 / h)));
+  for (const double x : {0.0, L}) {
+    std::vector<std::vector<int>> ring(m);
+    for (int r = 0; r < m; ++r)
+      for (const auto& p : loop)
+        ring[r].push_back(
+            v({x, cy + (p[0] - cy) * (1 - double(r) / m), cz + (p[1] - cz) * (1 - double(r) / m)}));
+    const int c = v({x, cy, cz});
+    auto add = [&](std::array<int, 3> t) {
+      if (x == 0) std::swap(t[0], t[2]);
+      T.push_back(t);
+    };
+    const size_t n = loop.size();
+    for (int r = 0; r < m; ++r)
+      for (size_t i = 0; i < n; ++i) {
+        const auto& A = ring[r];
+        if (r + 1 == m) {
+          add({A[i], A[(i + 1) % n], c});
+          continue;
+        }
+        const auto& B = ring[r + 1];
+        add({A[i], A[(i + 1) % n], B[(i + 1) % n]});
+        add({A[i], B[(i + 1) % n], B[i]});
+      }
+  }
+  const Vec3 inner(L / 2, cy, cz);  // outward: away from a point inside
+  std::ofstream f(path);
+  f.precision(17);
+  for (const Vec3& p : V) f << "v " << p.x() << " " << p.y() << " " << p.z() << "\n";
+  for (auto t : T) {
+    const Vec3 &a = V[t[0]], &b = V[t[1]], &c = V[t[2]];
+    if ((b - a).cross(c - a).dot((a + b + c) / 3 - inner) < 0) std::swap(t[0], t[2]);
+    f << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
+  }
+  return path;
+}
+
+// A half prism of star-shaped section: TetGen 1.5 fails on its plane facet given outline first
+// (an assertion in recoversubfaces) and fills it given the trace first, which the fill tries
+// next (split_fill.h). Valid either way, and the report says why it tried again.
+TEST(HalfModels, StarProfilePrismFillsWithThePlaneFacetReordered) {
+  const std::string dir = testing::temp_dir("half_star_prism");
+  const std::string obj =
+      profile_prism(dir + "/star.obj", {{0, 1}, {0.3, 0.2}, {1, 0}, {0.3, -0.2}, {0, -1}}, 0.1);
+  const YAML::Node h = testing::mesh_and_check(obj, dir + "/h.lb8.ugrid", true);
+  ASSERT_TRUE(h);
+  EXPECT_DOUBLE_EQ(h["layers"]["area_coverage"].as<double>(), 1.0);
+  EXPECT_EQ(plane_of(read_mesh(dir + "/h.lb8.ugrid")).off, 0u);
+  EXPECT_NE(h["fill"]["plane_reordered"].as<std::string>(), "");
 }
 
 // A half NACA 0012 wing: its sharp trailing edge (a convex ridge, fanned) meets the plane at the
