@@ -66,7 +66,10 @@ FinishedFill finish_fill(std::vector<std::unique_ptr<TetgenJob>>& jobs,
     finish_all();
   } catch (const GeometryError& e) {
     if (parts.size() == 1) {
-      if (whole.plane_outline == 0) throw;
+      // Not after the worker was killed: out of memory in one order, it would be in the other.
+      if (whole.plane_outline == 0 || whole.plane_outline >= whole.plane_segments.size() ||
+          jobs[0]->killed())
+        throw;
       f = FinishedFill{};
       f.plane_reordered = e.what();
       jobs.clear();

@@ -50,7 +50,8 @@ std::vector<FillPart> whole_part(const TetgenInput& whole);
 // parts fails the others are stopped and `whole` is filled in one call; `parts` becomes that
 // one part and `split_failed` says why. Where the one call of a half model fails, it is made
 // again with the plane facet's polygons in the other order, the trace first (plane_facet.h), and
-// `plane_reordered` says why. Any other failure is thrown.
+// `plane_reordered` says why (not where its worker was killed, out of memory most often). Any
+// other failure is thrown.
 struct FinishedFill {
   std::vector<TetgenOutput> outs;
   std::vector<double> seconds, peak_mb;  // each call's TetGen time and worker high-water mark

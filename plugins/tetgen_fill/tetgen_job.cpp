@@ -237,6 +237,7 @@ TetgenOutput TetgenJob::finish() {
     if (errno != EINTR) throw GeometryError("cannot wait for TetGen's worker");
   pid_ = -1;
   core_.reset();
+  killed_ = WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL;
   if (WIFSIGNALED(status))
     throw GeometryError("TetGen failed: its worker died of signal " +
                         std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) +

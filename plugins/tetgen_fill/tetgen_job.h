@@ -45,12 +45,15 @@ class TetgenJob {
   double tetgen_seconds() const { return tetgen_s_; }  // TetGen's own call, in the worker
   double worker_peak_mb() const { return peak_mb_; }   // its own high-water mark (VmHWM)
   pid_t worker() const { return pid_; }                // until finished
-  std::shared_ptr<WorkerWatch> watch() const;          // until finished
+  // Its worker died of SIGKILL: the kernel's out-of-memory killer, most often (or a user).
+  bool killed() const { return killed_; }
+  std::shared_ptr<WorkerWatch> watch() const;  // until finished
 
  private:
   pid_t pid_ = -1;
   int out_fd_ = -1, log_fd_ = -1;  // TetGen's mesh; its stdout, the phases it prints
   double tetgen_s_ = 0, peak_mb_ = 0;
+  bool killed_ = false;
   std::unique_ptr<CoreReservation> core_;  // TetGen's core, while the worker runs
 };
 

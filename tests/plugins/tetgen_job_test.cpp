@@ -156,4 +156,27 @@ TEST(FinishFill, AFailedPartFillsTheWholeInstead) {
   EXPECT_THROW(finish_fill(jobs, one, whole), GeometryError);
 }
 
+// A half model's one call is made again with its plane facet in the other order, but not after
+// its worker was killed (out of memory, most often): that is the run's error, and no worker is
+// started again.
+TEST(FinishFill, AKilledHalfModelCallIsNotMadeAgain) {
+  TetgenInput whole = box(0.02, 50);  // seconds of TetGen
+  whole.plane_segments = {{0, 1}, {1, 2}};
+  whole.plane_outline = 1;
+  std::vector<FillPart> one(1);
+  one[0].in = box(0.02, 50);
+  std::vector<std::unique_ptr<TetgenJob>> jobs;
+  jobs.push_back(std::make_unique<TetgenJob>(one[0].in));
+  ::kill(jobs[0]->worker(), SIGKILL);
+  try {
+    finish_fill(jobs, one, whole);
+    FAIL() << "a killed worker gave a mesh";
+  } catch (const GeometryError& e) {
+    EXPECT_NE(std::string(e.what()).find("died of signal 9"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(one[0].in.plane_segments.empty());  // still the part given, not the reordered one
+  jobs.clear();
+  EXPECT_TRUE(no_children());
+}
+
 }  // namespace prismesh
