@@ -17,6 +17,8 @@ struct SymmetryPlane {
   bool active() const { return axis >= 0; }
   // Signed distance of x from the plane, positive on the half model's side.
   double height(const Vec3& x) const { return side * (x[axis] - value); }
+  // x lies exactly on the plane: points meant to be there are put there, so no tolerance.
+  bool holds(const Vec3& x) const { return x[axis] == value; }
   Vec3 mirror(Vec3 x) const {
     x[axis] = 2 * value - x[axis];
     return x;

@@ -22,10 +22,6 @@ namespace {
 
 using Ends = std::vector<EndCurves>;
 
-bool on_plane(const SurfaceMesh& m, const SymmetryPlane& P, VH v) {
-  return point(m, v)[P.axis] == P.value;
-}
-
 VH end_node(const SurfaceMesh& m, EH e, int end) {
   return end == 0 ? m.from_vertex_handle(m.halfedge_handle(e, 0))
                   : m.to_vertex_handle(m.halfedge_handle(e, 0));
@@ -85,11 +81,12 @@ std::map<int, int> chain_segments(Context& ctx, const Ends& ends, const std::vec
   // other wall edge that touches it) is cut by the plane along its middle fan curve, which
   // place_points keeps in the plane: an even fan has one, so no blend cell crosses the plane.
   std::set<int> in_plane;
-  if (ctx.symmetry.active())
+  const SymmetryPlane& P = ctx.symmetry;
+  if (P.active())
     for (auto e : m.edges()) {
       const auto h = m.halfedge_handle(e, 0);
-      if (blended[e.idx()] && on_plane(m, ctx.symmetry, m.from_vertex_handle(h)) &&
-          on_plane(m, ctx.symmetry, m.to_vertex_handle(h)))
+      if (blended[e.idx()] && P.holds(point(m, m.from_vertex_handle(h))) &&
+          P.holds(point(m, m.to_vertex_handle(h))))
         in_plane.insert(uf.find(e.idx()));
     }
   for (auto& [root, seg] : segments) {

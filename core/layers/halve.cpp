@@ -226,7 +226,7 @@ void add_plane_faces(VolumeMesh& M, size_t first, const SymmetryPlane& P, int ta
     const auto& v = M.tets[c];
     for (const auto& f : F) {
       bool on = true;
-      for (int k = 0; k < 3; ++k) on &= M.points[v[f[k]]][P.axis] == P.value;
+      for (int k = 0; k < 3; ++k) on &= P.holds(M.points[v[f[k]]]);
       if (!on) continue;
       M.tris.push_back({v[f[0]], v[f[2]], v[f[1]]});
       M.tri_tags.push_back(tag);

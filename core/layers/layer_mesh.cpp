@@ -46,7 +46,7 @@ void keep_in_plane(const SurfaceMesh& m, const SymmetryPlane& P, GrowthCurves& C
   constexpr double near_plane = 0.1;  // sin of the angle off it
   for (int j = 0; j < C.size(); ++j) {
     Vec3& d = C.direction[j];
-    if (point(m, m.vertex_handle(C.base[j]))[P.axis] != P.value || d[P.axis] == 0 ||
+    if (!P.holds(point(m, m.vertex_handle(C.base[j]))) || d[P.axis] == 0 ||
         std::abs(d[P.axis]) > near_plane)
       continue;
     d[P.axis] = 0;

@@ -145,7 +145,7 @@ void open_on_plane(FarfieldBox& F, const SymmetryPlane& P) {
   std::vector<int> id(F.points.size(), -1);
   for (const auto& t : F.triangles) {
     bool flat = true;
-    for (int v : t) flat &= F.points[v][P.axis] == P.value;
+    for (int v : t) flat &= P.holds(F.points[v]);
     if (!flat) kept.push_back(t);
   }
   std::vector<Vec3> points;

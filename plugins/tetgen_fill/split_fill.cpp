@@ -49,6 +49,26 @@ std::vector<FillPart> whole_part(const TetgenInput& whole) {
   return one;
 }
 
+namespace {
+
+// A half model's call that may be made again with its plane facet in the other order: not after
+// its worker was killed (out of memory in one order, it would be in the other).
+bool reorderable(const TetgenInput& in, const TetgenJob& failed) {
+  return in.plane_outline > 0 && in.plane_outline < in.plane_segments.size() && !failed.killed();
+}
+
+// The plane facet's trace first, then its outline (plane_facet.h).
+TetgenInput trace_first(const TetgenInput& in) {
+  TetgenInput again = in;
+  std::rotate(again.plane_segments.begin(),
+              again.plane_segments.begin() + static_cast<long>(in.plane_outline),
+              again.plane_segments.end());
+  again.plane_outline = 0;
+  return again;
+}
+
+}  // namespace
+
 FinishedFill finish_fill(std::vector<std::unique_ptr<TetgenJob>>& jobs,
                          std::vector<FillPart>& parts, const TetgenInput& whole,
                          const std::function<void()>& restarted) {
@@ -65,29 +85,12 @@ FinishedFill finish_fill(std::vector<std::unique_ptr<TetgenJob>>& jobs,
   try {
     finish_all();
   } catch (const GeometryError& e) {
-    if (parts.size() == 1) {
-      // Not after the worker was killed: out of memory in one order, it would be in the other.
-      if (whole.plane_outline == 0 || whole.plane_outline >= whole.plane_segments.size() ||
-          jobs[0]->killed())
-        throw;
-      f = FinishedFill{};
-      f.plane_reordered = e.what();
-      jobs.clear();
-      TetgenInput again = whole;
-      std::rotate(again.plane_segments.begin(),
-                  again.plane_segments.begin() + static_cast<long>(whole.plane_outline),
-                  again.plane_segments.end());
-      again.plane_outline = 0;
-      parts = whole_part(again);
-      jobs.push_back(std::make_unique<TetgenJob>(parts[0].in));
-      restarted();
-      finish_all();
-      return f;
-    }
+    const bool split = parts.size() > 1;
+    if (!split && !reorderable(whole, *jobs[0])) throw;
     f = FinishedFill{};
-    f.split_failed = e.what();
+    (split ? f.split_failed : f.plane_reordered) = e.what();
     jobs.clear();  // stops the other part's worker
-    parts = whole_part(whole);
+    parts = whole_part(split ? whole : trace_first(whole));
     jobs.push_back(std::make_unique<TetgenJob>(parts[0].in));
     restarted();
     finish_all();

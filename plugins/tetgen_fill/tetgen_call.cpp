@@ -135,25 +135,31 @@ TetgenOutput run_tetgen(const TetgenInput& in, bool phases) {
   // While recovering a missing boundary edge TetGen flips round it in stars it grows without
   // bound by default; on a sliver envelope (an aerofoil's span-long triangles) a few edges took
   // most of a fill that way. With stars bounded it inserts Steiner points instead, which -Y then
-  // suppresses; should one stay on the boundary, TetGen runs again unbounded.
-  for (const int star : {flip_star_limit, -1}) {
+  // suppresses; should one stay on the boundary, or the call fail, TetGen runs again unbounded.
+  auto tetgen = [&](int star) {
     tetgenbehavior b;
     if (!b.parse_commandline(buf.data())) throw GeometryError("TetGen: bad switches '" + sw + "'");
     b.flipstarsize = star;
-    if (star < 0) tout.deinitialize(), tout.initialize();
-    {
-      // TetGen prints its diagnostics to stdout even with -Q; keep them off the user's terminal
-      // (the error is reported as one line below).
-      std::optional<QuietStdout> quiet;
-      if (!phases) quiet.emplace();
-      try {
-        tetrahedralize(&b, &tin, &tout);
-      } catch (int code) {
-        if (star < 0) throw GeometryError("TetGen failed: " + reason(code));
-        continue;
-      }
+    // TetGen prints its diagnostics to stdout even with -Q; keep them off the user's terminal
+    // (the error is reported as one line below).
+    std::optional<QuietStdout> quiet;
+    if (!phases) quiet.emplace();
+    tetrahedralize(&b, &tin, &tout);
+  };
+  bool kept = false;
+  try {
+    tetgen(flip_star_limit);
+    kept = boundary_kept(tout, tin.numberofpoints);
+  } catch (int) {
+  }
+  if (!kept) {
+    tout.deinitialize();
+    tout.initialize();
+    try {
+      tetgen(-1);
+    } catch (int code) {
+      throw GeometryError("TetGen failed: " + reason(code));
     }
-    if (star < 0 || boundary_kept(tout, tin.numberofpoints)) break;
   }
   if (tout.numberofpoints < tin.numberofpoints || tout.numberofcorners != 4)
     throw GeometryError("TetGen returned an unexpected mesh");

@@ -101,6 +101,17 @@ std::vector<std::array<double, 3>> prism_points(const VolumeMesh& m) {
   return p;
 }
 
+// Hexes with a face on the plane y = 0 (four corners on it), their first corner past x = x0.
+size_t hexes_on_plane(const VolumeMesh& m, double x0) {
+  size_t n = 0;
+  for (const auto& c : m.hexes) {
+    int on = 0;
+    for (int v : c) on += m.points[v].y() == 0.0;
+    n += on == 4 && m.points[c[0]].x() > x0;
+  }
+  return n;
+}
+
 // The largest distance from a point of `a` to its nearest in `b` (a grid of cells of 1e-3).
 double farthest_match(const std::vector<std::array<double, 3>>& a,
                       const std::vector<std::array<double, 3>>& b) {
@@ -243,13 +254,7 @@ TEST(HalfModels, HalfOctahedronRidgesAndCornersInThePlane) {
   const Plane p = plane_of(m);
   EXPECT_EQ(p.off, 0u);
   // The in-plane ridges' blend hexes stand on the plane with a face.
-  size_t ridge = 0;
-  for (const auto& c : m.hexes) {
-    int on = 0;
-    for (int v : c) on += m.points[v].y() == 0.0;
-    ridge += on == 4;
-  }
-  EXPECT_GT(ridge, 0u);
+  EXPECT_GT(hexes_on_plane(m, -1e300), 0u);
   // Half the whole's layer cells: a little more, as its fans at the plane are even.
   auto layer_cells = [](const YAML::Node& r) {
     return r["counts"]["elements"].as<double>() - r["counts"]["inviscid_tets"].as<double>();
@@ -366,13 +371,7 @@ TEST(HalfModels, HalfWingTrailingEdgeMeetsThePlane) {
   const Plane p = plane_of(m);
   EXPECT_EQ(p.off, 0u);
   // The trailing edge's blend hexes reach the plane: some of the patch's quads are theirs.
-  size_t te = 0;
-  for (const auto& c : m.hexes) {
-    int on = 0;
-    for (int v : c) on += m.points[v].y() == 0.0;
-    te += on == 4 && m.points[c[0]].x() > 0.9;
-  }
-  EXPECT_GT(te, 0u);
+  EXPECT_GT(hexes_on_plane(m, 0.9), 0u);
 }
 
 // A half wing-body of boxes: the wing's junction with the fuselage, concave ridges, crosses the

@@ -66,7 +66,7 @@ class SphereCap : public CentroidCap {
     // ridges lying in it, even there: core/layers/fans.h): an even count per side puts a ring
     // point on it, which place_points keeps in the plane, so no cap cell crosses it.
     const SymmetryPlane& P = ctx.symmetry;
-    const bool on_plane = P.active() && point(ctx.surface, v)[P.axis] == P.value;
+    const bool on_plane = P.active() && P.holds(point(ctx.surface, v));
     for (int j = 1; j <= rings; ++j) {
       const double t = 1.0 - static_cast<double>(j) / (rings + 1);
       Ring r;
