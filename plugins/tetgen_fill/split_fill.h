@@ -37,6 +37,12 @@ struct FillLayout {
   double cut_distance = 0;   // of the cut from the wall's box (reported)
   std::string uncut;         // why a fill with a first shell is not cut there (reported)
   size_t region_points = 0;  // the sizing regions' points among the free ones (reported)
+  // An envelope TetGen cannot refine against (slender_envelope.h): the share of its area so,
+  // the seeds put in the inner part ([cut_end, inner_end) holds them) and that part's switches,
+  // without -q; no seeds and no switches of its own otherwise.
+  double unrefinable = 0;
+  size_t seeds = 0;
+  std::string inner_switches;
 };
 
 std::array<FillPart, 2> split_fill(const TetgenInput& whole, const FillLayout& L);

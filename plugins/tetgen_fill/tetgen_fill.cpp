@@ -6,7 +6,9 @@
 // shell and the parts filled at once (split_fill.h), each by TetGen in a worker process
 // (tetgen_job.h), started ahead of the stages that only seldom change the envelope (collisions)
 // and restarted if they did change its input: TetGen is most of the run and single-threaded, so
-// its parts and the layer work go on side by side.
+// its parts and the layer work go on side by side. Where most of the envelope is too slender for
+// TetGen's bound, the inner part is seeded with our own graded points and not refined
+// (slender_envelope.h).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -27,6 +29,7 @@
 #include "plugins/tetgen_fill/plane_facet.h"
 #include "plugins/tetgen_fill/sizing_regions.h"
 #include "plugins/tetgen_fill/sizing_shells.h"
+#include "plugins/tetgen_fill/slender_envelope.h"
 #include "plugins/tetgen_fill/split_fill.h"
 #include "plugins/tetgen_fill/tetgen_job.h"
 
@@ -119,6 +122,10 @@ class TetgenFill : public Stage {
                       ? " (started ahead)"
                       : " (restarted: the envelope changed after it started ahead)")
               << "\n";
+    if (layout.seeds && P.size() > 1)
+      ctx.out() << "      the envelope's faces are past TetGen's bound on " << layout.unrefinable
+                << " of its area (slender wall triangles): the inner part seeded with "
+                << layout.seeds << " points and not refined\n";
     if (!regions_.empty())
       ctx.out() << "      " << regions_.size() << " sizing region"
                 << (regions_.size() > 1 ? "s" : "") << ": " << layout.region_points << " points\n";
@@ -151,9 +158,12 @@ class TetgenFill : public Stage {
     r["inviscid_tets"] = Json(static_cast<long>(taken.tets));
     r["estimated_tets"] = Json(estimate);  // before TetGen (fill_estimate.h)
     r["steiner_points"] = Json(static_cast<long>(taken.new_points));
-    r["shell_points"] = Json(static_cast<long>(shells.size() - layout.region_points));
+    r["shell_points"] =
+        Json(static_cast<long>(shells.size() - layout.region_points - layout.seeds));
     r["regions"] = Json(static_cast<long>(regions_.size()));
     r["region_points"] = Json(static_cast<long>(layout.region_points));
+    r["unrefinable_share"] = Json(layout.unrefinable);  // of the envelope's area
+    r["inner_seeds"] = Json(static_cast<long>(P.size() > 1 ? layout.seeds : 0));
     r["uncut"] = layout.uncut;  // why the fill was not cut at the first shell, or empty
     if (P.size() > 1) r["cut_distance"] = Json(layout.cut_distance);
     r["split_failed"] = done.split_failed;  // why the parts were filled again as one, or empty
@@ -257,16 +267,18 @@ class TetgenFill : public Stage {
   // up.
   static void report_workers(Json& r, const FinishedFill& done) {
     double tetgen_s = 0, worker_mb = 0;
-    Json parts_s = Json::array(), parts_tets = Json::array();
+    Json parts_s = Json::array(), parts_tets = Json::array(), parts_points = Json::array();
     for (size_t k = 0; k < done.outs.size(); ++k) {
       tetgen_s = std::max(tetgen_s, done.seconds[k]), worker_mb += done.peak_mb[k];
       parts_s.push_back(Json(done.seconds[k]));
       parts_tets.push_back(Json(done.outs[k].tets.size()));
+      parts_points.push_back(Json(done.outs[k].new_points.size()));
     }
     r["tetgen_s"] = Json(tetgen_s);  // TetGen's own call in its worker, without our conversions
     r["tetgen_parts_s"] = parts_s;   // each part's, inner then outer
     r["tetgen_parts_tets"] = parts_tets;
-    r["worker_peak_mb"] = Json(worker_mb);  // the worker's own high-water mark
+    r["tetgen_parts_new_points"] = parts_points;  // TetGen's Steiner points, part by part
+    r["worker_peak_mb"] = Json(worker_mb);        // the worker's own high-water mark
   }
 
   struct Quality {
@@ -440,6 +452,25 @@ class TetgenFill : public Stage {
     FreePoints S = free_points(boxes, regions, clearance.get(),
                                FreePointFrame{wall, F.inner, spacing, F.target, grading_});
     if (ctx.symmetry.active()) to_the_half(ctx.symmetry, S);
+    layout->unrefinable =
+        unrefinable_share(in.points, in.triangles, layout->envelope_triangles, ratio_);
+    layout->seeds = 0;
+    if (S.cut && regions.empty() && layout->unrefinable > seed_share) {
+      const EnvelopeClearance around(
+          in.points, in.target,
+          std::vector<std::array<int, 3>>(in.triangles.begin(),
+                                          in.triangles.begin() + layout->envelope_triangles),
+          grading_);
+      std::vector<Vec3> seeds;
+      std::vector<double> targets;
+      inner_seeds(wall, envelope, (wall.lo - boxes[0].lo).maxCoeff(), spacing, grading_, around,
+                  seeds, targets);
+      S.points.insert(S.points.begin() + static_cast<long>(S.inner), seeds.begin(), seeds.end());
+      S.target.insert(S.target.begin() + static_cast<long>(S.inner), targets.begin(),
+                      targets.end());
+      S.inner += seeds.size();
+      layout->seeds = seeds.size();
+    }
     if (S.cut) {
       const Vec3& p = S.points[0];
       layout->cut_distance = (wall.lo - p).cwiseMax(p - wall.hi).maxCoeff();
@@ -475,9 +506,11 @@ class TetgenFill : public Stage {
     char sw[64];
     std::snprintf(sw, sizeof sw, "pYq%.4g/%.4gm", ratio_, angle_);
     in.switches = sw;
+    layout->inner_switches = layout->seeds ? "pY" : "";
     if (const double T = merge_tolerance(shortest, (far.hi - far.lo).norm()); T > 0) {
       std::snprintf(sw, sizeof sw, "T%.3g", T);
       in.switches += sw;
+      if (layout->seeds) layout->inner_switches += sw;
     }
     return in;
   }
@@ -507,6 +540,7 @@ class TetgenFill : public Stage {
   std::vector<FillPart> parts(const TetgenInput& in, const FillLayout& layout) const {
     if (split_ && !layout.cut.empty()) {
       std::array<FillPart, 2> two = split_fill(in, layout);
+      if (!layout.inner_switches.empty()) two[0].in.switches = layout.inner_switches;
       return {std::move(two[0]), std::move(two[1])};
     }
     return whole_part(in);
