@@ -10,7 +10,8 @@
 # edges; a fan of 13 segments there needs H = 0.42 (angle step ~ edge / H, paper Sec. II-B), and
 # the paper caps no fan (layers.fan_aspect lifted) and splits every outer hex at its centroid
 # (outer_split.cap=false). Prints our counts and seconds beside the
-# paper's, peak memory, per-stage times, and TetGen alone: the run
+# paper's, peak memory, per-stage times, the fill's parts (each one's TetGen seconds and tets,
+# the imbalance: the longest over the mean), and TetGen alone: the run
 # saves TetGen's input (tetgen_fill.save_input) and Debian's tetgen program (the same TetGen 1.5)
 # meshes it right after, in a process of its own, with the same switches; its own "Total running
 # seconds" (no file reading or writing) is the time of TetGen alone. Within the run TetGen works
@@ -162,6 +163,11 @@ for m in members:
           f"{wall / c['elements'] * 1e6:.2f} us per element; peak reached in {first}, "
           f"TetGen's worker {f['worker_peak_mb']:.0f} MB; both at once (sampled) {together:.0f} MB = "
           f"{together * 1048576 / c['elements']:.0f} B/elem")
+    # The fill's TetGen calls (inner then outer part when cut at the first shell, one when not):
+    # each one's seconds and tets, and the imbalance, the longest over the mean.
+    ps, pt = f["tetgen_parts_s"], f["tetgen_parts_tets"]
+    print("       fill parts: " + ", ".join(f"{s_:.2f} s {t_} tets" for s_, t_ in zip(ps, pt))
+          + f"; imbalance (max / mean seconds) {max(ps) / (sum(ps) / len(ps)):.2f}")
     # Growth by part: the whole run's time per element mixes TetGen's (per inviscid tet) with
     # the layer work's (per layer element), and the family's inviscid share changes.
     rate[m] = (wall / c["elements"], tetgen / c["inviscid_tets"],
