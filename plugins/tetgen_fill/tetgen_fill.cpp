@@ -122,10 +122,13 @@ class TetgenFill : public Stage {
                       ? " (started ahead)"
                       : " (restarted: the envelope changed after it started ahead)")
               << "\n";
-    if (layout.seeds && P.size() > 1)
-      ctx.out() << "      the envelope's faces are past TetGen's bound on " << layout.unrefinable
-                << " of its area (slender wall triangles): the inner part seeded with "
-                << layout.seeds << " points and not refined\n";
+    if (layout.seeds && P.size() > 1) {
+      char share[32];
+      std::snprintf(share, sizeof share, "%.2f", layout.unrefinable);
+      ctx.out() << "      " << share << " of the envelope's area is too slender for TetGen's "
+                << "bound (slender wall triangles): the inner part seeded with " << layout.seeds
+                << " points of our own, not refined\n";
+    }
     if (!regions_.empty())
       ctx.out() << "      " << regions_.size() << " sizing region"
                 << (regions_.size() > 1 ? "s" : "") << ": " << layout.region_points << " points\n";
@@ -454,23 +457,10 @@ class TetgenFill : public Stage {
     if (ctx.symmetry.active()) to_the_half(ctx.symmetry, S);
     layout->unrefinable =
         unrefinable_share(in.points, in.triangles, layout->envelope_triangles, ratio_);
-    layout->seeds = 0;
-    if (S.cut && regions.empty() && layout->unrefinable > seed_share) {
-      const EnvelopeClearance around(
-          in.points, in.target,
-          std::vector<std::array<int, 3>>(in.triangles.begin(),
-                                          in.triangles.begin() + layout->envelope_triangles),
-          grading_);
-      std::vector<Vec3> seeds;
-      std::vector<double> targets;
-      inner_seeds(wall, envelope, (wall.lo - boxes[0].lo).maxCoeff(), spacing, grading_, around,
-                  seeds, targets);
-      S.points.insert(S.points.begin() + static_cast<long>(S.inner), seeds.begin(), seeds.end());
-      S.target.insert(S.target.begin() + static_cast<long>(S.inner), targets.begin(),
-                      targets.end());
-      S.inner += seeds.size();
-      layout->seeds = seeds.size();
-    }
+    layout->seeds = S.cut && regions.empty() && layout->unrefinable > seed_share
+                        ? seed_inner_part(in, layout->envelope_triangles, wall, envelope,
+                                          (wall.lo - boxes[0].lo).maxCoeff(), spacing, S)
+                        : 0;
     if (S.cut) {
       const Vec3& p = S.points[0];
       layout->cut_distance = (wall.lo - p).cwiseMax(p - wall.hi).maxCoeff();
@@ -513,6 +503,24 @@ class TetgenFill : public Stage {
       if (layout->seeds) layout->inner_switches += sw;
     }
     return in;
+  }
+  // The inner part's seeds of an envelope too slender to refine against (slender_envelope.h),
+  // put after the points inside the cut, the first shell `reach` from the wall's box. Returns
+  // their number.
+  size_t seed_inner_part(const TetgenInput& in, size_t envelope_triangles, const Box& wall,
+                         const Box& envelope, double reach, double spacing, FreePoints& S) const {
+    const EnvelopeClearance around(
+        in.points, in.target,
+        std::vector<std::array<int, 3>>(in.triangles.begin(),
+                                        in.triangles.begin() + envelope_triangles),
+        grading_);
+    std::vector<Vec3> seeds;
+    std::vector<double> targets;
+    inner_seeds(wall, envelope, reach, spacing, grading_, around, seeds, targets);
+    S.points.insert(S.points.begin() + static_cast<long>(S.inner), seeds.begin(), seeds.end());
+    S.target.insert(S.target.begin() + static_cast<long>(S.inner), targets.begin(), targets.end());
+    S.inner += seeds.size();
+    return seeds.size();
   }
   // A half model's free points: those on its side and half their target clear of the plane (the
   // plane's facet has its own), in one call (the first shell is cut by the plane).
