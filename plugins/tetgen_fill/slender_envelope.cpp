@@ -24,16 +24,17 @@ double unrefinable_share(const std::vector<Vec3>& points,
 }
 
 void inner_seeds(const Box& wall, const Box& envelope, double reach, double spacing, double grading,
-                 const EnvelopeClearance& clearance, std::vector<Vec3>& points,
+                 double L, const EnvelopeClearance& clearance, std::vector<Vec3>& points,
                  std::vector<double>& target) {
-  auto size_at = [&](double d) { return spacing + grading * d; };
+  auto size_at = [&](double d) { return std::min(spacing + grading * d, L); };
   // The envelope's reach beyond the wall's box (the layers' height, about).
   const double layers =
       std::max((wall.lo - envelope.lo).maxCoeff(), (envelope.hi - wall.hi).maxCoeff());
-  // The first box clears the envelope's box by its own size: d - layers = spacing + grading d.
+  // The first box clears the envelope's box by its own size: d - layers = size_at(d).
+  const double clear = std::max(0.0, layers) + spacing;
   std::vector<ShellBox> boxes;
-  for (double d = (std::max(0.0, layers) + spacing) / (1 - grading); d + size_at(d) <= reach;
-       d += size_at(d)) {
+  for (double d = std::min(clear / (1 - grading), std::max(0.0, layers) + L);
+       d + size_at(d) <= reach; d += size_at(d)) {
     const double h = size_at(d);
     ShellBox s{wall.lo - Vec3::Constant(d), wall.hi + Vec3::Constant(d), h, {}};
     for (int k = 0; k < 3; ++k) s.steps[k] = std::max(1.0, std::round((s.hi - s.lo)[k] / h));

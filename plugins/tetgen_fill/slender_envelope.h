@@ -7,9 +7,12 @@
 // spacing wide), so are the envelope's, every tet on them breaks the bound (-q), and TetGen's
 // Delaunay refinement beside them only grows cavities through their huge circumspheres: on
 // OpenFOAM's NACA0012.obj two thirds of the fill's tets stayed below 15 deg after minutes of it.
-// There the inner part of the split fill (envelope to first shell, split_fill.h) is given a
-// graded cloud of points of our own instead, and TetGen only tetrahedralizes (no -q): the same
-// grading the shells state, no refinement to wait for. The outer part is refined as ever.
+// There the inner part of the split fill (envelope to first shell, split_fill.h), or the whole
+// fill where no shell fits, is given a graded cloud of points of our own instead, and TetGen only
+// tetrahedralizes (no -q): the same grading the shells state, no refinement to wait for. The
+// outer part is refined as ever. Not with sizing regions (their insides are left to TetGen's
+// refinement) nor on a half model (one call, its plane facet sampled apart).
+
 #pragma once
 #include <array>
 #include <vector>
@@ -35,14 +38,15 @@ double unrefinable_share(const std::vector<Vec3>& points,
 // export 0.97.
 constexpr double seed_share = 0.8;
 
-// The seeds of the inner part, inside the first shell (at L-infinity distance `reach` from the
-// wall's box): boxes round the wall's box from where they clear the envelope's box by their own
-// size out to within a size of the shell, each a lattice on its faces at h = spacing + grading d
-// and the next h farther out, so the cloud is graded as the shells are; and a lattice at
-// `spacing` (coarser if that would pass a million points) inside the wall's box, where the body
-// leaves room clear of the envelope (envelope_clearance.h). Appended with their targets.
+// The seeds of a part left unrefined, out to L-infinity distance `reach` from the wall's box (the
+// first shell's, or where the shells would stop short of the farfield): boxes round the wall's
+// box from where they clear the envelope's box by their own size out to within a size of
+// `reach`, each a lattice on its faces at h = min(spacing + grading d, L) and the next h farther
+// out, so the cloud is graded as the shells are; and a lattice at `spacing` (coarser if that
+// would pass a million points) inside the wall's box, where the body leaves room clear of the
+// envelope (envelope_clearance.h). Appended with their targets.
 void inner_seeds(const Box& wall, const Box& envelope, double reach, double spacing, double grading,
-                 const EnvelopeClearance& clearance, std::vector<Vec3>& points,
+                 double L, const EnvelopeClearance& clearance, std::vector<Vec3>& points,
                  std::vector<double>& target);
 
 }  // namespace prismesh

@@ -40,8 +40,10 @@ struct FillLayout {
   // An envelope TetGen cannot refine against (slender_envelope.h): the share of its area so,
   // the seeds put in the inner part ([cut_end, inner_end) holds them) and that part's switches,
   // without -q; no seeds and no switches of its own otherwise.
+  // `seeded_whole`: no cut, the whole fill seeded and unrefined, by its own switches.
   double unrefinable = 0;
   size_t seeds = 0;
+  bool seeded_whole = false;
   std::string inner_switches;
 };
 

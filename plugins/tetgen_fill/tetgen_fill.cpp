@@ -122,11 +122,12 @@ class TetgenFill : public Stage {
                       ? " (started ahead)"
                       : " (restarted: the envelope changed after it started ahead)")
               << "\n";
-    if (layout.seeds && P.size() > 1) {
+    if (layout.seeded_whole || (layout.seeds && P.size() > 1)) {
       char share[32];
       std::snprintf(share, sizeof share, "%.2f", layout.unrefinable);
       ctx.out() << "      " << share << " of the envelope's area is too slender for TetGen's "
-                << "bound (slender wall triangles): the inner part seeded with " << layout.seeds
+                << "bound (slender wall triangles): "
+                << (P.size() > 1 ? "the inner part" : "the fill") << " seeded with " << layout.seeds
                 << " points of our own, not refined\n";
     }
     if (!regions_.empty())
@@ -166,7 +167,8 @@ class TetgenFill : public Stage {
     r["regions"] = Json(static_cast<long>(regions_.size()));
     r["region_points"] = Json(static_cast<long>(layout.region_points));
     r["unrefinable_share"] = Json(layout.unrefinable);  // of the envelope's area
-    r["inner_seeds"] = Json(static_cast<long>(P.size() > 1 ? layout.seeds : 0));
+    r["inner_seeds"] = Json(static_cast<long>(  // unrefined: not where the whole was filled again
+        layout.seeded_whole || (layout.seeds && P.size() > 1) ? layout.seeds : 0));
     r["uncut"] = layout.uncut;  // why the fill was not cut at the first shell, or empty
     if (P.size() > 1) r["cut_distance"] = Json(layout.cut_distance);
     r["split_failed"] = done.split_failed;  // why the parts were filled again as one, or empty
@@ -457,10 +459,23 @@ class TetgenFill : public Stage {
     if (ctx.symmetry.active()) to_the_half(ctx.symmetry, S);
     layout->unrefinable =
         unrefinable_share(in.points, in.triangles, layout->envelope_triangles, ratio_);
-    layout->seeds = S.cut && regions.empty() && layout->unrefinable > seed_share
-                        ? seed_inner_part(in, layout->envelope_triangles, wall, envelope,
-                                          (wall.lo - boxes[0].lo).maxCoeff(), spacing, S)
-                        : 0;
+    // Seeded where too slender: the inner part of a cut fill, or the whole where no shell fits
+    // (the region's outer reach then where the shells would stop, 2 L inside the farfield).
+    layout->seeds = 0;
+    layout->seeded_whole = false;
+    if (regions.empty() && !ctx.symmetry.active() && layout->unrefinable > seed_share) {
+      if (S.cut) {
+        layout->seeds = seed_inner_part(in, layout->envelope_triangles, wall, envelope,
+                                        (wall.lo - boxes[0].lo).maxCoeff(), spacing, F.target, S);
+      } else if (S.points.empty()) {
+        const double reach =
+            std::min((wall.lo - F.inner.lo).minCoeff(), (F.inner.hi - wall.hi).minCoeff()) -
+            2 * F.target;
+        layout->seeds = seed_inner_part(in, layout->envelope_triangles, wall, envelope, reach,
+                                        spacing, F.target, S);
+        layout->seeded_whole = layout->seeds > 0;
+      }
+    }
     if (S.cut) {
       const Vec3& p = S.points[0];
       layout->cut_distance = (wall.lo - p).cwiseMax(p - wall.hi).maxCoeff();
@@ -495,28 +510,32 @@ class TetgenFill : public Stage {
     in.holes = ctx.holes;
     char sw[64];
     std::snprintf(sw, sizeof sw, "pYq%.4g/%.4gm", ratio_, angle_);
-    in.switches = sw;
-    layout->inner_switches = layout->seeds ? "pY" : "";
+    std::string tolerance;
     if (const double T = merge_tolerance(shortest, (far.hi - far.lo).norm()); T > 0) {
-      std::snprintf(sw, sizeof sw, "T%.3g", T);
-      in.switches += sw;
-      if (layout->seeds) layout->inner_switches += sw;
+      char t[32];
+      std::snprintf(t, sizeof t, "T%.3g", T);
+      tolerance = t;
     }
+    // Seeded points are tetrahedralized, not refined (slender_envelope.h).
+    in.switches = (layout->seeded_whole ? "pY" : sw) + tolerance;
+    layout->inner_switches = layout->seeds && !layout->seeded_whole ? "pY" + tolerance : "";
     return in;
   }
   // The inner part's seeds of an envelope too slender to refine against (slender_envelope.h),
   // put after the points inside the cut, the first shell `reach` from the wall's box. Returns
   // their number.
   size_t seed_inner_part(const TetgenInput& in, size_t envelope_triangles, const Box& wall,
-                         const Box& envelope, double reach, double spacing, FreePoints& S) const {
+                         const Box& envelope, double reach, double spacing, double L,
+                         FreePoints& S) const {
+    const double g = grading_ > 0 ? grading_ : ungraded_fill_grading;
     const EnvelopeClearance around(
         in.points, in.target,
         std::vector<std::array<int, 3>>(in.triangles.begin(),
                                         in.triangles.begin() + envelope_triangles),
-        grading_);
+        g);
     std::vector<Vec3> seeds;
     std::vector<double> targets;
-    inner_seeds(wall, envelope, reach, spacing, grading_, around, seeds, targets);
+    inner_seeds(wall, envelope, reach, spacing, g, L, around, seeds, targets);
     S.points.insert(S.points.begin() + static_cast<long>(S.inner), seeds.begin(), seeds.end());
     S.target.insert(S.target.begin() + static_cast<long>(S.inner), targets.begin(), targets.end());
     S.inner += seeds.size();

@@ -1,7 +1,7 @@
 // prismesh tests — a wall of slender triangles, as CAD exports an extruded aerofoil (OpenFOAM's
 // NACA0012.obj: one row of span-long triangles, caps zig-zagged between the upper and lower
-// sides): the mesh is valid, and the inner part of the fill is seeded instead of refined
-// (slender_envelope.h), where an isotropic wall's is refined as before.
+// sides): the mesh is valid, and the inner part of the fill (all of it when there is no cut) is
+// seeded instead of refined (slender_envelope.h), where an isotropic wall's is refined as before.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -69,6 +69,22 @@ TEST(SlenderWall, ExtrudedAerofoilMeshesWithItsInnerFillSeeded) {
   EXPECT_EQ(fill["tetgen_parts_new_points"][0].as<long>(), 0) << "the inner part not refined";
   EXPECT_GT(fill["tetgen_parts_new_points"][1].as<long>(), 0) << "the outer part refined";
   EXPECT_GE(rep["layers"]["area_coverage"].as<double>(), 0.95);
+}
+
+// At a fine grading no sizing shell fits inside the farfield, so there is no cut: the whole fill
+// is seeded out to where the shells would stop, and tetrahedralized unrefined.
+TEST(SlenderWall, WithNoShellTheWholeFillIsSeeded) {
+  const std::string dir = testing::temp_dir("slender_wall_whole");
+  const std::string obj = slender_aerofoil(dir + "/naca.obj", 150);
+  YAML::Node rep =
+      testing::mesh_and_check(obj, dir + "/m.msh", true, "--set tetgen_fill.grading=0.05");
+  ASSERT_TRUE(rep.IsMap());
+  const YAML::Node fill = rep["fill"];
+  EXPECT_EQ(fill["shell_points"].as<long>(), 0);
+  ASSERT_EQ(fill["tetgen_parts_tets"].size(), 1u) << "one call";
+  EXPECT_GT(fill["inner_seeds"].as<long>(), 1000);
+  EXPECT_EQ(fill["tetgen_parts_new_points"][0].as<long>(), 0) << "not refined";
+  EXPECT_EQ(fill["switches"].as<std::string>().find('q'), std::string::npos);
 }
 
 TEST(SlenderWall, AnIsotropicWallIsRefinedAsBefore) {

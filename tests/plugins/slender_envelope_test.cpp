@@ -57,7 +57,7 @@ TEST(SlenderEnvelope, SeedsGradedBetweenTheEnvelopeAndTheCut) {
   const EnvelopeClearance clearance(P, std::vector<double>(P.size(), 0.2), T, 0.25);
   std::vector<Vec3> seeds;
   std::vector<double> target;
-  inner_seeds(wall, envelope, 4, 0.2, 0.25, clearance, seeds, target);
+  inner_seeds(wall, envelope, 4, 0.2, 0.25, 1e9, clearance, seeds, target);
   ASSERT_EQ(seeds.size(), target.size());
   ASSERT_GT(seeds.size(), 100u);
   std::vector<double> d;
@@ -72,6 +72,30 @@ TEST(SlenderEnvelope, SeedsGradedBetweenTheEnvelopeAndTheCut) {
   EXPECT_NEAR(d[0], (0.05 + 0.2) / (1 - 0.25), 1e-9) << "clear of the envelope by its size";
   for (size_t k = 1; k < d.size(); ++k)
     EXPECT_NEAR(d[k] - d[k - 1], 0.2 + 0.25 * d[k - 1], 1e-9) << "one size out from the last";
+}
+
+// Out to the farfield (no shell to stop at), the size stops growing at L: boxes L apart once
+// the grading reaches it.
+TEST(SlenderEnvelope, SeedsStopGrowingAtL) {
+  const Box wall{Vec3(0, 0, 0), Vec3(1, 1, 1)};
+  std::vector<Vec3> P;
+  std::vector<std::array<int, 3>> T;
+  box_surface(wall.lo, wall.hi, P, T);
+  const EnvelopeClearance clearance(P, std::vector<double>(P.size(), 0.1), T, 0.5);
+  std::vector<Vec3> seeds;
+  std::vector<double> target;
+  inner_seeds(wall, wall, 12, 0.1, 0.5, 1, clearance, seeds, target);
+  std::vector<double> d;
+  for (size_t i = 0; i < seeds.size(); ++i) {
+    const double g = gap(seeds[i], wall);
+    EXPECT_NEAR(target[i], std::min(0.1 + 0.5 * g, 1.0), 1e-9);
+    EXPECT_LE(g + target[i], 12 + 1e-9);
+    if (d.empty() || std::abs(g - d.back()) > 1e-9) d.push_back(g);
+  }
+  ASSERT_GE(d.size(), 6u);
+  EXPECT_NEAR(d[0], 0.1 / 0.5, 1e-9) << "clear of the envelope by its size";
+  EXPECT_NEAR(d.back() - d[d.size() - 2], 1, 1e-9) << "L apart at the end";
+  EXPECT_GT(d.back(), 10);
 }
 
 // A U-shaped envelope (a box with a slot cut from its top) leaves room in the wall's box: seeds
@@ -89,7 +113,7 @@ TEST(SlenderEnvelope, SeedsInThePocketsTheBodyLeaves) {
   const EnvelopeClearance clearance(P, std::vector<double>(P.size(), 0.25), T, 0.2);
   std::vector<Vec3> seeds;
   std::vector<double> target;
-  inner_seeds(wall, wall, 2, 0.25, 0.2, clearance, seeds, target);
+  inner_seeds(wall, wall, 2, 0.25, 0.2, 1e9, clearance, seeds, target);
   size_t pocket = 0;
   for (size_t i = 0; i < seeds.size(); ++i) {
     const Vec3& x = seeds[i];
