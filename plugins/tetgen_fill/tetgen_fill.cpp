@@ -7,8 +7,8 @@
 // (tetgen_job.h), started ahead of the stages that only seldom change the envelope (collisions)
 // and restarted if they did change its input: TetGen is most of the run and single-threaded, so
 // its parts and the layer work go on side by side. Where most of the envelope is too slender for
-// TetGen's bound, the inner part is seeded with our own graded points and not refined
-// (slender_envelope.h).
+// TetGen's bound, the inner part (the whole fill if there is no cut) is seeded with our own
+// graded points and not refined (slender_envelope.h).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -521,9 +521,8 @@ class TetgenFill : public Stage {
     layout->inner_switches = layout->seeds && !layout->seeded_whole ? "pY" + tolerance : "";
     return in;
   }
-  // The inner part's seeds of an envelope too slender to refine against (slender_envelope.h),
-  // put after the points inside the cut, the first shell `reach` from the wall's box. Returns
-  // their number.
+  // The seeds of an envelope too slender to refine against (slender_envelope.h), out to `reach`
+  // from the wall's box, put after the free points inside the cut (if any). Returns their number.
   size_t seed_inner_part(const TetgenInput& in, size_t envelope_triangles, const Box& wall,
                          const Box& envelope, double reach, double spacing, double L,
                          FreePoints& S) const {
