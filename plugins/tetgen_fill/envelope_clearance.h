@@ -13,6 +13,10 @@
 
 namespace prismesh {
 
+// A free point may be this much coarser than asked: the shells' and halos' own targets sit on
+// the fields they sample, and rounding the lattice steps makes them a little finer or coarser.
+constexpr double lattice_coarser = 1.25;
+
 class EnvelopeClearance {
  public:
   // The envelope: closed, its triangles indexing `points`, which have TetGen's targets

@@ -11,9 +11,7 @@
 namespace prismesh {
 namespace {
 
-// A point may be this much coarser than asked: the shells' and halos' own targets sit on the
-// fields they sample, and rounding the lattice steps makes them a little finer or coarser.
-constexpr double coarser = 1.25;
+constexpr double coarser = lattice_coarser;
 
 // L-infinity distance of x from box b's surface (inside or out).
 double surface_gap(const Vec3& x, const Box& b) {

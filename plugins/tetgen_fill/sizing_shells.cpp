@@ -21,6 +21,12 @@
 
 namespace prismesh {
 
+ShellBox shell_box(const Box& wall, double d, double h) {
+  ShellBox s{wall.lo - Vec3::Constant(d), wall.hi + Vec3::Constant(d), h, {}};
+  for (int k = 0; k < 3; ++k) s.steps[k] = std::max(1.0, std::round((s.hi - s.lo)[k] / h));
+  return s;
+}
+
 std::vector<ShellBox> shell_boxes(const Box& wall, double spacing, const Box& envelope,
                                   const Box& farfield, double L, double grading) {
   std::vector<ShellBox> boxes;
@@ -30,9 +36,7 @@ std::vector<ShellBox> shell_boxes(const Box& wall, double spacing, const Box& en
     if (((a - farfield.lo).array() < 2 * L).any() || ((farfield.hi - b).array() < 2 * L).any())
       break;
     if (((envelope.lo - a).array() < h).any() || ((b - envelope.hi).array() < h).any()) continue;
-    ShellBox s{a, b, h, {}};
-    for (int k = 0; k < 3; ++k) s.steps[k] = std::max(1.0, std::round((b - a)[k] / h));
-    boxes.push_back(s);
+    boxes.push_back(shell_box(wall, d, h));
   }
   return boxes;
 }

@@ -28,6 +28,8 @@ struct ShellPoints {
   std::vector<std::array<int, 3>> first_faces;
 };
 
+// The box round `wall` at L-infinity distance d, its faces a lattice about h apart.
+ShellBox shell_box(const Box& wall, double d, double h);
 // Boxes round the wall's bounding box at d = 4 spacing / grading, then four times farther each
 // (spacing: the envelope's largest target), each with a lattice of points on its faces spaced
 // h = min(spacing + grading d, L) (L: the farfield's edge length and target). A shell is kept

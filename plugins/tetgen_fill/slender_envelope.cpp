@@ -34,12 +34,8 @@ void inner_seeds(const Box& wall, const Box& envelope, double reach, double spac
   const double clear = std::max(0.0, layers) + spacing;
   std::vector<ShellBox> boxes;
   for (double d = std::min(clear / (1 - grading), std::max(0.0, layers) + L);
-       d + size_at(d) <= reach; d += size_at(d)) {
-    const double h = size_at(d);
-    ShellBox s{wall.lo - Vec3::Constant(d), wall.hi + Vec3::Constant(d), h, {}};
-    for (int k = 0; k < 3; ++k) s.steps[k] = std::max(1.0, std::round((s.hi - s.lo)[k] / h));
-    boxes.push_back(s);
-  }
+       d + size_at(d) <= reach; d += size_at(d))
+    boxes.push_back(shell_box(wall, d, size_at(d)));
   const ShellPoints S = shell_points(boxes);
   points.insert(points.end(), S.points.begin(), S.points.end());
   target.insert(target.end(), S.target.begin(), S.target.end());
@@ -53,7 +49,7 @@ void inner_seeds(const Box& wall, const Box& envelope, double reach, double spac
     for (int j = 1; j < n[1]; ++j)
       for (int k = 1; k < n[2]; ++k) {
         const Vec3 x = wall.lo + step * Eigen::Vector3i(i, j, k).cast<double>();
-        if (clearance.clear(x, step, 1.25)) points.push_back(x), target.push_back(step);
+        if (clearance.clear(x, step, lattice_coarser)) points.push_back(x), target.push_back(step);
       }
 }
 

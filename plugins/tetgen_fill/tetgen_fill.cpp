@@ -122,7 +122,7 @@ class TetgenFill : public Stage {
                       ? " (started ahead)"
                       : " (restarted: the envelope changed after it started ahead)")
               << "\n";
-    if (layout.seeded_whole || (layout.seeds && P.size() > 1)) {
+    if (unrefined_seeds(layout, P.size())) {
       char share[32];
       std::snprintf(share, sizeof share, "%.2f", layout.unrefinable);
       ctx.out() << "      " << share << " of the envelope's area is too slender for TetGen's "
@@ -167,8 +167,7 @@ class TetgenFill : public Stage {
     r["regions"] = Json(static_cast<long>(regions_.size()));
     r["region_points"] = Json(static_cast<long>(layout.region_points));
     r["unrefinable_share"] = Json(layout.unrefinable);  // of the envelope's area
-    r["inner_seeds"] = Json(static_cast<long>(  // unrefined: not where the whole was filled again
-        layout.seeded_whole || (layout.seeds && P.size() > 1) ? layout.seeds : 0));
+    r["inner_seeds"] = Json(static_cast<long>(unrefined_seeds(layout, P.size())));
     r["uncut"] = layout.uncut;  // why the fill was not cut at the first shell, or empty
     if (P.size() > 1) r["cut_distance"] = Json(layout.cut_distance);
     r["split_failed"] = done.split_failed;  // why the parts were filled again as one, or empty
@@ -520,6 +519,11 @@ class TetgenFill : public Stage {
     in.switches = (layout->seeded_whole ? "pY" : sw) + tolerance;
     layout->inner_switches = layout->seeds && !layout->seeded_whole ? "pY" + tolerance : "";
     return in;
+  }
+  // The seeds that went unrefined (slender_envelope.h): none where the parts failed and the
+  // whole was filled again, refined, in one call.
+  static size_t unrefined_seeds(const FillLayout& layout, size_t parts) {
+    return layout.seeded_whole || parts > 1 ? layout.seeds : 0;
   }
   // The seeds of an envelope too slender to refine against (slender_envelope.h), out to `reach`
   // from the wall's box, put after the free points inside the cut (if any). Returns their number.

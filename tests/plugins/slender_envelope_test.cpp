@@ -25,6 +25,27 @@ void box_surface(const Vec3& lo, const Vec3& hi, std::vector<Vec3>& P,
 
 double gap(const Vec3& x, const Box& b) { return (b.lo - x).cwiseMax(x - b.hi).maxCoeff(); }
 
+// The seeds round `wall` inside an envelope that is the surface of box `envelope` (targets
+// `spacing`), with the distinct distances of their boxes from the wall's box, inner first.
+struct Seeds {
+  std::vector<Vec3> points;
+  std::vector<double> target, distances;
+};
+Seeds seeds_round(const Box& wall, const Box& envelope, double reach, double spacing,
+                  double grading, double L) {
+  std::vector<Vec3> P;
+  std::vector<std::array<int, 3>> T;
+  box_surface(envelope.lo, envelope.hi, P, T);
+  const EnvelopeClearance clearance(P, std::vector<double>(P.size(), spacing), T, grading);
+  Seeds S;
+  inner_seeds(wall, envelope, reach, spacing, grading, L, clearance, S.points, S.target);
+  for (const Vec3& x : S.points) {
+    const double g = gap(x, wall);
+    if (S.distances.empty() || std::abs(g - S.distances.back()) > 1e-9) S.distances.push_back(g);
+  }
+  return S;
+}
+
 }  // namespace
 
 // Right isosceles triangles have a radius-edge ratio of 1/sqrt(2); a strip 1 long and 1e-3 wide
@@ -51,23 +72,16 @@ TEST(SlenderEnvelope, ShareOfAreaPastTheBound) {
 TEST(SlenderEnvelope, SeedsGradedBetweenTheEnvelopeAndTheCut) {
   const Box wall{Vec3(0, 0, 0), Vec3(1, 1, 0.1)};
   const Box envelope{Vec3(-0.05, -0.05, -0.05), Vec3(1.05, 1.05, 0.15)};
-  std::vector<Vec3> P;
-  std::vector<std::array<int, 3>> T;
-  box_surface(envelope.lo, envelope.hi, P, T);
-  const EnvelopeClearance clearance(P, std::vector<double>(P.size(), 0.2), T, 0.25);
-  std::vector<Vec3> seeds;
-  std::vector<double> target;
-  inner_seeds(wall, envelope, 4, 0.2, 0.25, 1e9, clearance, seeds, target);
-  ASSERT_EQ(seeds.size(), target.size());
-  ASSERT_GT(seeds.size(), 100u);
-  std::vector<double> d;
-  for (size_t i = 0; i < seeds.size(); ++i) {
-    const double g = gap(seeds[i], wall);
-    EXPECT_NEAR(target[i], 0.2 + 0.25 * g, 1e-9) << "the shells' grading at the seed";
-    EXPECT_GE(gap(seeds[i], envelope), target[i] - 1e-9) << "clear of the envelope's box";
-    EXPECT_LE(g + target[i], 4 + 1e-9) << "a spacing inside the cut";
-    if (d.empty() || std::abs(g - d.back()) > 1e-9) d.push_back(g);
+  const Seeds S = seeds_round(wall, envelope, 4, 0.2, 0.25, 1e9);
+  ASSERT_EQ(S.points.size(), S.target.size());
+  ASSERT_GT(S.points.size(), 100u);
+  for (size_t i = 0; i < S.points.size(); ++i) {
+    const double g = gap(S.points[i], wall);
+    EXPECT_NEAR(S.target[i], 0.2 + 0.25 * g, 1e-9) << "the shells' grading at the seed";
+    EXPECT_GE(gap(S.points[i], envelope), S.target[i] - 1e-9) << "clear of the envelope's box";
+    EXPECT_LE(g + S.target[i], 4 + 1e-9) << "a spacing inside the cut";
   }
+  const std::vector<double>& d = S.distances;
   ASSERT_GE(d.size(), 3u);
   EXPECT_NEAR(d[0], (0.05 + 0.2) / (1 - 0.25), 1e-9) << "clear of the envelope by its size";
   for (size_t k = 1; k < d.size(); ++k)
@@ -78,20 +92,13 @@ TEST(SlenderEnvelope, SeedsGradedBetweenTheEnvelopeAndTheCut) {
 // the grading reaches it.
 TEST(SlenderEnvelope, SeedsStopGrowingAtL) {
   const Box wall{Vec3(0, 0, 0), Vec3(1, 1, 1)};
-  std::vector<Vec3> P;
-  std::vector<std::array<int, 3>> T;
-  box_surface(wall.lo, wall.hi, P, T);
-  const EnvelopeClearance clearance(P, std::vector<double>(P.size(), 0.1), T, 0.5);
-  std::vector<Vec3> seeds;
-  std::vector<double> target;
-  inner_seeds(wall, wall, 12, 0.1, 0.5, 1, clearance, seeds, target);
-  std::vector<double> d;
-  for (size_t i = 0; i < seeds.size(); ++i) {
-    const double g = gap(seeds[i], wall);
-    EXPECT_NEAR(target[i], std::min(0.1 + 0.5 * g, 1.0), 1e-9);
-    EXPECT_LE(g + target[i], 12 + 1e-9);
-    if (d.empty() || std::abs(g - d.back()) > 1e-9) d.push_back(g);
+  const Seeds S = seeds_round(wall, wall, 12, 0.1, 0.5, 1);
+  for (size_t i = 0; i < S.points.size(); ++i) {
+    const double g = gap(S.points[i], wall);
+    EXPECT_NEAR(S.target[i], std::min(0.1 + 0.5 * g, 1.0), 1e-9);
+    EXPECT_LE(g + S.target[i], 12 + 1e-9);
   }
+  const std::vector<double>& d = S.distances;
   ASSERT_GE(d.size(), 6u);
   EXPECT_NEAR(d[0], 0.1 / 0.5, 1e-9) << "clear of the envelope by its size";
   EXPECT_NEAR(d.back() - d[d.size() - 2], 1, 1e-9) << "L apart at the end";
