@@ -29,8 +29,8 @@
 # Mesh i's grading is g s^k: g = 0.225 and k = 2 give the paper's inviscid counts within 6%
 # (369k, 841k, 2.08M against 368k, 882k, 1.97M). GRADING=g sets g (0: no shells);
 # SCALE_GRADING=k sets k (1: as every length; 0: g for every member).
-# The fill runs as two TetGen calls at once, cut at the first sizing shell (SPLIT=0: one call on
-# the whole, as TetGen alone runs).
+# The fill runs as TetGen calls at once, tetgen_fill.parts of them (PARTS=K sets it; SPLIT=0: one
+# call on the whole, as TetGen alone runs).
 # usage: bench/family.sh [members="0 1 2"]
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -39,6 +39,7 @@ members=${1:-"0 1 2"}
 fill=()
 [ -n "${FILL_SCALE:-}" ] && fill=(--set tetgen_fill.size_scale="$FILL_SCALE")
 [ "${SPLIT:-1}" = 0 ] && fill+=(--set tetgen_fill.split=false)
+[ -n "${PARTS:-}" ] && fill+=(--set tetgen_fill.parts="$PARTS")
 grading=${GRADING:-0.225}
 k=${SCALE_GRADING:-2}
 if ! command -v tetgen >/dev/null; then

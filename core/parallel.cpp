@@ -17,14 +17,16 @@ std::atomic<int> reserved{0};
 CoreReservation::CoreReservation() { ++reserved; }
 CoreReservation::~CoreReservation() { --reserved; }
 
-int thread_count() {
+int core_count() {
   int n = static_cast<int>(std::thread::hardware_concurrency());
   if (const char* s = std::getenv("PRISMESH_THREADS")) {
     const int t = std::atoi(s);
     if (t >= 1) n = t;
   }
-  return std::max(1, n - reserved.load());
+  return std::max(1, n);
 }
+
+int thread_count() { return std::max(1, core_count() - reserved.load()); }
 
 void parallel_for(size_t n, const std::function<void(size_t)>& fn) {
   const size_t threads = std::min<size_t>(static_cast<size_t>(thread_count()), n);

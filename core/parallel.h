@@ -10,6 +10,8 @@ namespace prismesh {
 // Threads used: PRISMESH_THREADS if set (>= 1), else the hardware's count; less the cores that
 // CoreReservations hold (at least 1).
 int thread_count();
+// The cores: PRISMESH_THREADS if set (>= 1), else the hardware's count, held or not.
+int core_count();
 // While one exists, a core is kept for work outside this process's loops (TetGen's worker
 // process): the parallel loops use one thread fewer, so that work is not time-sliced.
 class CoreReservation {

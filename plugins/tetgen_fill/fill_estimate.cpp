@@ -16,10 +16,6 @@ double volume(const Vec3& lo, const Vec3& hi) {
   return e.x() * e.y() * e.z();
 }
 
-// Tets per (volume / target^3) of the boxes' regions and per graded cube next to the envelope,
-// fitted to 74 fills (the catalog and the bundled capsule at grading 0, 0.2, 0.5, size_scale
-// 0.5, farfield L = 1): the estimate is 0.55-1.94 times the tets TetGen made.
-constexpr double tets_per_cube = 7.3, tets_per_graded_cube = 4.9;
 constexpr double ungraded = ungraded_fill_grading;
 // Memory per tet: TetGen's own peak (about 300 bytes, DEPENDENCIES.md) and ours for the cell
 // and its check.

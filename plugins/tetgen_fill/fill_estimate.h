@@ -16,6 +16,10 @@ namespace prismesh {
 // How fast TetGen's own interpolation of the targets grows the size away from the envelope,
 // as a shell grading (fitted with the estimate below).
 constexpr double ungraded_fill_grading = 0.3;
+// Tets per (volume / target^3) of the boxes' regions and per graded cube next to the envelope,
+// fitted to 74 fills (the catalog and the bundled capsule at grading 0, 0.2, 0.5, size_scale
+// 0.5, farfield L = 1): the estimate is 0.55-1.94 times the tets TetGen made.
+constexpr double tets_per_cube = 7.3, tets_per_graded_cube = 4.9;
 
 // Tetrahedra of the fill of `in`, whose first `envelope_triangles` triangles are the envelope's
 // (of bounding box `envelope` and largest target `envelope_target`); `grading`: the shells'

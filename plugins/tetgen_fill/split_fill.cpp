@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "core/errors.h"
+#include "core/parallel.h"
 
 namespace prismesh {
 
@@ -73,12 +74,16 @@ FinishedFill finish_fill(std::vector<std::unique_ptr<TetgenJob>>& jobs,
                          std::vector<FillPart>& parts, const TetgenInput& whole,
                          const std::function<void()>& restarted) {
   FinishedFill f;
+  // Parts not yet started start as others finish, as many running as there are cores.
+  const size_t slots = static_cast<size_t>(core_count());
   auto finish_all = [&] {
-    for (auto& job : jobs) {
-      f.outs.push_back(job->finish());
-      f.seconds.push_back(job->tetgen_seconds());
-      f.peak_mb.push_back(job->worker_peak_mb());
-      job.reset();
+    for (size_t k = 0; k < jobs.size(); ++k) {
+      for (size_t j = k; j < std::min(jobs.size(), k + slots); ++j)
+        if (!jobs[j]) jobs[j] = std::make_unique<TetgenJob>(parts[j].in);
+      f.outs.push_back(jobs[k]->finish());
+      f.seconds.push_back(jobs[k]->tetgen_seconds());
+      f.peak_mb.push_back(jobs[k]->worker_peak_mb());
+      jobs[k].reset();
     }
     jobs.clear();
   };

@@ -1,12 +1,13 @@
 // prismesh — the inviscid region as two TetGen inputs, cut at the first sizing shell: an inner
-// part (envelope to shell) and an outer one (shell to farfield), filled by two workers at once.
-// The shell's lattice triangles become a facet of both, kept by -Y as every input facet is, so
-// the two fills meet face to face with no point added on the cut, and the tet count and angles
-// are those of one call. The parts' sizes follow from the shell, so they are not balanced (the
-// inner part is the larger on fine meshes). Tried and left: a shell nearer the wall where a
-// model of the count balances the parts; but a box's target follows its distance from the wall's
-// box, finer than the body's own distance asks where the body fills its box poorly, which adds
-// tets on round bodies, where cutting at the first shell adds none (bench/RESULTS.md).
+// part (envelope to shell) and an outer one (shell to farfield), one of the cuts fill_parts.h
+// chooses from. The shell's lattice triangles become a facet of both, kept by -Y as every input
+// facet is, so the two fills meet face to face with no point added on the cut. The parts' sizes
+// follow from the shell, so they are not balanced (the inner part is the larger on fine meshes):
+// fill_parts.h takes this cut only where it balances about as well as a plane, or for a seeded
+// inner part. Tried and left: a shell nearer the wall where a model of the count balances the
+// parts; but a box's target follows its distance from the wall's box, finer than the body's own
+// distance asks where the body fills its box poorly, which adds tets on round bodies
+// (bench/RESULTS.md).
 #pragma once
 #include <array>
 #include <functional>
@@ -52,7 +53,8 @@ std::array<FillPart, 2> split_fill(const TetgenInput& whole, const FillLayout& L
 // The whole input as the one part.
 std::vector<FillPart> whole_part(const TetgenInput& whole);
 
-// The parts' meshes, from their jobs (started by the caller, each on its part), in order.
+// The parts' meshes, from their jobs, in order: the caller starts some (null: not yet), and the
+// rest start as others finish, as many running as there are cores.
 // Debian's TetGen 1.5.0 fails on some parts whose whole it fills (an assertion in its segment
 // recovery, addsteiner4recoversegment): the split only saves time, so where one of several
 // parts fails the others are stopped and `whole` is filled in one call; `parts` becomes that

@@ -2,13 +2,14 @@
 // filled by TetGen with boundary preservation (-Y: no Steiner points on the envelope, so the
 // fill conforms to the layers), a quality bound and per-vertex target lengths (-m), TetGen
 // interpolating them for grading (paper Sec. II-F, ALGORITHM.md Sec. 7) between the envelope,
-// the sizing shells (sizing_shells.h) and the farfield. The region is cut in two at the first
-// shell and the parts filled at once (split_fill.h), each by TetGen in a worker process
-// (tetgen_job.h), started ahead of the stages that only seldom change the envelope (collisions)
-// and restarted if they did change its input: TetGen is most of the run and single-threaded, so
-// its parts and the layer work go on side by side. Where most of the envelope is too slender for
-// TetGen's bound, the inner part (the whole fill if there is no cut) is seeded with our own
-// graded points and not refined (slender_envelope.h).
+// the sizing shells (sizing_shells.h) and the farfield. The region is cut into parts filled at
+// once (fill_parts.h), each by TetGen in a worker process (tetgen_job.h), started ahead of the
+// stages that only seldom change the envelope (collisions) and restarted if they did change its
+// input: TetGen is most of the run and single-threaded, so its parts and the layer work go on
+// side by side. The parts' tets are joined in part order and their worst mended by moving free
+// points (fill_smoothing.h). Where most of the envelope is too slender for TetGen's bound, the
+// inner part (the whole fill if there is no cut) is seeded with our own graded points and not
+// refined (slender_envelope.h).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -25,6 +26,8 @@
 #include "core/stage.h"
 #include "plugins/tetgen_fill/envelope_clearance.h"
 #include "plugins/tetgen_fill/fill_estimate.h"
+#include "plugins/tetgen_fill/fill_parts.h"
+#include "plugins/tetgen_fill/fill_smoothing.h"
 #include "plugins/tetgen_fill/free_points.h"
 #include "plugins/tetgen_fill/plane_facet.h"
 #include "plugins/tetgen_fill/sizing_regions.h"
@@ -35,26 +38,6 @@
 
 namespace prismesh {
 namespace {
-
-// Cosine of the smallest dihedral angle of a positively oriented tet (orient3d > 0): the
-// interior angle at the edge between the faces opposite corners k and l has cosine -n_k . n_l
-// for their outward unit normals, which here are n_0 = bc x bd, n_1 = ad x ac, n_2 = ab x ad,
-// n_3 = ac x ab. Cosines only (one acos for the whole mesh): this runs for every tet after
-// TetGen, on the critical path.
-double smallest_dihedral_cos(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
-  const Vec3 ab = b - a, ac = c - a, ad = d - a, bc = c - b, bd = d - b;
-  const Vec3 n[4] = {bc.cross(bd), ad.cross(ac), ab.cross(ad), ac.cross(ab)};
-  double inv[4];
-  for (int k = 0; k < 4; ++k) {
-    const double l2 = n[k].squaredNorm();
-    if (!(l2 > 0)) return 1;  // a face of no area: angle 0
-    inv[k] = 1 / std::sqrt(l2);
-  }
-  double worst = -1;
-  for (int k = 0; k < 4; ++k)
-    for (int l = k + 1; l < 4; ++l) worst = std::max(worst, -n[k].dot(n[l]) * inv[k] * inv[l]);
-  return std::min(worst, 1.0);
-}
 
 class TetgenFill : public Stage {
  public:
@@ -74,8 +57,13 @@ class TetgenFill : public Stage {
                         "TetGen's interpolation of the targets alone",
                         Range::between(0, 1));
     split_ = p.flag("split", true,
-                    "fill the inviscid region as two parts at once, cut at the first sizing "
-                    "shell (split_fill.h); false: one TetGen call on the whole");
+                    "fill the inviscid region in parts at once (tetgen_fill.parts of them); "
+                    "false: one TetGen call on the whole");
+    parts_ = p.integer("parts", 2,
+                       "how many parts the fill is cut into, at the first sizing shell and by "
+                       "planes, each filled by a TetGen worker, as many at once as there are "
+                       "cores (fill_parts.h); the mesh depends on it, not on the cores",
+                       Range::between(1, 64));
     save_input_ = p.text("save_input", "",
                          "also write TetGen's input as PATH.node/.poly/.mtr (to inspect a "
                          "failure, or to time TetGen alone: bench/family.sh)");
@@ -97,8 +85,9 @@ class TetgenFill : public Stage {
   void ahead(Context& ctx) override {
     if (ctx.symmetry.active()) return;  // the half is cut from the final layers (halve.h)
     FillLayout layout;
-    ahead_parts_ = parts(input(ctx, nullptr, nullptr, &layout), layout);
-    for (const FillPart& P : ahead_parts_) jobs_.push_back(std::make_unique<TetgenJob>(P.in));
+    ahead_input_ = input(ctx, nullptr, nullptr, &layout);
+    ahead_cut_ = parts(ctx, ahead_input_, layout);
+    start_first(ahead_cut_.parts);
   }
 
   void run(Context& ctx) override {
@@ -108,15 +97,32 @@ class TetgenFill : public Stage {
     double estimate = 0;
     halve_layers(ctx);
     ctx.phase("TetGen's input: the envelope, the sizing shells and regions");
-    const TetgenInput in = input(ctx, &global, &shells, &layout, &estimate);
-    std::vector<FillPart> P = parts(in, layout);
+    TetgenInput in = input(ctx, &global, &shells, &layout, &estimate);
+    const auto c0 = std::chrono::steady_clock::now();
+    // The parts as cut ahead where the input is as it was (the cut is a pure function of it).
+    FillParts cut = !ahead_cut_.parts.empty() && same(in, ahead_input_) ? std::move(ahead_cut_)
+                                                                        : parts(ctx, in, layout);
+    const double cut_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
+    std::vector<FillPart>& P = cut.parts;
     const bool ahead = !jobs_.empty();
-    const size_t reused = start_workers(P);
+    const size_t reused = keep_unchanged(P);
+    const long shell_points =
+        static_cast<long>(shells.size() - layout.region_points - layout.seeds);
+    const size_t dropped = drop_unused_free_points(in, cut, layout.cut_first, global, shells);
     add_farfield(ctx, shells);
+    // The points made after the check beside TetGen (the cut faces', TetGen's): free to move.
+    const int first_free = static_cast<int>(ctx.mesh.points.size());
     ctx.out() << "      TetGen -" << in.switches << " on " << in.points.size() << " points, "
               << in.triangles.size() << " boundary triangles"
-              << (P.size() > 1 ? ", in two parts cut at the first sizing shell" : "")
-              << (split_ && !layout.uncut.empty() ? ", in one call (" + layout.uncut + ")" : "")
+              << (P.size() > 1 ? ", in " + std::to_string(P.size()) + " parts" +
+                                     (cut.planes ? " cut by " + std::to_string(cut.planes) +
+                                                       (cut.planes > 1 ? " planes" : " plane")
+                                                 : " cut at the first sizing shell")
+                               : "")
+              << (split_ && P.size() == 1 && !layout.uncut.empty()
+                      ? ", in one call (" + layout.uncut + ")"
+                      : "")
               << (!ahead ? ""
                   : reused == P.size()
                       ? " (started ahead)"
@@ -155,21 +161,49 @@ class TetgenFill : public Stage {
     r["waited_s"] = Json(  // for TetGen, after that check
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
     const size_t first_tet = ctx.mesh.tets.size();
-    const Taken taken = take_tets(ctx, P, done.outs, global);
+    if (P.size() > 1) {  // the cut faces' points join the mesh's (the whole has none)
+      for (size_t k = 0; k < cut.face_points.size(); ++k)
+        global.push_back(static_cast<int>(ctx.mesh.points.size() + k));
+      ctx.mesh.points.insert(ctx.mesh.points.end(), cut.face_points.begin(), cut.face_points.end());
+    }
+    Taken taken = take_tets(ctx, P, done.outs, global);
+    // A half model's TetGen points may lie on its plane facet, which must stay a plane.
+    const size_t smoothed =
+        ctx.symmetry.active() ? 0
+                              : smooth_fill(ctx.mesh.points, ctx.mesh.tets.data() + first_tet,
+                                            taken.tets, first_free, std::cos(angle_ * M_PI / 180));
+    if (smoothed) measure(ctx.mesh, first_tet, taken);
     if (ctx.symmetry.active())
       add_plane_faces(ctx.mesh, first_tet, ctx.symmetry, symmetry_tag(ctx.mesh));
     const double worst = taken.tets ? std::acos(taken.worst_cos) * 180 / M_PI : 180;
     r["inviscid_tets"] = Json(static_cast<long>(taken.tets));
     r["estimated_tets"] = Json(estimate);  // before TetGen (fill_estimate.h)
     r["steiner_points"] = Json(static_cast<long>(taken.new_points));
-    r["shell_points"] =
-        Json(static_cast<long>(shells.size() - layout.region_points - layout.seeds));
+    r["smoothed_points"] = Json(static_cast<long>(smoothed));     // fill_smoothing.h
+    r["dropped_free_points"] = Json(static_cast<long>(dropped));  // too near a cut face
+    r["shell_points"] = Json(shell_points);
     r["regions"] = Json(static_cast<long>(regions_.size()));
     r["region_points"] = Json(static_cast<long>(layout.region_points));
     r["unrefinable_share"] = Json(layout.unrefinable);  // of the envelope's area
     r["inner_seeds"] = Json(static_cast<long>(unrefined_seeds(layout, P.size())));
     r["uncut"] = layout.uncut;  // why the fill was not cut at the first shell, or empty
-    if (P.size() > 1) r["cut_distance"] = Json(layout.cut_distance);
+    if (P.size() > 1 && !cut.planes) r["cut_distance"] = Json(layout.cut_distance);
+    r["parts"] = Json(static_cast<long>(P.size()));
+    r["cut_s"] = Json(cut_s);  // cutting the parts in the run (0 where cut ahead)
+    r["cut_planes"] = Json(static_cast<long>(P.size() > 1 ? cut.planes : 0));
+    r["cut_face_triangles"] = Json(static_cast<long>(P.size() > 1 ? cut.face_triangles : 0));
+    r["cut_face_points"] = Json(static_cast<long>(P.size() > 1 ? cut.face_points.size() : 0));
+    r["parts_short_by"] = cut.short_by;  // why fewer parts than asked, or empty
+    Json est = Json::array();
+    for (double e : cut.estimate) est.push_back(Json(e));
+    r["parts_estimated_tets"] = est;
+    Json planes = Json::array();
+    for (const auto& [axis, at] : cut.plane_at) {
+      Json p = Json::array();
+      p.push_back(Json(static_cast<long>(axis))), p.push_back(Json(at));
+      planes.push_back(p);
+    }
+    r["cut_plane_at"] = planes;  // axis (0: x) and coordinate of each plane cut, in order
     r["split_failed"] = done.split_failed;  // why the parts were filled again as one, or empty
     r["plane_reordered"] = done.plane_reordered;  // why the plane facet was given again, or empty
     r["min_dihedral_deg"] = Json(worst);
@@ -182,22 +216,66 @@ class TetgenFill : public Stage {
   }
 
  private:
-  // A part whose input is as it was started ahead keeps its worker; the others start again.
-  // Returns the number kept.
-  size_t start_workers(const std::vector<FillPart>& P) {
-    size_t reused = 0;
-    if (jobs_.size() != P.size()) jobs_.clear();
+  // The free points no part keeps (too near a cut face, plane_cut.h) leave the whole input, its
+  // mesh ids and the mesh's free points, so no point of the mesh is left without a cell (the
+  // whole, filled in one call where the parts fail, has them no more either). Free points are
+  // the whole input's from `first_free` on, numbered so in the mesh. Returns their number.
+  static size_t drop_unused_free_points(TetgenInput& in, FillParts& cut, size_t first_free,
+                                        std::vector<int>& global, std::vector<Vec3>& shells) {
+    std::vector<char> used(in.points.size() + cut.face_points.size(), 0);
+    for (const FillPart& P : cut.parts)
+      for (int v : P.whole) used[v] = 1;
+    size_t dropped = 0;
+    for (size_t v = first_free; v < in.points.size(); ++v) dropped += !used[v];
+    if (dropped == 0 || cut.parts.size() < 2) return 0;
+    std::vector<int> to(used.size(), -1);
+    TetgenInput kept = in;
+    kept.points.clear(), kept.target.clear();
+    std::vector<Vec3> free;
+    std::vector<int> ids;
+    for (size_t v = 0; v < in.points.size(); ++v) {
+      if (v >= first_free && !used[v]) continue;
+      to[v] = static_cast<int>(kept.points.size());
+      kept.points.push_back(in.points[v]), kept.target.push_back(in.target[v]);
+      if (v >= first_free) free.push_back(shells[v - first_free]);
+      if (v < first_free) ids.push_back(global[v]);
+    }
+    for (size_t k = 0; k < free.size(); ++k)
+      ids.push_back(global[first_free] + static_cast<int>(k));
+    for (size_t k = 0; k < cut.face_points.size(); ++k)
+      to[in.points.size() + k] = static_cast<int>(kept.points.size() + k);
+    for (auto& t : kept.triangles)
+      for (int& v : t) v = to[v];
+    for (FillPart& P : cut.parts)
+      for (int& v : P.whole) v = to[v];
+    in = std::move(kept), global = std::move(ids), shells = std::move(free);
+    return dropped;
+  }
+
+  // A part whose input is as it was started ahead keeps its worker (or its place in the
+  // queue); the others start again. Returns the number kept.
+  size_t keep_unchanged(const std::vector<FillPart>& P) {
+    size_t kept = 0;
+    const std::vector<FillPart>& before = ahead_cut_.parts.empty() ? P : ahead_cut_.parts;
+    const bool started = !jobs_.empty();
+    if (before.size() != P.size()) jobs_.clear();
     jobs_.resize(P.size());
     for (size_t k = 0; k < P.size(); ++k) {
-      if (jobs_[k] && same(P[k].in, ahead_parts_[k].in)) {
-        ++reused;
-        continue;
-      }
-      jobs_[k].reset();
-      jobs_[k] = std::make_unique<TetgenJob>(P[k].in);
+      if (started && before.size() == P.size() && (&before == &P || same(P[k].in, before[k].in)))
+        ++kept;
+      else
+        jobs_[k].reset();
     }
-    ahead_parts_.clear();
-    return reused;
+    ahead_cut_ = FillParts{};
+    ahead_input_ = TetgenInput{};
+    start_first(P);
+    return kept;
+  }
+  // As many parts run at once as there are cores; finish_fill starts the rest as they finish.
+  void start_first(const std::vector<FillPart>& P) {
+    jobs_.resize(P.size());
+    for (size_t k = 0; k < std::min(P.size(), static_cast<size_t>(core_count())); ++k)
+      if (!jobs_[k]) jobs_[k] = std::make_unique<TetgenJob>(P[k].in);
   }
 
   // The progress line while TetGen runs: each worker's phase and their memory.
@@ -213,7 +291,7 @@ class TetgenFill : public Stage {
         const double m = w[k]->memory_mb();
         const std::string phase = m > 0 ? w[k]->phase() : "done";
         mb += m;
-        s += w.size() == 1 ? ": " : k == 0 ? ", inner part: " : ", outer: ";
+        s += w.size() == 1 ? ": " : ", part " + std::to_string(k + 1) + ": ";
         s += phase.empty() ? "starting" : phase;
       }
       char buf[48];
@@ -294,6 +372,27 @@ class TetgenFill : public Stage {
     double worst_cos = -1;
     long below = 0;
   };
+
+  // The fill's tets' worst angle and count below the bound, again (after smoothing).
+  void measure(const VolumeMesh& M, size_t first, Taken& taken) const {
+    constexpr size_t chunk = 1 << 15;
+    const double bound_cos = std::cos(angle_ * M_PI / 180);
+    std::vector<Quality> part(range_count(taken.tets, chunk));
+    parallel_ranges(taken.tets, chunk, [&](size_t c, size_t b, size_t e) {
+      Quality q;
+      for (size_t i = first + b; i < first + e; ++i) {
+        const auto& t = M.tets[i];
+        const double cos_d =
+            smallest_dihedral_cos(M.points[t[0]], M.points[t[1]], M.points[t[2]], M.points[t[3]]);
+        q.worst_cos = std::max(q.worst_cos, cos_d);
+        q.below += cos_d > bound_cos;
+      }
+      part[c] = q;
+    });
+    taken.worst_cos = -1, taken.below = 0;
+    for (const Quality& q : part)
+      taken.worst_cos = std::max(taken.worst_cos, q.worst_cos), taken.below += q.below;
+  }
 
   // Each part's points as mesh ids: its input points by the whole input's, its new points
   // appended in order, part after part; its tets likewise, in TetGen's order, each tet wound
@@ -566,14 +665,18 @@ class TetgenFill : public Stage {
                         to_string(far.lo) + " to " + to_string(far.hi) +
                         ": raise farfield.D or lower layers.H");
   }
-  // The fill's TetGen calls: two parts cut at the first sizing shell, or the whole as one.
-  std::vector<FillPart> parts(const TetgenInput& in, const FillLayout& layout) const {
-    if (split_ && !layout.cut.empty()) {
-      std::array<FillPart, 2> two = split_fill(in, layout);
-      if (!layout.inner_switches.empty()) two[0].in.switches = layout.inner_switches;
-      return {std::move(two[0]), std::move(two[1])};
-    }
-    return whole_part(in);
+  // The fill's TetGen calls (fill_parts.h): a half model's plane facet is one call's, so it is
+  // cut at most at the first shell.
+  FillParts parts(const Context& ctx, const TetgenInput& in, const FillLayout& layout) const {
+    const FarfieldBox& F = ctx.farfield;
+    FillFrame frame;
+    frame.wall = Box{ctx.bbox_lo, ctx.bbox_hi};
+    frame.farfield = Box::empty();
+    for (const Vec3& p : F.points) frame.farfield.extend(p);
+    frame.spacing =
+        *std::max_element(in.target.begin(), in.target.begin() + layout.envelope_points);
+    frame.grading = grading_, frame.L = F.target;
+    return fill_parts(in, layout, split_ ? parts_ : 1, true, !ctx.symmetry.active(), frame);
   }
   static bool same(const TetgenInput& a, const TetgenInput& b) {
     return a.points == b.points && a.target == b.target && a.triangles == b.triangles &&
@@ -582,9 +685,11 @@ class TetgenFill : public Stage {
 
   double ratio_, angle_, size_scale_, grading_;
   bool split_;
+  int parts_;
   std::string save_input_, save_where_;
-  std::vector<std::unique_ptr<TetgenJob>> jobs_;  // TetGen started ahead, on ahead_parts_
-  std::vector<FillPart> ahead_parts_;
+  std::vector<std::unique_ptr<TetgenJob>> jobs_;  // TetGen started ahead, on ahead_cut_'s parts
+  TetgenInput ahead_input_;                       // the fill's input then
+  FillParts ahead_cut_;
   std::vector<RegionSpec> regions_;
 };
 

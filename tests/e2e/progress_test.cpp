@@ -19,7 +19,7 @@ TEST(Progress, LongStagesShowWhatTheyDo) {
       testing::run_command("PRISMESH_PROGRESS=lines:0.2 " + run + "--output " + dir + "/a.msh");
   ASSERT_EQ(with.exit_code, 0) << with.err;
   const std::regex tetgen(
-      R"(\n      \.\.\. tetgen_fill: TetGen(: |, inner part: )[a-z ]+.*; workers? \d+ MB \(\d+\.\d s\)\n)");
+      R"(\n      \.\.\. tetgen_fill: TetGen(: |, part 1: )[a-z ]+.*; workers? \d+ MB \(\d+\.\d s\)\n)");
   EXPECT_TRUE(std::regex_search(with.err, tetgen)) << with.err;
   EXPECT_NE(with.err.find("refining mesh"), std::string::npos) << with.err;
   const testing::Run without =

@@ -53,9 +53,13 @@ std::vector<Slab> wake_slabs(const std::string& mesh) {
 TEST(SizingRegions, WakeRefinesTheFillBehindTheWing) {
   const std::string dir = testing::temp_dir("wake_region");
   const std::string wing = testing::shared_dir() + "/geometry/catalog/11_naca0012_wing.stl";
-  const YAML::Node plain = testing::mesh_and_check(wing, dir + "/plain.msh", true);
+  // In one TetGen call: a cut face through the wake (fill_parts.h) is graded as TetGen's targets
+  // interpolate there, finer than TetGen's own refinement leaves a plain wake (README, Limits).
+  const YAML::Node plain =
+      testing::mesh_and_check(wing, dir + "/plain.msh", true, "--set tetgen_fill.parts=1");
   const YAML::Node waked = testing::mesh_and_check(
-      wing, dir + "/wake.msh", true, std::string("--set 'tetgen_fill.regions=") + wake + "'");
+      wing, dir + "/wake.msh", true,
+      std::string("--set tetgen_fill.parts=1 --set 'tetgen_fill.regions=") + wake + "'");
   ASSERT_TRUE(plain && waked);
   EXPECT_EQ(waked["fill"]["regions"].as<int>(), 1);
   EXPECT_GT(waked["fill"]["region_points"].as<long>(), 1000);

@@ -71,8 +71,9 @@ TEST(SlenderWall, ExtrudedAerofoilMeshesWithItsInnerFillSeeded) {
   EXPECT_GE(rep["layers"]["area_coverage"].as<double>(), 0.95);
 }
 
-// At a fine grading no sizing shell fits inside the farfield, so there is no cut: the whole fill
-// is seeded out to where the shells would stop, and tetrahedralized unrefined.
+// At a fine grading no sizing shell fits inside the farfield, so there is no cut there: the whole
+// fill is seeded out to where the shells would stop, and tetrahedralized unrefined (in parts cut
+// by planes, each unrefined).
 TEST(SlenderWall, WithNoShellTheWholeFillIsSeeded) {
   const std::string dir = testing::temp_dir("slender_wall_whole");
   const std::string obj = slender_aerofoil(dir + "/naca.obj", 150);
@@ -81,9 +82,9 @@ TEST(SlenderWall, WithNoShellTheWholeFillIsSeeded) {
   ASSERT_TRUE(rep.IsMap());
   const YAML::Node fill = rep["fill"];
   EXPECT_EQ(fill["shell_points"].as<long>(), 0);
-  ASSERT_EQ(fill["tetgen_parts_tets"].size(), 1u) << "one call";
+  EXPECT_EQ(fill["cut_distance"].IsDefined(), false) << "no cut at a shell";
   EXPECT_GT(fill["inner_seeds"].as<long>(), 1000);
-  EXPECT_EQ(fill["tetgen_parts_new_points"][0].as<long>(), 0) << "not refined";
+  for (const auto& p : fill["tetgen_parts_new_points"]) EXPECT_EQ(p.as<long>(), 0) << "not refined";
   EXPECT_EQ(fill["switches"].as<std::string>().find('q'), std::string::npos);
 }
 

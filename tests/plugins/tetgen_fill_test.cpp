@@ -238,8 +238,12 @@ TEST(TetgenFill, SizingShellsBecomeMeshPoints) {
     // Mean envelope edge about 1.2, so one shell about 4 x 1.2 / 0.9 = 5.4 out (the next, 21.6,
     // is past the box): every one of its points that far from the cube, on a face of its box.
     ASSERT_GT(shells, 8);
+    // Those too near a cut face are left out of the mesh (plane_cut.h).
+    const long kept =
+        shells - static_cast<long>(ctx.report["fill"]["dropped_free_points"].number());
+    ASSERT_GT(kept, 8);
     std::set<long> d;
-    for (long k = 0; k < shells; ++k) {
+    for (long k = 0; k < kept; ++k) {
       const Vec3& p = ctx.mesh.points[first_shell + k];
       const Vec3 out = (ctx.bbox_lo - p).cwiseMax(p - ctx.bbox_hi);
       d.insert(std::lround(out.maxCoeff() * 1e6));
@@ -250,17 +254,18 @@ TEST(TetgenFill, SizingShellsBecomeMeshPoints) {
   }
 }
 
-// With a sizing shell the fill is two TetGen calls at once, cut at the first shell, whose points
-// are corners of tets on both sides; the two fills meet face to face (one valid mesh of the box).
-// Without the split, one call: a valid mesh of the same box.
-TEST(TetgenFill, TwoPartsCutAtTheFirstShellMakeOneValidMesh) {
+// With a sizing shell the fill is two TetGen calls at once (cut by a plane here, which balances
+// them better than the first shell, fill_parts.h), the shell's points corners of tets on both of
+// its sides; the two fills meet face to face (one valid mesh of the box). Without the split, one
+// call: a valid mesh of the same box.
+TEST(TetgenFill, TwoPartsMakeOneValidMesh) {
   for (const char* split : {"true", "false"}) {
     std::ostringstream log;
     size_t first_shell = 0;
     Context ctx = filled_box(std::string("{grading: 0.9, split: ") + split + "}", log, first_shell);
     const bool two = std::string(split) == "true";
     EXPECT_EQ(ctx.report["fill"]["tetgen_parts_s"].size(), two ? 2u : 1u);
-    EXPECT_EQ(log.str().find("in two parts") != std::string::npos, two) << log.str();
+    EXPECT_EQ(log.str().find("in 2 parts") != std::string::npos, two) << log.str();
     // Tets inside and outside the shell's box (about 5.4 out) at one of its points.
     const Vec3& p = ctx.mesh.points[first_shell];
     const double d = ((ctx.bbox_lo - p).cwiseMax(p - ctx.bbox_hi)).maxCoeff();
