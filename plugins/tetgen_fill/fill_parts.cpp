@@ -321,7 +321,12 @@ FillParts fill_parts(const TetgenInput& whole, const FillLayout& L, int K, bool 
       out.push_back(std::move(inner)), out.push_back(std::move(outer));
     }
   } else {
-    cutter.split(std::move(all), K, out);
+    cutter.split(Piece(all), K, out);
+    if (out.size() == 1 && shell_cut) {  // no plane cuts the whole: the shell's cut still does
+      out.clear();
+      cutter.split(std::move(inner), k_in, out);
+      cutter.split(std::move(outer), K - k_in, out);
+    }
   }
   if (static_cast<int>(out.size()) < K)
     R.short_by = "a plane could not cut a part cleanly (" + cutter.failure + ")";

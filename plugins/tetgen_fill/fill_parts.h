@@ -1,11 +1,12 @@
-// prismesh — the inviscid fill in K parts filled at once (issue 21): the part with the most
-// estimated tets is cut in two, again and again, by the cut that balances it best: at the first
-// sizing shell (split_fill.h; the whole only) or by a plane through its weighted median
-// (plane_cut.h). The estimate is the fill's own model (fill_estimate.h) laid out in space: each
-// envelope triangle's graded tets at its centroid, and the volume's tets at its target on a
-// lattice over the farfield box. Parts come in a fixed order for a given K, so the mesh is the
-// same whatever the number of workers that fill them. A plane that cannot be cut cleanly is tried
-// a little to either side and along the other axes; a part no plane cuts stays whole, and the
+// prismesh — the inviscid fill in K parts filled at once (issue 21), by recursive bisection: the
+// region is cut in two in the ratio of the parts each side is to hold (K = 3: a third and two
+// thirds, the larger cut again), at the first sizing shell (split_fill.h; the whole only, where
+// it balances about as well) or by a plane at the estimate's quantile (plane_cut.h). The
+// estimate is the fill's own model (fill_estimate.h) laid out in space: each envelope triangle's
+// graded tets at its centroid, and the volume's tets at its target in octree cells over the
+// farfield box. Parts come in a fixed order for a given K, so the mesh is the same whatever the
+// number of workers that fill them. A plane that cannot be cut cleanly is tried a little to
+// either side and along the other axes; a part no plane cuts stays whole (fewer parts), and the
 // reason is reported.
 #pragma once
 #include <string>
