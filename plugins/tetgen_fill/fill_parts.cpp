@@ -143,6 +143,44 @@ double grazing_share(const PointPool& pool, const CutPart& part, int axis, doubl
   return all > 0 ? grazed / all : 0;
 }
 
+// The part as TetGen's input: its boundary's points in order of first use, then its free ones.
+FillPart fill_part(const PointPool& pool, const CutPart& c) {
+  FillPart P;
+  std::map<int, int> local;
+  auto use = [&](int v) {
+    const auto [it, fresh] = local.try_emplace(v, static_cast<int>(P.whole.size()));
+    if (fresh) {
+      P.whole.push_back(v);
+      P.in.points.push_back(pool.points[v]);
+      P.in.target.push_back(pool.target[v]);
+    }
+    return it->second;
+  };
+  for (const auto& t : c.triangles) P.in.triangles.push_back({use(t[0]), use(t[1]), use(t[2])});
+  for (int v : c.free) use(v);
+  P.in.holes = c.holes;
+  P.in.switches = c.switches;
+  return P;
+}
+
+// A part of the whole's own layout as a part to cut: triangles [lattice_from, ...) are a
+// lattice's (the farfield's, the first shell's), the points on none of them free.
+CutPart cut_part(const FillPart& P, size_t lattice_from) {
+  CutPart c;
+  std::vector<char> on(P.whole.size(), 0);
+  for (size_t t = 0; t < P.in.triangles.size(); ++t) {
+    const auto& v = P.in.triangles[t];
+    c.triangles.push_back({P.whole[v[0]], P.whole[v[1]], P.whole[v[2]]});
+    c.lattice.push_back(t >= lattice_from);
+    on[v[0]] = on[v[1]] = on[v[2]] = 1;
+  }
+  for (size_t l = 0; l < P.whole.size(); ++l)
+    if (!on[l]) c.free.push_back(P.whole[l]);
+  c.holes = P.in.holes;
+  c.switches = P.in.switches;
+  return c;
+}
+
 class Cutter {
  public:
   Cutter(PointPool& pool, std::vector<Sample> S, const FillFrame& f)
@@ -194,17 +232,8 @@ class Cutter {
       if (ga != gb) return gb;
       return ga ? grazing[a] < grazing[b] : along[a].spread() > along[b].spread();
     });
-    std::vector<Vec3> points;
-    std::vector<double> targets;
-    std::vector<char> used(pool_.points.size(), 0);
-    auto use = [&](int v) {
-      if (!used[v])
-        used[v] = 1, points.push_back(pool_.points[v]), targets.push_back(pool_.target[v]);
-    };
-    for (const auto& t : p.part.triangles)
-      for (int v : t) use(v);
-    for (int v : p.part.free) use(v);
-    TargetField field(points, targets);
+    const FillPart points = fill_part(pool_, p.part);
+    TargetField field(points.in.points, points.in.target);
     const auto target = [&](const Vec3& x) { return field.at(x); };
     for (int axis : axes)
       for (double shift : retry_shift) {
@@ -231,25 +260,6 @@ class Cutter {
   Piece below_, above_;
 };
 
-FillPart fill_part(const PointPool& pool, const CutPart& c) {
-  FillPart P;
-  std::map<int, int> local;
-  auto use = [&](int v) {
-    const auto [it, fresh] = local.try_emplace(v, static_cast<int>(P.whole.size()));
-    if (fresh) {
-      P.whole.push_back(v);
-      P.in.points.push_back(pool.points[v]);
-      P.in.target.push_back(pool.target[v]);
-    }
-    return it->second;
-  };
-  for (const auto& t : c.triangles) P.in.triangles.push_back({use(t[0]), use(t[1]), use(t[2])});
-  for (int v : c.free) use(v);
-  P.in.holes = c.holes;
-  P.in.switches = c.switches;
-  return P;
-}
-
 std::vector<int> range(size_t b, size_t e) {
   std::vector<int> r(e - b);
   std::iota(r.begin(), r.end(), static_cast<int>(b));
@@ -269,34 +279,15 @@ FillParts fill_parts(const TetgenInput& whole, const FillLayout& L, int K, bool 
   }
   PointPool pool{whole.points, whole.target};
   std::vector<Sample> S = cost_samples(whole, L.envelope_triangles, frame);
-  // The whole, and the shell's two parts.
-  Piece all;
-  all.part.triangles = whole.triangles;
-  all.part.lattice.assign(whole.triangles.size(), 1);
-  std::fill(all.part.lattice.begin(), all.part.lattice.begin() + L.envelope_triangles, 0);
-  all.part.free = range(L.cut_first, whole.points.size());
-  all.part.holes = whole.holes;
-  all.part.switches = whole.switches;
-  all.samples = range(0, S.size());
+  // The whole, and the shell's two parts (split_fill.h).
+  Piece all{cut_part(whole_part(whole)[0], L.envelope_triangles), range(0, S.size())};
   Piece inner, outer;
   if (shell_cut) {
+    std::array<FillPart, 2> two = split_fill(whole, L);
+    inner.part = cut_part(two[0], L.envelope_triangles);
+    outer.part = cut_part(two[1], 0);
     Box cut_box = Box::empty();
     for (size_t v = L.cut_first; v < L.cut_end; ++v) cut_box.extend(whole.points[v]);
-    inner.part.triangles.assign(whole.triangles.begin(),
-                                whole.triangles.begin() + L.envelope_triangles);
-    inner.part.triangles.insert(inner.part.triangles.end(), L.cut.begin(), L.cut.end());
-    inner.part.lattice.assign(inner.part.triangles.size(), 1);
-    std::fill(inner.part.lattice.begin(), inner.part.lattice.begin() + L.envelope_triangles, 0);
-    inner.part.free = range(L.cut_end, L.inner_end);
-    inner.part.holes = whole.holes;
-    inner.part.switches = L.inner_switches.empty() ? whole.switches : L.inner_switches;
-    outer.part.triangles.assign(whole.triangles.begin() + L.envelope_triangles,
-                                whole.triangles.end());
-    outer.part.triangles.insert(outer.part.triangles.end(), L.cut.begin(), L.cut.end());
-    outer.part.lattice.assign(outer.part.triangles.size(), 1);
-    outer.part.free = range(L.inner_end, whole.points.size());
-    outer.part.holes = {L.inside};
-    outer.part.switches = whole.switches;
     for (size_t i = 0; i < S.size(); ++i) {
       const bool in = (S[i].x.array() > cut_box.lo.array()).all() &&
                       (S[i].x.array() < cut_box.hi.array()).all();
@@ -321,7 +312,7 @@ FillParts fill_parts(const TetgenInput& whole, const FillLayout& L, int K, bool 
       out.push_back(std::move(inner)), out.push_back(std::move(outer));
     }
   } else {
-    cutter.split(Piece(all), K, out);
+    cutter.split(std::move(all), K, out);
     if (out.size() == 1 && shell_cut) {  // no plane cuts the whole: the shell's cut still does
       out.clear();
       cutter.split(std::move(inner), k_in, out);
@@ -337,7 +328,6 @@ FillParts fill_parts(const TetgenInput& whole, const FillLayout& L, int K, bool 
   if (R.planes == 0) {  // as the shell's cut has always been made, point for point
     if (out.size() == 2) {
       std::array<FillPart, 2> two = split_fill(whole, L);
-      if (!L.inner_switches.empty()) two[0].in.switches = L.inner_switches;
       R.parts = {std::move(two[0]), std::move(two[1])};
     } else {
       R.parts = whole_part(whole);

@@ -39,7 +39,16 @@ std::array<FillPart, 2> split_fill(const TetgenInput& whole, const FillLayout& L
   for (const auto& t : L.cut) O.in.triangles.push_back({t[0] - back, t[1] - back, t[2] - back});
   O.in.holes = {L.inside};
   I.in.switches = O.in.switches = whole.switches;
+  if (!L.inner_switches.empty()) I.in.switches = L.inner_switches;
   return parts;
+}
+
+void start_parts(std::vector<std::unique_ptr<TetgenJob>>& jobs, const std::vector<FillPart>& parts,
+                 size_t from) {
+  jobs.resize(parts.size());
+  const size_t end = std::min(parts.size(), from + static_cast<size_t>(core_count()));
+  for (size_t j = from; j < end; ++j)
+    if (!jobs[j]) jobs[j] = std::make_unique<TetgenJob>(parts[j].in);
 }
 
 std::vector<FillPart> whole_part(const TetgenInput& whole) {
@@ -74,12 +83,10 @@ FinishedFill finish_fill(std::vector<std::unique_ptr<TetgenJob>>& jobs,
                          std::vector<FillPart>& parts, const TetgenInput& whole,
                          const std::function<void()>& restarted) {
   FinishedFill f;
-  // Parts not yet started start as others finish, as many running as there are cores.
-  const size_t slots = static_cast<size_t>(core_count());
+  // Parts not yet started start as others finish.
   auto finish_all = [&] {
     for (size_t k = 0; k < jobs.size(); ++k) {
-      for (size_t j = k; j < std::min(jobs.size(), k + slots); ++j)
-        if (!jobs[j]) jobs[j] = std::make_unique<TetgenJob>(parts[j].in);
+      start_parts(jobs, parts, k);
       f.outs.push_back(jobs[k]->finish());
       f.seconds.push_back(jobs[k]->tetgen_seconds());
       f.peak_mb.push_back(jobs[k]->worker_peak_mb());

@@ -48,7 +48,13 @@ struct FillLayout {
   std::string inner_switches;
 };
 
+// The inner part takes L.inner_switches where there are any.
 std::array<FillPart, 2> split_fill(const TetgenInput& whole, const FillLayout& L);
+
+// Starts the parts [from, from + cores) not yet started (null jobs): as many run at once as
+// there are cores (core_count()), the rest waiting in part order.
+void start_parts(std::vector<std::unique_ptr<TetgenJob>>& jobs, const std::vector<FillPart>& parts,
+                 size_t from);
 
 // The whole input as the one part.
 std::vector<FillPart> whole_part(const TetgenInput& whole);

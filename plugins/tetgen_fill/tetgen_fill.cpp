@@ -87,7 +87,7 @@ class TetgenFill : public Stage {
     FillLayout layout;
     ahead_input_ = input(ctx, nullptr, nullptr, &layout);
     ahead_cut_ = parts(ctx, ahead_input_, layout);
-    start_first(ahead_cut_.parts);
+    start_parts(jobs_, ahead_cut_.parts, 0);
   }
 
   void run(Context& ctx) override {
@@ -268,16 +268,9 @@ class TetgenFill : public Stage {
     }
     ahead_cut_ = FillParts{};
     ahead_input_ = TetgenInput{};
-    start_first(P);
+    start_parts(jobs_, P, 0);
     return kept;
   }
-  // As many parts run at once as there are cores; finish_fill starts the rest as they finish.
-  void start_first(const std::vector<FillPart>& P) {
-    jobs_.resize(P.size());
-    for (size_t k = 0; k < std::min(P.size(), static_cast<size_t>(core_count())); ++k)
-      if (!jobs_[k]) jobs_[k] = std::make_unique<TetgenJob>(P[k].in);
-  }
-
   // The progress line while TetGen runs: each worker's phase and their memory.
   void watch_workers(Context& ctx) const {
     if (!ctx.progress) return;
