@@ -5,23 +5,16 @@
 #include "plugins/tetgen_fill/constrained_delaunay.h"
 
 #include <algorithm>
-#include <mutex>
 #include <numeric>
 
-// TetGen's robust predicates (Shewchuk's, built into libtet; tetgen.h declares only exactinit).
-void exactinit(int verbose, int noexact, int nofilter, double maxx, double maxy, double maxz);
-double orient2d(double* pa, double* pb, double* pc);
-double incircle(double* pa, double* pb, double* pc, double* pd);
+#include "plugins/tetgen_fill/exact_predicates.h"
 
 namespace prismesh {
 namespace {
 
 constexpr int frame = 3;  // the frame triangle's points come first
 
-double o2(const Vec2& a, const Vec2& b, const Vec2& c) {
-  return ::orient2d(const_cast<double*>(a.data()), const_cast<double*>(b.data()),
-                    const_cast<double*>(c.data()));
-}
+double o2(const Vec2& a, const Vec2& b, const Vec2& c) { return exact_orient2d(a, b, c); }
 
 // Hilbert-curve index of cell (x, y) of a 2^16 grid: points inserted in this order stay near
 // the triangle the walk starts from.
@@ -42,8 +35,6 @@ uint64_t hilbert(uint32_t x, uint32_t y) {
 
 ConstrainedDelaunay::ConstrainedDelaunay(const std::vector<Vec2>& outline,
                                          const std::vector<std::array<int, 2>>& segments) {
-  static std::once_flag once;
-  std::call_once(once, [] { ::exactinit(0, 0, 0, 1, 1, 1); });
   outline_ = outline.size();
   Vec2 lo = Vec2::Constant(1e300), hi = Vec2::Constant(-1e300);
   for (const Vec2& q : outline) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
@@ -83,8 +74,7 @@ ConstrainedDelaunay::ConstrainedDelaunay(const std::vector<Vec2>& outline,
 double ConstrainedDelaunay::orient(int a, int b, int c) const { return o2(p_[a], p_[b], p_[c]); }
 
 double ConstrainedDelaunay::incircle(int a, int b, int c, int d) const {
-  return ::incircle(const_cast<double*>(p_[a].data()), const_cast<double*>(p_[b].data()),
-                    const_cast<double*>(p_[c].data()), const_cast<double*>(p_[d].data()));
+  return exact_incircle(p_[a], p_[b], p_[c], p_[d]);
 }
 
 // A visibility walk from `start`; the first edge tested turns with each step, so the walk

@@ -6,14 +6,13 @@
 // (a point on a segment, two segments crossing, a repeated point) is reported, not guessed:
 // the cut is then made elsewhere or not at all.
 #pragma once
-#include <Eigen/Core>
 #include <array>
 #include <string>
 #include <vector>
 
-namespace prismesh {
+#include "core/vec.h"
 
-using Vec2 = Eigen::Vector2d;
+namespace prismesh {
 
 class ConstrainedDelaunay {
  public:

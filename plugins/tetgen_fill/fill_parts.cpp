@@ -208,6 +208,7 @@ class Cutter {
   double estimate(const Piece& p) const { return cost(S_, p.samples); }
 
   int planes = 0;
+  size_t target_scans = 0;
   std::vector<std::pair<int, double>> plane_at;
   size_t face_triangles = 0;
   std::string failure;
@@ -249,8 +250,10 @@ class Cutter {
         ++planes;
         plane_at.push_back({axis, x});
         face_triangles += cut.face_triangles;
+        target_scans += field.scans();
         return true;
       }
+    target_scans += field.scans();
     return false;
   }
 
@@ -325,6 +328,7 @@ FillParts fill_parts(const TetgenInput& whole, const FillLayout& L, int K, bool 
   R.planes = cutter.planes;
   R.plane_at = cutter.plane_at;
   R.face_triangles = cutter.face_triangles;
+  R.target_scans = cutter.target_scans;
   if (R.planes == 0) {  // as the shell's cut has always been made, point for point
     if (out.size() == 2) {
       std::array<FillPart, 2> two = split_fill(whole, L);

@@ -32,6 +32,7 @@ struct FillParts {
   int planes = 0;                                // plane cuts made
   std::vector<std::pair<int, double>> plane_at;  // each one's axis and place
   size_t face_triangles = 0;                     // their faces' triangles
+  size_t target_scans = 0;                       // face points located by trying every tet
   std::string short_by;                          // why fewer parts than asked, or empty
 };
 

@@ -193,6 +193,7 @@ class TetgenFill : public Stage {
     r["cut_planes"] = Json(static_cast<long>(P.size() > 1 ? cut.planes : 0));
     r["cut_face_triangles"] = Json(static_cast<long>(P.size() > 1 ? cut.face_triangles : 0));
     r["cut_face_points"] = Json(static_cast<long>(P.size() > 1 ? cut.face_points.size() : 0));
+    r["cut_target_scans"] = Json(static_cast<long>(cut.target_scans));  // walks that gave up
     r["parts_short_by"] = cut.short_by;  // why fewer parts than asked, or empty
     Json est = Json::array();
     for (double e : cut.estimate) est.push_back(Json(e));

@@ -114,6 +114,10 @@ TEST(Outputs, Su2HasTheMeshesCellsAndPatches) {
   ASSERT_NE(far, std::string::npos);
   EXPECT_EQ(value("MARKER_ELEMS= ", wall), rep["counts"]["wall_triangles"].as<long>());
   EXPECT_GT(value("MARKER_ELEMS= ", far), 0);
+  // This sphere's cut plane holds body points a few 1e-18 off it: with rounded orientations the
+  // walk for the face's targets circled there for 40 s; with exact ones no query is left over.
+  EXPECT_EQ(rep["fill"]["cut_planes"].as<long>(), 1);
+  EXPECT_EQ(rep["fill"]["cut_target_scans"].as<long>(), 0);
 }
 
 // SIGTERM while the files are being written: no temporary is left, the previous output stays.
