@@ -44,6 +44,14 @@ set_target_properties(cgns::cgns PROPERTIES
   IMPORTED_LOCATION ${CGNS_LIBRARY}
   INTERFACE_INCLUDE_DIRECTORIES ${CGNS_INCLUDE_DIR})
 
+# MPI (Debian libopenmpi-dev) for the fill's parts on MPI ranks (core/ranks.h); without it the
+# parts run on this machine only and an mpirun runs each rank alone.
+option(PRISMESH_MPI "Build with MPI when it is found" ON)
+if(PRISMESH_MPI)
+  set(MPI_CXX_SKIP_MPICXX ON)  # the C API only
+  find_package(MPI COMPONENTS CXX)
+endif()
+
 add_subdirectory(core)
 add_subdirectory(plugins)
 add_subdirectory(apps)

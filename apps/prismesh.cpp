@@ -20,7 +20,9 @@
 #include "core/mesh_quality.h"
 #include "core/pipeline.h"
 #include "core/progress.h"
+#include "core/ranks.h"
 #include "core/shapes/shapes.h"
+#include "plugins/tetgen_fill/part_server.h"
 
 namespace prismesh {
 namespace {
@@ -292,6 +294,13 @@ int main(int argc, char** argv) {
   exec_with_huge_page_malloc(argv);
   using namespace prismesh;
   install_interrupt_cleanup();
+  // Under mpirun every rank but 0 fills the parts rank 0 sends it (core/ranks.h).
+  try {
+    if (start_ranks(&argc, &argv) > 0) return serve_parts();
+  } catch (const Error& e) {
+    std::fprintf(stderr, "prismesh: error: %s\n", e.what());
+    return 1;
+  }
   if (argc < 2) {
     std::fputs(kUsage, stderr);
     return 2;

@@ -30,7 +30,8 @@
 # (369k, 841k, 2.08M against 368k, 882k, 1.97M). GRADING=g sets g (0: no shells);
 # SCALE_GRADING=k sets k (1: as every length; 0: g for every member).
 # The fill runs as TetGen calls at once, tetgen_fill.parts of them (PARTS=K sets it; SPLIT=0: one
-# call on the whole, as TetGen alone runs).
+# call on the whole, as TetGen alone runs). MPI=R runs it under mpirun on R ranks, the parts on
+# the ranks (README, MPI).
 # usage: bench/family.sh [members="0 1 2"]
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -40,6 +41,8 @@ fill=()
 [ -n "${FILL_SCALE:-}" ] && fill=(--set tetgen_fill.size_scale="$FILL_SCALE")
 [ "${SPLIT:-1}" = 0 ] && fill+=(--set tetgen_fill.split=false)
 [ -n "${PARTS:-}" ] && fill+=(--set tetgen_fill.parts="$PARTS")
+launch=()
+[ -n "${MPI:-}" ] && launch=(mpirun --oversubscribe -np "$MPI")
 grading=${GRADING:-0.225}
 k=${SCALE_GRADING:-2}
 if ! command -v tetgen >/dev/null; then
@@ -87,7 +90,7 @@ for i in $members; do
   "$bin" shape hemisphere_cylinder radius=0.5 length=10 \
     spacing="$(python3 -c "print(0.05 * $s)")" nose="$(python3 -c "print(0.024 * $s)")" \
     growth="$(python3 -c "print(0.026 * $s)")" --output "$work/hc$i.stl" 2>/dev/null
-  /usr/bin/time -v "$bin" run "$top/pipelines/default.yaml" --input "$work/hc$i.stl" \
+  /usr/bin/time -v "${launch[@]}" "$bin" run "$top/pipelines/default.yaml" --input "$work/hc$i.stl" \
     --output "$work/hc$i.lb8.ugrid" --report "$work/hc$i.json" \
     --set read_surface.chord=1 --set farfield.D=50 --set layers.N="$n" --set layers.H=0.42 \
     --set layers.fan_aspect=1e9 --set outer_split.cap=false \

@@ -8,3 +8,7 @@ target_link_libraries(prismesh_core PUBLIC OpenMeshCore Eigen3::Eigen yaml-cpp T
   PRIVATE cgns::cgns)
 target_compile_definitions(prismesh_core PUBLIC _USE_MATH_DEFINES
   PRISMESH_VERSION="${PROJECT_VERSION}")
+if(MPI_CXX_FOUND)
+  target_link_libraries(prismesh_core PRIVATE MPI::MPI_CXX)
+  set_source_files_properties(ranks.cpp PROPERTIES COMPILE_DEFINITIONS PRISMESH_MPI)
+endif()

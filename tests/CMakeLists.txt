@@ -43,6 +43,9 @@ target_compile_definitions(e2e_tests PRIVATE
   PRISMESH_SHARED_DIR="${PRISMESH_SHARED_DIR}" PRISMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   $<$<BOOL:${PRISMESH_SANITIZE}>:PRISMESH_SANITIZE>)
 add_dependencies(e2e_tests prismesh)
+if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)  # the fill's parts on MPI ranks (mpi_ranks_test.cpp)
+  target_compile_definitions(e2e_tests PRIVATE PRISMESH_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 if(TARGET meshcheck)
   add_dependencies(e2e_tests meshcheck)
 endif()

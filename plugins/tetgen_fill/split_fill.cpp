@@ -6,6 +6,7 @@
 
 #include "core/errors.h"
 #include "core/parallel.h"
+#include "core/ranks.h"
 
 namespace prismesh {
 
@@ -46,9 +47,17 @@ std::array<FillPart, 2> split_fill(const TetgenInput& whole, const FillLayout& L
 void start_parts(std::vector<std::unique_ptr<TetgenJob>>& jobs, const std::vector<FillPart>& parts,
                  size_t from) {
   jobs.resize(parts.size());
-  const size_t end = std::min(parts.size(), from + static_cast<size_t>(core_count()));
-  for (size_t j = from; j < end; ++j)
-    if (!jobs[j]) jobs[j] = std::make_unique<TetgenJob>(parts[j].in);
+  const int ranks = rank_count();
+  std::vector<int> running(static_cast<size_t>(ranks), 0);
+  for (const auto& job : jobs)
+    if (job && job->running()) ++running[static_cast<size_t>(job->rank())];
+  for (size_t j = from; j < parts.size(); ++j) {
+    const int rank = static_cast<int>(j % static_cast<size_t>(ranks));
+    int& busy = running[static_cast<size_t>(rank)];
+    if (jobs[j] || busy >= (rank == 0 ? core_count() : 1)) continue;
+    jobs[j] = std::make_unique<TetgenJob>(parts[j].in, rank);
+    ++busy;
+  }
 }
 
 std::vector<FillPart> whole_part(const TetgenInput& whole) {
@@ -90,6 +99,7 @@ FinishedFill finish_fill(std::vector<std::unique_ptr<TetgenJob>>& jobs,
       f.outs.push_back(jobs[k]->finish());
       f.seconds.push_back(jobs[k]->tetgen_seconds());
       f.peak_mb.push_back(jobs[k]->worker_peak_mb());
+      f.rank.push_back(jobs[k]->rank());
       jobs[k].reset();
     }
     jobs.clear();

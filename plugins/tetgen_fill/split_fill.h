@@ -51,8 +51,9 @@ struct FillLayout {
 // The inner part takes L.inner_switches where there are any.
 std::array<FillPart, 2> split_fill(const TetgenInput& whole, const FillLayout& L);
 
-// Starts the parts [from, from + cores) not yet started (null jobs): as many run at once as
-// there are cores (core_count()), the rest waiting in part order.
+// Starts the parts from `from` on not yet started (null jobs). Under mpirun part k runs on rank
+// k mod ranks (core/ranks.h), one at a time on each other rank; here as many at once as there
+// are cores (core_count()). The rest wait, in part order.
 void start_parts(std::vector<std::unique_ptr<TetgenJob>>& jobs, const std::vector<FillPart>& parts,
                  size_t from);
 
@@ -71,6 +72,7 @@ std::vector<FillPart> whole_part(const TetgenInput& whole);
 struct FinishedFill {
   std::vector<TetgenOutput> outs;
   std::vector<double> seconds, peak_mb;  // each call's TetGen time and worker high-water mark
+  std::vector<int> rank;                 // the MPI rank each ran on (0: here)
   std::string split_failed, plane_reordered;
 };
 // `restarted` is called when the whole is started in place of the parts.

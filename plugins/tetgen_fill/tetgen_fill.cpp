@@ -23,6 +23,7 @@
 #include "core/layers/halve.h"
 #include "core/mesh_check.h"
 #include "core/parallel.h"
+#include "core/ranks.h"
 #include "core/stage.h"
 #include "plugins/tetgen_fill/envelope_clearance.h"
 #include "plugins/tetgen_fill/fill_estimate.h"
@@ -283,7 +284,7 @@ class TetgenFill : public Stage {
       double mb = 0;
       for (size_t k = 0; k < w.size(); ++k) {
         const double m = w[k]->memory_mb();
-        const std::string phase = m > 0 ? w[k]->phase() : "done";
+        const std::string phase = m > 0 || w[k]->remote() ? w[k]->phase() : "done";
         mb += m;
         s += w.size() == 1 ? ": " : ", part " + std::to_string(k + 1) + ": ";
         s += phase.empty() ? "starting" : phase;
@@ -343,8 +344,10 @@ class TetgenFill : public Stage {
   // up.
   static void report_workers(Json& r, const FinishedFill& done) {
     double tetgen_s = 0, worker_mb = 0;
-    Json parts_s = Json::array(), parts_tets = Json::array(), parts_points = Json::array();
+    Json parts_s = Json::array(), parts_tets = Json::array(), parts_points = Json::array(),
+         parts_rank = Json::array();
     for (size_t k = 0; k < done.outs.size(); ++k) {
+      parts_rank.push_back(Json(static_cast<long>(done.rank[k])));
       tetgen_s = std::max(tetgen_s, done.seconds[k]), worker_mb += done.peak_mb[k];
       parts_s.push_back(Json(done.seconds[k]));
       parts_tets.push_back(Json(done.outs[k].tets.size()));
@@ -353,8 +356,10 @@ class TetgenFill : public Stage {
     r["tetgen_s"] = Json(tetgen_s);  // TetGen's own call in its worker, without our conversions
     r["tetgen_parts_s"] = parts_s;   // each part's, inner then outer
     r["tetgen_parts_tets"] = parts_tets;
-    r["tetgen_parts_new_points"] = parts_points;  // TetGen's Steiner points, part by part
-    r["worker_peak_mb"] = Json(worker_mb);        // the worker's own high-water mark
+    r["tetgen_parts_new_points"] = parts_points;         // TetGen's Steiner points, part by part
+    r["worker_peak_mb"] = Json(worker_mb);               // the worker's own high-water mark
+    r["ranks"] = Json(static_cast<long>(rank_count()));  // MPI's under mpirun, else 1
+    r["tetgen_parts_rank"] = parts_rank;                 // where each part ran (0: here)
   }
 
   struct Quality {

@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cerrno>
 #include <chrono>
@@ -19,9 +20,11 @@
 #include <cstring>
 #include <fstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "core/errors.h"
+#include "core/ranks.h"
 
 extern char** environ;
 
@@ -140,10 +143,10 @@ std::string worker_path() {
 
 }  // namespace
 
-TetgenJob::TetgenJob(const TetgenInput& in) {
-  const int in_fd = memory_file("prismesh-tetgen-input");
+int input_file(const TetgenInput& in) {
+  const int fd = memory_file("prismesh-tetgen-input");
   try {
-    Writer w(in_fd);
+    Writer w(fd);
     w.bytes(input_magic, 8);
     w.array(in.points);
     w.array(in.target);
@@ -153,12 +156,40 @@ TetgenJob::TetgenJob(const TetgenInput& in) {
     w.array(in.plane_segments);
     w.array(in.plane_points);
     w.array(in.plane_holes);
-    out_fd_ = memory_file("prismesh-tetgen-output");
-    log_fd_ = memory_file("prismesh-tetgen-log");
   } catch (...) {
-    ::close(in_fd);
+    ::close(fd);
     throw;
   }
+  return fd;
+}
+
+std::vector<char> file_bytes(int fd) {
+  struct stat st;
+  if (::fstat(fd, &st) != 0) throw GeometryError("TetGen worker: cannot read its data");
+  std::vector<char> b(static_cast<size_t>(st.st_size));
+  for (size_t done = 0; done < b.size();) {
+    const ssize_t k = ::pread(fd, b.data() + done, b.size() - done, static_cast<off_t>(done));
+    if (k < 0 && errno == EINTR) continue;
+    if (k <= 0) throw GeometryError("TetGen worker: cannot read its data");
+    done += static_cast<size_t>(k);
+  }
+  return b;
+}
+
+int bytes_file(const std::vector<char>& bytes, const char* name) {
+  const int fd = memory_file(name);
+  try {
+    Writer(fd).bytes(bytes.data(), bytes.size());
+  } catch (...) {
+    ::close(fd);
+    throw;
+  }
+  return fd;
+}
+
+WorkerProcess::WorkerProcess(int in_fd) {
+  out_fd_ = memory_file("prismesh-tetgen-output");
+  log_fd_ = memory_file("prismesh-tetgen-log");
   const std::string path = worker_path();
   const std::string parent = std::to_string(::getpid());
   posix_spawn_file_actions_t fa;
@@ -170,26 +201,71 @@ TetgenJob::TetgenJob(const TetgenInput& in) {
   char* argv[] = {const_cast<char*>(path.c_str()), const_cast<char*>(parent.c_str()), nullptr};
   const int e = ::posix_spawn(&pid_, path.c_str(), &fa, nullptr, argv, environ);
   posix_spawn_file_actions_destroy(&fa);
-  ::close(in_fd);
   if (e != 0) {
     pid_ = -1;
+    ::close(out_fd_), ::close(log_fd_);
     throw GeometryError("cannot start TetGen's worker " + path + ": " + strerror(e));
   }
-  core_ = std::make_unique<CoreReservation>();
 }
 
-TetgenJob::~TetgenJob() {
+WorkerProcess::~WorkerProcess() {
   if (pid_ > 0) {
     ::kill(pid_, SIGKILL);
-    while (::waitpid(pid_, nullptr, 0) < 0 && errno == EINTR) {
-    }
+    ended(true);
   }
   if (out_fd_ >= 0) ::close(out_fd_);
   if (log_fd_ >= 0) ::close(log_fd_);
 }
 
+bool WorkerProcess::ended(bool wait) {
+  if (pid_ <= 0) return true;
+  for (;;) {
+    const pid_t r = ::waitpid(pid_, &status_, wait ? 0 : WNOHANG);
+    if (r == pid_) break;
+    if (r == 0) return false;
+    if (errno != EINTR) throw GeometryError("cannot wait for TetGen's worker");
+  }
+  pid_ = -1;
+  return true;
+}
+
+namespace {
+std::atomic<std::uint64_t> next_job_id{1};
+}  // namespace
+
+TetgenJob::TetgenJob(const TetgenInput& in, int rank) : rank_(rank) {
+  const int in_fd = input_file(in);
+  try {
+    if (rank == 0) {
+      local_ = std::make_unique<WorkerProcess>(in_fd);
+      core_ = std::make_unique<CoreReservation>();
+    } else {
+      id_ = next_job_id++;
+      const std::vector<char> bytes = file_bytes(in_fd);
+      send_message(rank, job_tag(id_), id_, bytes.data(), bytes.size());
+      remote_ = true;
+    }
+  } catch (...) {
+    ::close(in_fd);
+    throw;
+  }
+  ::close(in_fd);
+}
+
+// A part on another rank is cancelled there; its reply (the cancelled worker's end, or the
+// mesh it had already sent) is received and dropped, so no message is left behind.
+TetgenJob::~TetgenJob() {
+  if (!remote_) return;
+  try {
+    send_message(rank_, cancel_tag, id_, nullptr, 0);
+    receive_message(rank_, job_tag(id_));
+  } catch (const Error&) {
+  }
+}
+
 std::shared_ptr<WorkerWatch> TetgenJob::watch() const {
-  return std::make_shared<WorkerWatch>(pid_, log_fd_);
+  if (!local_) return std::make_shared<WorkerWatch>(rank_);
+  return std::make_shared<WorkerWatch>(local_->pid(), local_->log_fd());
 }
 
 WorkerWatch::WorkerWatch(pid_t pid, int log_fd) : pid_(pid), log_fd_(::dup(log_fd)) {}
@@ -201,6 +277,7 @@ WorkerWatch::~WorkerWatch() {
 // TetGen's phase lines start at the line's start and end in "...": the last of them in the
 // log's tail.
 std::string WorkerWatch::phase() const {
+  if (remote()) return "on rank " + std::to_string(rank_);
   struct stat st;
   if (log_fd_ < 0 || ::fstat(log_fd_, &st) != 0 || st.st_size == 0) return "";
   const off_t n = std::min<off_t>(st.st_size, 4096);
@@ -227,16 +304,34 @@ std::string WorkerWatch::phase() const {
 }
 
 double WorkerWatch::memory_mb() const {
+  if (remote()) return 0;
   return status_mb("/proc/" + std::to_string(pid_) + "/status", "VmRSS:");
 }
 
 TetgenOutput TetgenJob::finish() {
-  if (pid_ <= 0) throw GeometryError("TetGen's worker was already waited for");
-  int status = 0;
-  while (::waitpid(pid_, &status, 0) < 0)
-    if (errno != EINTR) throw GeometryError("cannot wait for TetGen's worker");
-  pid_ = -1;
-  core_.reset();
+  if (!running()) throw GeometryError("TetGen's worker was already waited for");
+  if (local_) {
+    local_->ended(true);
+    const std::unique_ptr<WorkerProcess> done = std::move(local_);
+    core_.reset();
+    return read_output(done->status(), done->output_fd());
+  }
+  while (!message_waits(rank_, job_tag(id_)))
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  const Message m = receive_message(rank_, job_tag(id_));
+  remote_ = false;
+  const int fd = bytes_file(m.bytes, "prismesh-tetgen-output");
+  try {
+    TetgenOutput out = read_output(static_cast<int>(m.word), fd);
+    ::close(fd);
+    return out;
+  } catch (...) {
+    ::close(fd);
+    throw;
+  }
+}
+
+TetgenOutput TetgenJob::read_output(int status, int out_fd) {
   killed_ = WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL;
   if (WIFSIGNALED(status))
     throw GeometryError("TetGen failed: its worker died of signal " +
@@ -245,7 +340,7 @@ TetgenOutput TetgenJob::finish() {
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
     throw GeometryError("TetGen failed: its worker exited with code " +
                         std::to_string(WEXITSTATUS(status)));
-  Reader r(out_fd_);
+  Reader r(out_fd);
   r.magic(output_magic);
   const auto ok = r.get<std::int32_t>();
   tetgen_s_ = r.get<double>();

@@ -6,8 +6,10 @@
 #pragma once
 #include <sys/types.h>
 
+#include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/parallel.h"
 #include "plugins/tetgen_fill/tetgen_call.h"
@@ -16,27 +18,60 @@ namespace prismesh {
 
 // A running worker seen from outside, for the fill's progress line: TetGen's last phase line in
 // the worker's log ("Refining mesh...") and the worker's memory. It keeps a descriptor of the
-// log of its own, so it may outlive the job.
+// log of its own, so it may outlive the job. A part on another MPI rank shows only that rank.
 class WorkerWatch {
  public:
   WorkerWatch(pid_t pid, int log_fd);
+  explicit WorkerWatch(int rank) : pid_(-1), log_fd_(-1), rank_(rank) {}
   ~WorkerWatch();
   WorkerWatch(const WorkerWatch&) = delete;
   WorkerWatch& operator=(const WorkerWatch&) = delete;
-  // TetGen's phase ("refining mesh"), or "" before its first.
+  // TetGen's phase ("refining mesh"), or "" before its first; "on rank N" for another rank's.
   std::string phase() const;
-  // The worker's resident memory, MiB; 0 once it has ended.
+  // The worker's resident memory, MiB; 0 once it has ended (and on another rank).
   double memory_mb() const;
+  // Whether the part runs on another rank (its end is not seen here).
+  bool remote() const { return rank_ > 0; }
 
  private:
   pid_t pid_;
   int log_fd_;
+  int rank_ = 0;
 };
 
+// TetGen's worker process on an input file (tetgen_job.cpp's layout, in a memory file the
+// caller keeps): its stdout to a log file, its mesh to an output file.
+class WorkerProcess {
+ public:
+  explicit WorkerProcess(int input_fd);
+  ~WorkerProcess();  // kills it if it still runs
+  WorkerProcess(const WorkerProcess&) = delete;
+  WorkerProcess& operator=(const WorkerProcess&) = delete;
+  // Whether it has ended, waiting for that if `wait`; then status() is waitpid's.
+  bool ended(bool wait);
+  int status() const { return status_; }
+  pid_t pid() const { return pid_; }
+  int output_fd() const { return out_fd_; }
+  int log_fd() const { return log_fd_; }
+
+ private:
+  pid_t pid_ = -1;
+  int status_ = 0;
+  int out_fd_ = -1, log_fd_ = -1;
+};
+
+// The input as the worker reads it, in a new memory file; a file's bytes; bytes as a file.
+int input_file(const TetgenInput& in);
+std::vector<char> file_bytes(int fd);
+int bytes_file(const std::vector<char>& bytes, const char* name);
+
+// One part's TetGen: in a worker process here, or on MPI rank `rank` (core/ranks.h), which runs
+// it in a worker process of its own (part_server.h). The same input gives the same mesh on
+// either.
 class TetgenJob {
  public:
-  explicit TetgenJob(const TetgenInput& in);  // starts the worker on `in`
-  ~TetgenJob();                               // kills a worker not finished
+  explicit TetgenJob(const TetgenInput& in, int rank = 0);  // starts the worker on `in`
+  ~TetgenJob();  // kills a worker not finished (asks its rank to)
   TetgenJob(const TetgenJob&) = delete;
   TetgenJob& operator=(const TetgenJob&) = delete;
 
@@ -44,17 +79,23 @@ class TetgenJob {
   TetgenOutput finish();
   double tetgen_seconds() const { return tetgen_s_; }  // TetGen's own call, in the worker
   double worker_peak_mb() const { return peak_mb_; }   // its own high-water mark (VmHWM)
-  pid_t worker() const { return pid_; }                // until finished
+  int rank() const { return rank_; }
+  pid_t worker() const { return local_ ? local_->pid() : -1; }  // a local one, until finished
+  bool running() const { return local_ || remote_; }            // until finished
   // Its worker died of SIGKILL: the kernel's out-of-memory killer, most often (or a user).
   bool killed() const { return killed_; }
   std::shared_ptr<WorkerWatch> watch() const;  // until finished
 
  private:
-  pid_t pid_ = -1;
-  int out_fd_ = -1, log_fd_ = -1;  // TetGen's mesh; its stdout, the phases it prints
+  TetgenOutput read_output(int status, int out_fd);
+
+  int rank_ = 0;
+  std::unique_ptr<WorkerProcess> local_;
+  std::uint64_t id_ = 0;  // on another rank: the job's id there
+  bool remote_ = false;
   double tetgen_s_ = 0, peak_mb_ = 0;
   bool killed_ = false;
-  std::unique_ptr<CoreReservation> core_;  // TetGen's core, while the worker runs
+  std::unique_ptr<CoreReservation> core_;  // TetGen's core, while a local worker runs
 };
 
 // The worker's side (apps/tetgen_worker.cpp): reads the input from fd `in`, runs TetGen, writes
