@@ -12,3 +12,9 @@ if(MPI_CXX_FOUND)
   target_link_libraries(prismesh_core PRIVATE MPI::MPI_CXX)
   set_source_files_properties(ranks.cpp PROPERTIES COMPILE_DEFINITIONS PRISMESH_MPI)
 endif()
+# Parsing Eigen, OpenMesh and the standard headers was most of each file's compile (a file of
+# core took 2.2 s to parse of 3.6 s at -O0); they are precompiled once per target instead.
+set(prismesh_precompiled <algorithm> <array> <functional> <map> <memory> <sstream> <string>
+  <vector> <Eigen/Core> <Eigen/Geometry> <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>)
+set(prismesh_precompiled ${prismesh_precompiled} PARENT_SCOPE)
+target_precompile_headers(prismesh_core PRIVATE ${prismesh_precompiled})

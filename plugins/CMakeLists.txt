@@ -6,3 +6,4 @@ file(GLOB_RECURSE plugin_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*
 add_library(prismesh_plugins OBJECT ${plugin_sources})
 target_link_libraries(prismesh_plugins PUBLIC prismesh_core tetgen::tetgen)
 target_compile_definitions(prismesh_plugins PUBLIC PRISMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_precompile_headers(prismesh_plugins PRIVATE ${prismesh_precompiled})
