@@ -16,21 +16,25 @@ TargetField::TargetField(const std::vector<Vec3>& points, const std::vector<doub
   t_ = std::move(out.tets), nb_ = std::move(out.neighbours);
 }
 
-// The barycentric weights of x in tet t by signed volumes, so TetGen's orientation does not
-// matter; a weight's sign is exact, its size rounded.
+// The barycentric weights of x in tet t: the four sub-volumes x makes with t's faces, over
+// their sum, so neither TetGen's orientation nor a near-flat tet's rounded volume enters. A
+// weight's sign is exact, its size rounded.
 std::array<double, 4> TargetField::weights(int t, const Vec3& x) const {
   const auto& T = t_[t];
   const std::array<Vec3, 4> c{p_[T[0]], p_[T[1]], p_[T[2]], p_[T[3]]};
-  const double vol = orient3d(c[0], c[1], c[2], c[3]);
   const bool positive = exact_orient3d(c[0], c[1], c[2], c[3]) > 0;
   std::array<double, 4> w{};
+  double sum = 0;
   for (int k = 0; k < 4; ++k) {
     std::array<Vec3, 4> q = c;
     q[k] = x;
     const double side = exact_orient3d(q[0], q[1], q[2], q[3]);
-    const double size = std::abs(orient3d(q[0], q[1], q[2], q[3]) / vol);
-    w[k] = side == 0 ? 0 : ((side > 0) == positive ? size : -size);
+    const double size = side == 0 ? 0 : std::abs(orient3d(q[0], q[1], q[2], q[3]));
+    w[k] = (side > 0) == positive ? size : -size;
+    sum += size;
   }
+  if (sum > 0)
+    for (double& v : w) v /= sum;
   return w;
 }
 
