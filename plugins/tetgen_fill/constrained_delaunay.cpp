@@ -14,8 +14,6 @@ namespace {
 
 constexpr int frame = 3;  // the frame triangle's points come first
 
-double o2(const Vec2& a, const Vec2& b, const Vec2& c) { return exact_orient2d(a, b, c); }
-
 // Hilbert-curve index of cell (x, y) of a 2^16 grid: points inserted in this order stay near
 // the triangle the walk starts from.
 uint64_t hilbert(uint32_t x, uint32_t y) {
@@ -71,7 +69,9 @@ ConstrainedDelaunay::ConstrainedDelaunay(const std::vector<Vec2>& outline,
   if (!mark_inside()) failure_ = "the outline's loops do not bound a region";
 }
 
-double ConstrainedDelaunay::orient(int a, int b, int c) const { return o2(p_[a], p_[b], p_[c]); }
+double ConstrainedDelaunay::orient(int a, int b, int c) const {
+  return exact_orient2d(p_[a], p_[b], p_[c]);
+}
 
 double ConstrainedDelaunay::incircle(int a, int b, int c, int d) const {
   return exact_incircle(p_[a], p_[b], p_[c], p_[d]);
@@ -87,7 +87,8 @@ int ConstrainedDelaunay::locate(const Vec2& p, int start) const {
     bool moved = false;
     for (int j = 0; j < 3 && !moved; ++j) {
       const int k = static_cast<int>((j + step) % 3);
-      if (o2(p_[T.v[(k + 1) % 3]], p_[T.v[(k + 2) % 3]], p) < 0) next = T.n[k], moved = true;
+      if (exact_orient2d(p_[T.v[(k + 1) % 3]], p_[T.v[(k + 2) % 3]], p) < 0)
+        next = T.n[k], moved = true;
     }
     if (!moved) return t;
     if (next < 0) return -1;  // outside the frame

@@ -285,8 +285,9 @@ FillParts fill_parts(const TetgenInput& whole, const FillLayout& L, int K, bool 
   // The whole, and the shell's two parts (split_fill.h).
   Piece all{cut_part(whole_part(whole)[0], L.envelope_triangles), range(0, S.size())};
   Piece inner, outer;
+  std::array<FillPart, 2> two;  // the shell's cut, as split_fill makes it
   if (shell_cut) {
-    std::array<FillPart, 2> two = split_fill(whole, L);
+    two = split_fill(whole, L);
     inner.part = cut_part(two[0], L.envelope_triangles);
     outer.part = cut_part(two[1], 0);
     Box cut_box = Box::empty();
@@ -307,19 +308,19 @@ FillParts fill_parts(const TetgenInput& whole, const FillLayout& L, int K, bool 
   const bool by_shell = shell_cut && (!planes || !L.inner_switches.empty() ||
                                       std::max(in_cost / k_in, out_cost / (K - k_in)) <=
                                           shell_preference * total / K);
-  if (by_shell) {
-    if (planes) {
-      cutter.split(std::move(inner), k_in, out);
-      cutter.split(std::move(outer), K - k_in, out);
-    } else {
-      out.push_back(std::move(inner)), out.push_back(std::move(outer));
-    }
+  auto split_at_shell = [&] {
+    cutter.split(std::move(inner), k_in, out);
+    cutter.split(std::move(outer), K - k_in, out);
+  };
+  if (by_shell && !planes) {
+    out.push_back(std::move(inner)), out.push_back(std::move(outer));
+  } else if (by_shell) {
+    split_at_shell();
   } else {
     cutter.split(std::move(all), K, out);
     if (out.size() == 1 && shell_cut) {  // no plane cuts the whole: the shell's cut still does
       out.clear();
-      cutter.split(std::move(inner), k_in, out);
-      cutter.split(std::move(outer), K - k_in, out);
+      split_at_shell();
     }
   }
   if (static_cast<int>(out.size()) < K)
@@ -331,7 +332,6 @@ FillParts fill_parts(const TetgenInput& whole, const FillLayout& L, int K, bool 
   R.target_scans = cutter.target_scans;
   if (R.planes == 0) {  // as the shell's cut has always been made, point for point
     if (out.size() == 2) {
-      std::array<FillPart, 2> two = split_fill(whole, L);
       R.parts = {std::move(two[0]), std::move(two[1])};
     } else {
       R.parts = whole_part(whole);

@@ -74,8 +74,15 @@ class Reader {
     void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd, 0);
     if (p == MAP_FAILED) throw GeometryError("TetGen worker: cannot read its data");
     b_ = static_cast<const char*>(p);
+    mapped_ = true;
   }
-  ~Reader() { ::munmap(const_cast<char*>(b_), size_); }
+  // Bytes received from another rank, read where they are.
+  explicit Reader(const std::vector<char>& bytes) : b_(bytes.data()), size_(bytes.size()) {
+    if (size_ == 0) throw GeometryError("TetGen worker: its data is cut short");
+  }
+  ~Reader() {
+    if (mapped_) ::munmap(const_cast<char*>(b_), size_);
+  }
   Reader(const Reader&) = delete;
   Reader& operator=(const Reader&) = delete;
   void bytes(void* p, size_t n) {
@@ -106,7 +113,26 @@ class Reader {
  private:
   const char* b_ = nullptr;
   size_t size_ = 0, at_ = 0;
+  bool mapped_ = false;
 };
+
+// The worker's mesh (or its failure, thrown), with its TetGen seconds and high-water mark.
+TetgenOutput read_mesh(Reader& r, double& tetgen_s, double& peak_mb) {
+  r.magic(output_magic);
+  const auto ok = r.get<std::int32_t>();
+  tetgen_s = r.get<double>();
+  peak_mb = r.get<double>();
+  if (!ok) {
+    std::vector<char> why;
+    r.array(why);
+    throw GeometryError(std::string(why.begin(), why.end()));
+  }
+  TetgenOutput out;
+  r.array(out.new_points);
+  r.array(out.tets);
+  r.array(out.neighbours);
+  return out;
+}
 
 // A memory figure of a process's status file, MiB (the file gives kB); 0 when it has none (the
 // process has ended).
@@ -314,24 +340,20 @@ TetgenOutput TetgenJob::finish() {
     local_->ended(true);
     const std::unique_ptr<WorkerProcess> done = std::move(local_);
     core_.reset();
-    return read_output(done->status(), done->output_fd());
+    check_status(done->status());
+    Reader r(done->output_fd());
+    return read_mesh(r, tetgen_s_, peak_mb_);
   }
   while (!message_waits(rank_, job_tag(id_)))
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   const Message m = receive_message(rank_, job_tag(id_));
   remote_ = false;
-  const int fd = bytes_file(m.bytes, "prismesh-tetgen-output");
-  try {
-    TetgenOutput out = read_output(static_cast<int>(m.word), fd);
-    ::close(fd);
-    return out;
-  } catch (...) {
-    ::close(fd);
-    throw;
-  }
+  check_status(static_cast<int>(m.word));
+  Reader r(m.bytes);
+  return read_mesh(r, tetgen_s_, peak_mb_);
 }
 
-TetgenOutput TetgenJob::read_output(int status, int out_fd) {
+void TetgenJob::check_status(int status) {
   killed_ = WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL;
   if (WIFSIGNALED(status))
     throw GeometryError("TetGen failed: its worker died of signal " +
@@ -340,21 +362,6 @@ TetgenOutput TetgenJob::read_output(int status, int out_fd) {
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
     throw GeometryError("TetGen failed: its worker exited with code " +
                         std::to_string(WEXITSTATUS(status)));
-  Reader r(out_fd);
-  r.magic(output_magic);
-  const auto ok = r.get<std::int32_t>();
-  tetgen_s_ = r.get<double>();
-  peak_mb_ = r.get<double>();
-  if (!ok) {
-    std::vector<char> why;
-    r.array(why);
-    throw GeometryError(std::string(why.begin(), why.end()));
-  }
-  TetgenOutput out;
-  r.array(out.new_points);
-  r.array(out.tets);
-  r.array(out.neighbours);
-  return out;
 }
 
 int tetgen_worker(int in, int out) {

@@ -87,7 +87,7 @@ class TetgenJob {
   std::shared_ptr<WorkerWatch> watch() const;  // until finished
 
  private:
-  TetgenOutput read_output(int status, int out_fd);
+  void check_status(int status);  // the worker's end (waitpid's): throws unless it exited 0
 
   int rank_ = 0;
   std::unique_ptr<WorkerProcess> local_;
