@@ -45,36 +45,58 @@ size_t smooth_fill(std::vector<Vec3>& P, const std::array<int, 4>* tets, size_t 
     for (int v : tets[i])
       if (slot[v] >= 0) round[slot[v]].push_back(static_cast<int>(i));
   std::vector<char> moved(moving.size(), 0);
+  // The largest cosine over the point's tets with it at x; 2 where one would turn over.
+  auto worst_at = [&](size_t k, const Vec3& x) {
+    const int v = moving[k];
+    const Vec3 old = P[v];
+    P[v] = x;
+    double now = -1;
+    for (int i : round[k]) {
+      const auto& t = tets[i];
+      if (!(orient3d(P[t[0]], P[t[1]], P[t[2]], P[t[3]]) > 0)) {
+        now = 2;
+        break;
+      }
+      now = std::max(now, quality(t));
+    }
+    P[v] = old;
+    return now;
+  };
   for (int pass = 0; pass < passes; ++pass)
     for (size_t k = 0; k < moving.size(); ++k) {
       const int v = moving[k];
-      double worst = -1;
+      double worst = -1, reach = 0;
+      int worst_tet = -1;
       Vec3 mean = Vec3::Zero();
       int n = 0;
       for (int i : round[k]) {
-        worst = std::max(worst, quality(tets[i]));
+        const double q = quality(tets[i]);
+        if (q > worst) worst = q, worst_tet = i;
         for (int w : tets[i])
-          if (w != v) mean += P[w], ++n;
+          if (w != v) mean += P[w], reach += (P[w] - P[v]).norm(), ++n;
       }
       if (worst <= bound_cos) continue;
-      const Vec3 old = P[v], toward = mean / n - old;
-      for (double step : {1.0, 0.5, 0.25}) {
-        P[v] = old + step * toward;
-        double now = -1;
-        for (int i : round[k]) {
-          const auto& t = tets[i];
-          if (!(orient3d(P[t[0]], P[t[1]], P[t[2]], P[t[3]]) > 0)) {
-            now = 2;
-            break;
-          }
-          now = std::max(now, quality(t));
+      const Vec3 old = P[v];
+      // Toward the neighbours' mean, and off the plane of the worst tet's face opposite the
+      // point: a sliver's four corners lie near one plane, and the mean may lie in it too.
+      std::array<int, 3> face{};
+      int m = 0;
+      for (int w : tets[worst_tet])
+        if (w != v) face[m++] = w;
+      Vec3 lift = (P[face[1]] - P[face[0]]).cross(P[face[2]] - P[face[0]]);
+      if (lift.dot(old - P[face[0]]) < 0) lift = -lift;
+      const double lift_norm = lift.norm();
+      lift = lift_norm > 0 ? Vec3(lift / lift_norm * (reach / n)) : Vec3::Zero();
+      const Vec3 toward = mean / n - old;
+      Vec3 best = old;
+      double best_worst = worst;
+      for (const Vec3& d : {toward, lift})
+        for (double step : {1.0, 0.5, 0.25, 0.125}) {
+          const Vec3 x = old + step * d;
+          const double now = worst_at(k, x);
+          if (now < best_worst) best_worst = now, best = x;
         }
-        if (now < worst) {
-          moved[k] = 1;
-          break;
-        }
-        P[v] = old;
-      }
+      if (best_worst < worst) P[v] = best, moved[k] = 1;
     }
   return static_cast<size_t>(std::count(moved.begin(), moved.end(), 1));
 }

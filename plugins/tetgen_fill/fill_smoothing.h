@@ -3,8 +3,9 @@
 // TetGen cannot split a face it keeps
 // (-Y), so next to the faces the parts share (fill_parts.h) some tets stay below its bound that
 // one call would have refined away; once the parts are joined those faces are inside the mesh and
-// their points are as free as any. Each such corner goes toward the mean of its neighbours, as
-// far as makes its tets' smallest dihedral angle larger and keeps every one of them positive.
+// their points are as free as any. Each such corner goes toward the mean of its neighbours or
+// off the plane of its worst tet's opposite face (a sliver's), a whole step or a half, quarter or
+// eighth of one, wherever its tets' smallest dihedral angle is largest, all of them positive.
 #pragma once
 #include <array>
 #include <vector>

@@ -1,5 +1,5 @@
-// prismesh tests — the fill's worst tets mended by moving free corners, never the fixed ones,
-// never inverting a tet.
+// prismesh tests — the fill's worst tets mended by moving free corners (toward their neighbours
+// or off a sliver's plane), never the fixed ones, never inverting a tet.
 #include "plugins/tetgen_fill/fill_smoothing.h"
 
 #include <gtest/gtest.h>
@@ -45,6 +45,20 @@ TEST(FillSmoothing, MovesAFreeCornerOfBadTetsAndOnlyIt) {
   EXPECT_LT(P[6].norm(), Vec3(0.3, 0.3, 0.35).norm());
   for (int k = 0; k < 6; ++k) EXPECT_EQ(P[k], corners[k]);
   for (const auto& t : T) EXPECT_GT(orient3d(P[t[0]], P[t[1]], P[t[2]], P[t[3]]), 0);
+}
+
+// A sliver whose free corner stands just above the middle of its opposite face: the mean of
+// its neighbours lies in that face, so only a move off the face's plane mends it.
+TEST(FillSmoothing, LiftsASliversCornerOffItsPlane) {
+  std::vector<Vec3> P = {{0, 0, 0}, {1, 0, 0}, {0.5, std::sqrt(0.75), 0}, {0.5, 0.29, 0.02}};
+  std::vector<std::array<int, 4>> T = {{0, 1, 2, 3}};
+  if (orient3d(P[0], P[1], P[2], P[3]) < 0) std::swap(T[0][0], T[0][1]);
+  const double before = worst(P, T), bound = std::cos(15 * M_PI / 180);
+  ASSERT_GT(before, std::cos(5 * M_PI / 180));
+  EXPECT_EQ(smooth_fill(P, T.data(), T.size(), 3, bound), 1u);
+  EXPECT_LT(worst(P, T), bound);
+  EXPECT_GT(P[3].z(), 0.02);
+  EXPECT_GT(orient3d(P[T[0][0]], P[T[0][1]], P[T[0][2]], P[T[0][3]]), 0);
 }
 
 // No free corner (all fixed), or no tet below the bound: nothing moves.
