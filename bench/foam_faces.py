@@ -5,11 +5,52 @@
 # shapes and face size, how many faces, their largest skewness (OpenFOAM's measure, with vertex
 # means for the cell centres) and the angle between the two cell centres seen from the face
 # centre (near 180 deg across a flat wall's layer; small where two thin cells meet in a crease).
-#   python3 bench/foam_faces.py CASE [SET=skewFaces]
+# Given the same mesh as prismesh's VTU (its point numbering is the case's), it also prints what
+# made the cells on both sides: cell kind, layer and the node class of a blend's source node.
+#   python3 bench/foam_faces.py CASE [SET=skewFaces] [MESH.vtu]
 import collections
 import math
 import re
+import struct
 import sys
+
+KINDS = ["layer", "ridge_blend", "cusp_blend", "corner_blend", "outer_split", "inviscid"]
+CLASSES = ["normal", "convex_cusp", "concave_cusp", "convex_convex_ridge", "convex_concave_ridge",
+           "concave_concave_ridge", "pure_concave_corner", "mostly_concave_corner",
+           "dual_convex_corner", "pure_convex_corner", "complex_corner", "non_lipschitz"]
+
+
+def vtu_arrays(path):
+    """The appended raw arrays of prismesh's VTU (UInt64 headers), by name."""
+    raw = open(path, "rb").read()
+    start = raw.index(b"<AppendedData encoding=\"raw\">")
+    data = raw.index(b"_", start) + 1
+    types = {"Float64": "d", "Int64": "q", "Int32": "i", "UInt8": "B"}
+    out = {}
+    for m in re.finditer(rb'<DataArray type="(\w+)" Name="(\w+)"[^>]*offset="(\d+)"', raw[:start]):
+        at = data + int(m.group(3))
+        size = struct.unpack_from("<Q", raw, at)[0]
+        code = types[m.group(1).decode()]
+        n = size // struct.calcsize(code)
+        out[m.group(2).decode()] = struct.unpack_from(f"<{n}{code}", raw, at + 8)
+    return out
+
+
+def cell_origins(path, wanted):
+    """kind/layer/class of the VTU's cells whose point sets are in `wanted`."""
+    a = vtu_arrays(path)
+    conn, offsets = a["connectivity"], a["offsets"]
+    firsts = {min(s) for s in wanted}
+    found, begin = {}, 0
+    for c, end in enumerate(offsets):
+        if min(conn[begin:end]) in firsts:
+            key = frozenset(conn[begin:end])
+            if key in wanted:
+                cls = a["node_class"][c]
+                found[key] = (KINDS[a["kind"][c]] + (f" {CLASSES[cls]}" if cls >= 0 else ""),
+                              a["layer"][c])
+        begin = end
+    return found
 
 
 def body(path):
@@ -86,6 +127,18 @@ def main():
         angles = sorted(x[1] for x in v)
         print(f"{len(v):7d}  {key[0]}-{key[1]} ({key[2]} corners)  skewness max {max(x[0] for x in v):.2f}"
               f"  centre angle min {angles[0]:.0f} median {angles[len(angles) // 2]:.0f} max {angles[-1]:.0f} deg")
+    if len(sys.argv) > 3:
+        points_of = lambda c: frozenset(v for f in faces_of[c] for v in F[f])
+        sides = [(own[f], nei[f] if f < len(nei) else -1) for f in bad]
+        origin = cell_origins(sys.argv[3], {points_of(c) for pair in sides for c in pair if c >= 0})
+        made = lambda c: origin.get(points_of(c), ("?", 0)) if c >= 0 else ("boundary", 0)
+        pairs = collections.defaultdict(list)
+        for a, b in sides:
+            x, y = sorted((made(a), made(b)))
+            pairs[(x[0], y[0])] += [x[1], y[1]]
+        print("made by (prismesh's cell kind and a blend's node class; layers, 0 the fill's):")
+        for (a, b), layers in sorted(pairs.items(), key=lambda kv: -len(kv[1])):
+            print(f"{len(layers) // 2:7d}  {a} | {b}  layers {min(layers)}-{max(layers)}")
 
 
 if __name__ == "__main__":
