@@ -24,6 +24,23 @@ double smallest_dihedral_cos(const Vec3& a, const Vec3& b, const Vec3& c, const 
   return std::min(worst, 1.0);
 }
 
+namespace {
+
+// The normal of tet t's face opposite its corner v, on v's side, `length` long (zero for a face
+// of no area).
+Vec3 off_the_face(const std::vector<Vec3>& P, const std::array<int, 4>& t, int v, double length) {
+  std::array<int, 3> face{};
+  int m = 0;
+  for (int w : t)
+    if (w != v) face[m++] = w;
+  Vec3 n = (P[face[1]] - P[face[0]]).cross(P[face[2]] - P[face[0]]);
+  if (n.dot(P[v] - P[face[0]]) < 0) n = -n;
+  const double size = n.norm();
+  return size > 0 ? Vec3(n / size * length) : Vec3::Zero();
+}
+
+}  // namespace
+
 size_t smooth_fill(std::vector<Vec3>& P, const std::array<int, 4>* tets, size_t n_tets,
                    int first_free, double bound_cos, int passes) {
   auto quality = [&](const std::array<int, 4>& t) {
@@ -78,16 +95,8 @@ size_t smooth_fill(std::vector<Vec3>& P, const std::array<int, 4>* tets, size_t 
       if (worst <= bound_cos) continue;
       const Vec3 old = P[v];
       // Toward the neighbours' mean, and off the plane of the worst tet's face opposite the
-      // point: a sliver's four corners lie near one plane, and the mean may lie in it too.
-      std::array<int, 3> face{};
-      int m = 0;
-      for (int w : tets[worst_tet])
-        if (w != v) face[m++] = w;
-      Vec3 lift = (P[face[1]] - P[face[0]]).cross(P[face[2]] - P[face[0]]);
-      if (lift.dot(old - P[face[0]]) < 0) lift = -lift;
-      const double lift_norm = lift.norm();
-      lift = lift_norm > 0 ? Vec3(lift / lift_norm * (reach / n)) : Vec3::Zero();
-      const Vec3 toward = mean / n - old;
+      // point by a mean edge: a sliver's four corners lie near one plane, and the mean may too.
+      const Vec3 toward = mean / n - old, lift = off_the_face(P, tets[worst_tet], v, reach / n);
       Vec3 best = old;
       double best_worst = worst;
       for (const Vec3& d : {toward, lift})
