@@ -1,11 +1,11 @@
-// prismesh — the fill's worst tets mended by moving their free corners (our cut faces' points and
-// TetGen's own: none on a facet; the sizing points stay, as the check beside TetGen saw them).
-// TetGen cannot split a face it keeps
-// (-Y), so next to the faces the parts share (fill_parts.h) some tets stay below its bound that
-// one call would have refined away; once the parts are joined those faces are inside the mesh and
-// their points are as free as any. Each such corner goes toward the mean of its neighbours or
-// off the plane of its worst tet's opposite face (a sliver's), a whole step or a half, quarter or
-// eighth of one, wherever its tets' smallest dihedral angle is largest, all of them positive.
+// prismesh — the fill's worst tets mended by moving their free corners (the sizing points, our
+// cut faces' and TetGen's own: none on a facet nor a layer cell's). TetGen cannot split a face
+// it keeps (-Y), so next to the faces the parts share (fill_parts.h) some tets stay below its
+// bound that one call would have refined away; once the parts are joined those faces are
+// inside the mesh and their points are as free as any. Each such corner goes toward the mean
+// of its neighbours or off the plane of its worst tet's opposite face (a sliver's), a whole step
+// or a half, quarter or eighth of one, wherever its tets' smallest dihedral angle is largest,
+// all of them positive.
 #pragma once
 #include <array>
 #include <vector>

@@ -111,8 +111,10 @@ class TetgenFill : public Stage {
     const long shell_points =
         static_cast<long>(shells.size() - layout.region_points - layout.seeds);
     const size_t dropped = drop_unused_free_points(in, cut, layout.cut_first, global, shells);
-    add_farfield(ctx, shells);
-    // The points made after the check beside TetGen (the cut faces', TetGen's): free to move.
+    add_farfield(ctx);
+    // The points inside the fill (the sizing shells', regions' and seeds', appended after the
+    // check beside TetGen, then the cut faces' and TetGen's): free to move, as none is a layer
+    // cell's corner or on a facet and that check's fingerprint holds none of them.
     const int first_free = static_cast<int>(ctx.mesh.points.size());
     ctx.out() << "      TetGen -" << in.switches << " on " << in.points.size() << " points, "
               << in.triangles.size() << " boundary triangles"
@@ -144,6 +146,7 @@ class TetgenFill : public Stage {
     const auto t0 = std::chrono::steady_clock::now();
     watch_workers(ctx);
     check_beside(ctx, global);
+    ctx.mesh.points.insert(ctx.mesh.points.end(), shells.begin(), shells.end());
     const auto t1 = std::chrono::steady_clock::now();
     FinishedFill done = finish_fill(jobs_, P, in, [&] { watch_workers(ctx); });
     if (ctx.progress) ctx.progress->watch(nullptr);
@@ -295,14 +298,14 @@ class TetgenFill : public Stage {
     });
   }
 
-  // The farfield box and the shells' points join the mesh after its points, as `input`
-  // numbered them; the box's triangles are the farfield patch.
-  static void add_farfield(Context& ctx, const std::vector<Vec3>& shells) {
+  // The farfield box's points join the mesh after its points, as `input` numbered them (the
+  // free points after them, once the check beside TetGen has seen the rest); the box's
+  // triangles are the farfield patch.
+  static void add_farfield(Context& ctx) {
     VolumeMesh& M = ctx.mesh;
     const FarfieldBox& F = ctx.farfield;
     const int box = static_cast<int>(M.points.size());
     M.points.insert(M.points.end(), F.points.begin(), F.points.end());
-    M.points.insert(M.points.end(), shells.begin(), shells.end());
     // A patch per name (an input's outer boundary's patch, else its kind's name: one patch, or
     // farfield.split's sides, inlet and outlet), numbered by kind, then by first appearance.
     int next = 1;
@@ -333,7 +336,8 @@ class TetgenFill : public Stage {
   // and wall faces stayed the same). TetGen attaches only at its input points.
   static void check_beside(Context& ctx, const std::vector<int>& global) {
     std::vector<char> open(ctx.mesh.points.size(), 0);
-    for (int v : global) open[v] = 1;
+    for (int v : global)
+      if (static_cast<size_t>(v) < open.size()) open[v] = 1;  // the free points come after
     const std::vector<std::array<Vec3, 3>> wall = wall_triangles(ctx);
     CheckOptions opt;
     opt.surface = &wall;

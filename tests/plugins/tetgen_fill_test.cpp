@@ -242,15 +242,20 @@ TEST(TetgenFill, SizingShellsBecomeMeshPoints) {
     const long kept =
         shells - static_cast<long>(ctx.report["fill"]["dropped_free_points"].number());
     ASSERT_GT(kept, 8);
-    std::set<long> d;
+    // The smoothing after TetGen may move a few off it to mend a tet (fill_smoothing.h).
+    std::map<long, long> d;
     for (long k = 0; k < kept; ++k) {
       const Vec3& p = ctx.mesh.points[first_shell + k];
       const Vec3 out = (ctx.bbox_lo - p).cwiseMax(p - ctx.bbox_hi);
-      d.insert(std::lround(out.maxCoeff() * 1e6));
+      ++d[std::lround(out.maxCoeff() * 1e6)];
     }
-    ASSERT_EQ(d.size(), 1u);
-    EXPECT_GT(*d.begin(), 4000000);
-    EXPECT_LT(*d.begin(), 7000000);
+    const auto shell = std::max_element(
+        d.begin(), d.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+    EXPECT_GT(shell->second, 0.9 * static_cast<double>(kept));
+    EXPECT_GT(shell->first, 4000000);
+    EXPECT_LT(shell->first, 7000000);
+    EXPECT_LE(kept - shell->second,
+              static_cast<long>(ctx.report["fill"]["smoothed_points"].number()));
   }
 }
 
